@@ -1,0 +1,183 @@
+/**
+ * @class   vtkTangentSpaceFilter
+ * @brief   per-vertex tangent and binormal arrays from texture coordinates
+ *
+ * vtkTangentSpaceFilter computes, for every point of a polygonal mesh with
+ * point texture coordinates, an orthonormal tangent frame (T, B, N) in which
+ * T follows the +u direction of the texture and B the +v direction. Such a
+ * frame is what tangent-space normal mapping needs (see vtkPlanetMapper).
+ *
+ * Per triangle the 2x2 system of uv differences is solved for T and B
+ * (E1 = V1-V0, E2 = V2-V0, det = dU1*dV2 - dV1*dU2,
+ * T = (dV2*E1 - dV1*E2)/det, B = (dU1*E2 - dU2*E1)/det), in double precision
+ * whatever the input type. The per-triangle vectors are accumulated on the
+ * triangle's vertices (see Weighting), then per vertex
+ * T' = normalize(T - (N.T)N) (Gram-Schmidt) and B' = w (N x T'), where the
+ * handedness w = sign((N x T').B) is -1 on mirrored texture coordinates.
+ *
+ * Binormal direction: the seed formula B' = T' x N points along -v when T is
+ * along +u and N points outward. This filter stores B' = w (N x T') =
+ * -w (T' x N) instead, which points along +v, as OpenGL-convention (+Y up)
+ * normal maps expect. On the xy-plane with u = x, v = y and N = +z it gives
+ * T = +x, B = +y, w = +1 exactly.
+ *
+ * Normals: the input point normals are used when present; otherwise
+ * area-weighted vertex normals are computed from the faces and added to the
+ * output as the NORMALS attribute (named "Normals"), so the output frame is
+ * complete. Where an input normal is zero or not finite, the computed one is
+ * used for the frame (the input array itself is passed on unchanged).
+ *
+ * Cells: triangles, polygons (triangulated internally, concave ones too) and
+ * triangle strips contribute; the output keeps the input topology. Verts and
+ * lines pass through. All point and cell data are passed on. When mirrored
+ * vertices are split, the new points are appended and their point data copied.
+ *
+ * Robustness: a triangle whose uv determinant is zero relative to its uv
+ * extent, whose area is zero relative to its edges, or which has a NaN/Inf
+ * position, normal or uv contributes nothing. Every output vector is finite and
+ * unit length: a vertex left without a tangent (only skipped triangles, pole
+ * vertices, T parallel to N, NaN input) takes the mean tangent of its
+ * neighbours, projected on its own tangent plane; without usable neighbours it
+ * takes a deterministic perpendicular to N. One warning per execution reports
+ * how many points were repaired and why; the counts are also available from
+ * the Get...() methods below. The tests are scale-free, so coordinates scaled by
+ * 1e-30 or 1e+30 give the same frames as at scale 1.
+ *
+ * Choice of the default weighting: see docs/benchmarks.md for the error
+ * against run time table. Angle weighting has the lowest error on uv spheres
+ * at a run time close to the others, so it is the default.
+ *
+ * Threading: the per-triangle and per-vertex work runs through vtkSMPTools;
+ * the accumulation happens in a fixed triangle order, so the result is
+ * bit-identical whatever the number of threads.
+ *
+ * @sa vtkPolyDataTangents vtkPolyDataNormals vtkPlanetMapper
+ */
+
+#ifndef vtkTangentSpaceFilter_h
+#define vtkTangentSpaceFilter_h
+
+#include "PlanetShadingModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class PLANETSHADING_EXPORT vtkTangentSpaceFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTangentSpaceFilter* New();
+  vtkTypeMacro(vtkTangentSpaceFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// How the per-triangle T and B are summed on a vertex.
+  enum WeightingModes
+  {
+    /// The seed's plain sum of the unnormalised per-triangle T and B.
+    UNIFORM = 0,
+    /// Unit T and B weighted by the triangle's area.
+    AREA = 1,
+    /// Unit T and B weighted by the triangle's angle at the vertex.
+    ANGLE = 2
+  };
+
+  ///@{
+  /**
+   * How triangle contributions are weighted on a vertex (default ANGLE).
+   */
+  vtkSetClampMacro(Weighting, int, UNIFORM, ANGLE);
+  vtkGetMacro(Weighting, int);
+  void SetWeightingToUniform() { this->SetWeighting(UNIFORM); }
+  void SetWeightingToArea() { this->SetWeighting(AREA); }
+  void SetWeightingToAngle() { this->SetWeighting(ANGLE); }
+  ///@}
+
+  ///@{
+  /**
+   * Split a vertex whose triangles disagree on handedness (mirrored uv) into
+   * one point per side, so that the mirrored halves do not cancel. New points
+   * are appended and the point data copied to them. Default on.
+   */
+  vtkSetMacro(SplitMirroredVertices, bool);
+  vtkGetMacro(SplitMirroredVertices, bool);
+  vtkBooleanMacro(SplitMirroredVertices, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Give points that share a position and a normal (within 30 degrees) but
+   * carry different texture coordinates, such as the seam column of a uv
+   * sphere, one tangent frame when their handedness agrees and their own
+   * tangents agree within 45 degrees (so the parameter singularity at a pole is
+   * not welded). Default on.
+   */
+  vtkSetMacro(WeldSeams, bool);
+  vtkGetMacro(WeldSeams, bool);
+  vtkBooleanMacro(WeldSeams, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Emit 4-component tangents (xyz + handedness w = +/-1, glTF style) instead
+   * of 3 components. VTK 9.1's own normal mapping reads only 3-component
+   * float tangents, and vtkDataSetAttributes takes only 3-component arrays as
+   * the TANGENTS attribute: 4-component tangents are added as the plain point
+   * array "Tangents". Default off.
+   */
+  vtkSetMacro(TangentsWithHandedness, bool);
+  vtkGetMacro(TangentsWithHandedness, bool);
+  vtkBooleanMacro(TangentsWithHandedness, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Emit the "Binormals" array. A shader that reconstructs B = w (N x T)
+   * from 4-component tangents does not need it. Default on.
+   */
+  vtkSetMacro(ComputeBinormals, bool);
+  vtkGetMacro(ComputeBinormals, bool);
+  vtkBooleanMacro(ComputeBinormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * What the last execution found (reset on every execution).
+   * - skipped triangles: no usable uv (det = 0 relative to the uv extent), zero
+   *   area, or NaN/Inf in a position, normal or uv (the last also counted alone);
+   * - repaired points: tangent taken from neighbours, or a default
+   *   perpendicular to N; normals replaced where the input normal was unusable;
+   * - split points: points added by SplitMirroredVertices;
+   * - welded points: points whose frame was shared across a seam.
+   */
+  vtkGetMacro(NumberOfSkippedTriangles, vtkIdType);
+  vtkGetMacro(NumberOfNonFiniteTriangles, vtkIdType);
+  vtkGetMacro(NumberOfPointsRepairedFromNeighbors, vtkIdType);
+  vtkGetMacro(NumberOfPointsWithDefaultTangent, vtkIdType);
+  vtkGetMacro(NumberOfRepairedNormals, vtkIdType);
+  vtkGetMacro(NumberOfSplitPoints, vtkIdType);
+  vtkGetMacro(NumberOfWeldedPoints, vtkIdType);
+  ///@}
+
+protected:
+  vtkTangentSpaceFilter();
+  ~vtkTangentSpaceFilter() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Weighting = ANGLE;
+  bool SplitMirroredVertices = true;
+  bool WeldSeams = true;
+  bool TangentsWithHandedness = false;
+  bool ComputeBinormals = true;
+
+  vtkIdType NumberOfSkippedTriangles = 0;
+  vtkIdType NumberOfNonFiniteTriangles = 0;
+  vtkIdType NumberOfPointsRepairedFromNeighbors = 0;
+  vtkIdType NumberOfPointsWithDefaultTangent = 0;
+  vtkIdType NumberOfRepairedNormals = 0;
+  vtkIdType NumberOfSplitPoints = 0;
+  vtkIdType NumberOfWeldedPoints = 0;
+
+private:
+  vtkTangentSpaceFilter(const vtkTangentSpaceFilter&) = delete;
+  void operator=(const vtkTangentSpaceFilter&) = delete;
+};
+
+#endif

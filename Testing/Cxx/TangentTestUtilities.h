@@ -1,0 +1,120 @@
+// Helpers shared by the tangent-space tests: small meshes with known frames
+// and checks that print what failed.
+#ifndef TangentTestUtilities_h
+#define TangentTestUtilities_h
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace tangent_test
+{
+inline int& Failures()
+{
+  static int failures = 0;
+  return failures;
+}
+
+inline bool Check(bool ok, const std::string& what)
+{
+  if (!ok)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++Failures();
+  }
+  return ok;
+}
+
+struct Vec
+{
+  double x, y, z;
+};
+
+inline double Dot(const Vec& a, const Vec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline double Norm(const Vec& a) { return std::sqrt(Dot(a, a)); }
+
+inline Vec Tuple(vtkDataArray* a, vtkIdType i)
+{
+  double t[4] = { 0, 0, 0, 0 };
+  a->GetTuple(i, t);
+  return { t[0], t[1], t[2] };
+}
+
+/// Angle in degrees between two vectors (atan2 form, accurate near 0).
+inline double AngleDeg(const Vec& a, const Vec& b)
+{
+  const Vec c{ a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x };
+  return std::atan2(Norm(c), Dot(a, b)) * 180.0 / M_PI;
+}
+
+/// Every tuple of a 3+ component array is finite and of unit length.
+inline bool AllFiniteUnit(vtkDataArray* a, double tol = 1e-5)
+{
+  if (!a)
+  {
+    return false;
+  }
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    const Vec v = Tuple(a, i);
+    if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) ||
+      std::abs(Norm(v) - 1.0) > tol)
+    {
+      std::cerr << "  tuple " << i << " of " << (a->GetName() ? a->GetName() : "?") << " = ("
+                << v.x << ", " << v.y << ", " << v.z << ")\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+/// A grid of nx x ny points on the plane z = 0 over [0,1]^2, in triangles,
+/// u = x (or 1 - x when mirrored), v = y, scaled by `scale`.
+inline vtkSmartPointer<vtkPolyData> MakeGrid(int nx, int ny, bool mirroredU = false,
+  double scale = 1.0, int pointType = VTK_DOUBLE)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataType(pointType);
+  vtkNew<vtkFloatArray> tc;
+  tc->SetNumberOfComponents(2);
+  tc->SetName("TCoords");
+  for (int j = 0; j < ny; ++j)
+  {
+    for (int i = 0; i < nx; ++i)
+    {
+      const double x = double(i) / (nx - 1), y = double(j) / (ny - 1);
+      pts->InsertNextPoint(x * scale, y * scale, 0.0);
+      tc->InsertNextTuple2(mirroredU ? 1.0 - x : x, y);
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  for (int j = 0; j + 1 < ny; ++j)
+  {
+    for (int i = 0; i + 1 < nx; ++i)
+    {
+      const vtkIdType a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
+      const vtkIdType t1[3] = { a, b, d }, t2[3] = { a, d, c };
+      polys->InsertNextCell(3, t1);
+      polys->InsertNextCell(3, t2);
+    }
+  }
+  pd->SetPoints(pts);
+  pd->SetPolys(polys);
+  pd->GetPointData()->SetTCoords(tc);
+  return pd;
+}
+} // namespace tangent_test
+
+#endif

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# Builds (see setup.sh) and runs the whole test suite under a virtual X
+# server: VTK 9.1 on Debian renders only through X (no EGL/OSMesa).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir build --output-on-failure -j 2 "$@"
