@@ -47,3 +47,4 @@ vtk_module_build(
   TEST_OUTPUT_DIRECTORY      "${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
 
 add_subdirectory(Examples)
+add_subdirectory(Testing/Benchmarks)

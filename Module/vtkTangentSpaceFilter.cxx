@@ -1,10 +1,9 @@
 #include "vtkTangentSpaceFilter.h"
 
-#include "vtkArrayDispatch.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
-#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
@@ -19,11 +18,14 @@
 
 #include <glm/glm.hpp>
 
+#include <sys/mman.h>
+
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkTangentSpaceFilter);
@@ -37,7 +39,7 @@ using glm::dvec3;
 // was computed from, so the result does not depend on the mesh's scale.
 constexpr double kDegenerateRelative = 1e-10;
 // A tangent that keeps less than this fraction of its length after removing
-// its normal component is taken as parallel to N.
+// its normal component (or after its contributions cancel) has no direction.
 constexpr double kParallelRelative = 1e-6;
 // Seam welding: normals within 30 degrees, tangents within 45 degrees.
 const double kWeldNormalCos = std::cos(30.0 * M_PI / 180.0);
@@ -45,29 +47,85 @@ const double kWeldTangentCos = std::cos(45.0 * M_PI / 180.0);
 // Positions closer than this fraction of the bounding-box diagonal coincide.
 constexpr double kWeldPositionRelative = 1e-7;
 
-enum TriangleStatus : std::uint8_t
+// Large per-point buffers come straight from mmap, zeroed by the kernel and
+// with transparent huge pages requested: on a virtual machine first-touch page
+// faults otherwise cost more than the tangent maths. A 64-byte header keeps the
+// mapping size, so the memory can be handed to a vtkFloatArray with a free
+// function that only gets the pointer.
+constexpr std::size_t kHeader = 64;
+
+void* AllocateZeroed(std::size_t bytes)
 {
-  USED = 0,
-  DEGENERATE_UV = 1,
-  ZERO_AREA = 2,
-  NON_FINITE = 3
+  const std::size_t total = bytes + kHeader;
+  void* base = mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (base == MAP_FAILED)
+  {
+    throw std::bad_alloc();
+  }
+#ifdef MADV_HUGEPAGE
+  if (total >= (std::size_t(2) << 20))
+  {
+    madvise(base, total, MADV_HUGEPAGE);
+  }
+#endif
+  *static_cast<std::size_t*>(base) = total;
+  return static_cast<char*>(base) + kHeader;
+}
+
+void FreeZeroed(void* p)
+{
+  if (p)
+  {
+    void* base = static_cast<char*>(p) - kHeader;
+    munmap(base, *static_cast<std::size_t*>(base));
+  }
+}
+
+/// A fixed-size, zero-initialised array of a trivially copyable type.
+template <typename T>
+class ZeroedArray
+{
+public:
+  ZeroedArray() = default;
+  explicit ZeroedArray(std::size_t n)
+    : Data(static_cast<T*>(AllocateZeroed(std::max<std::size_t>(n, 1) * sizeof(T))))
+    , Size(n)
+  {
+  }
+  ZeroedArray(ZeroedArray&& o) noexcept { *this = std::move(o); }
+  ZeroedArray& operator=(ZeroedArray&& o) noexcept
+  {
+    std::swap(Data, o.Data);
+    std::swap(Size, o.Size);
+    return *this;
+  }
+  ~ZeroedArray() { FreeZeroed(Data); }
+  T& operator[](std::size_t i) { return Data[i]; }
+  const T& operator[](std::size_t i) const { return Data[i]; }
+  std::size_t size() const { return Size; }
+  /// Gives up ownership (to a vtkDataArray with FreeZeroed as free function).
+  T* Release()
+  {
+    T* d = Data;
+    Data = nullptr;
+    Size = 0;
+    return d;
+  }
+
+private:
+  T* Data = nullptr;
+  std::size_t Size = 0;
 };
 
-struct Triangle
+// Per output point flags of what had to be repaired.
+enum RepairFlags : std::uint8_t
 {
-  vtkIdType V[3];
-  vtkIdType Face; // index among the polys (then strips) it came from
-};
-
-/// What one triangle contributes to its three corners.
-struct TriangleFrame
-{
-  dvec3 T{ 0.0 };       // weighted tangent (unit for angle weighting)
-  dvec3 B{ 0.0 };       // weighted binormal
-  dvec3 FaceNormal{ 0.0 }; // E1 x E2: twice the area, along the winding normal
-  double CornerWeight[3] = { 1.0, 1.0, 1.0 };
-  std::int8_t Sign = 0; // handedness relative to the vertex normals
-  std::uint8_t Status = USED;
+  NORMAL_REPAIRED = 1,
+  TANGENT_FROM_NEIGHBORS = 2,
+  TANGENT_DEFAULT = 4,
+  // Signs of the used triangles a point has seen: both = mirrored uv there.
+  SEEN_POSITIVE = 8,
+  SEEN_NEGATIVE = 16
 };
 
 bool IsFinite(const dvec3& v)
@@ -80,29 +138,27 @@ bool IsFinite(const dvec2& v)
   return std::isfinite(v.x) && std::isfinite(v.y);
 }
 
-/// Unit vector, or zero when the input has no usable direction. Scaling by
-/// the largest component first keeps 1e-30 and 1e+30 vectors exact.
-dvec3 SafeNormalize(const dvec3& v)
+/// Unit vector, or zero when the input has no usable direction. Very small
+/// and very large vectors are scaled by their largest component first, so
+/// 1e-30 and 1e+30 inputs normalise exactly.
+inline dvec3 SafeNormalize(const dvec3& v)
 {
+  const double l2 = glm::dot(v, v);
+  if (l2 > 1e-280 && l2 < 1e280)
+  {
+    return v * (1.0 / std::sqrt(l2));
+  }
   if (!IsFinite(v))
   {
     return dvec3(0.0);
   }
   const double m = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
-  if (!(m > 0.0) || !std::isfinite(m))
+  if (!(m > 0.0))
   {
     return dvec3(0.0);
   }
   const dvec3 s = v / m;
   return s / std::sqrt(glm::dot(s, s));
-}
-
-double AngleBetween(const dvec3& a, const dvec3& b)
-{
-  const dvec3 ua = SafeNormalize(a);
-  const dvec3 ub = SafeNormalize(b);
-  // atan2 of |a x b| and a.b is accurate for small and large angles alike.
-  return std::atan2(glm::length(glm::cross(ua, ub)), glm::dot(ua, ub));
 }
 
 /// Deterministic unit vector perpendicular to a unit n.
@@ -118,47 +174,105 @@ dvec3 OrthogonalTangent(const dvec3& t, const dvec3& n)
 {
   const dvec3 ut = SafeNormalize(t);
   const dvec3 p = ut - glm::dot(n, ut) * n;
-  if (!(glm::length(p) > kParallelRelative))
+  if (!(glm::dot(p, p) > kParallelRelative * kParallelRelative))
   {
     return dvec3(0.0);
   }
   return SafeNormalize(p);
 }
 
-/// Copies the first `nc` components of every tuple into doubles.
-struct CopyToDouble
+/// Float or double AOS array, or a double copy of any other array.
+vtkSmartPointer<vtkDataArray> AsReal(vtkDataArray* a)
 {
-  template <typename ArrayT>
-  void operator()(ArrayT* array, double* out, int nc) const
+  if (!a || vtkFloatArray::SafeDownCast(a) || vtkDoubleArray::SafeDownCast(a))
   {
-    const auto tuples = vtk::DataArrayTupleRange(array);
-    vtkSMPTools::For(0, tuples.size(), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const auto tuple = tuples[i];
-        for (int c = 0; c < nc; ++c)
-        {
-          out[i * nc + c] = static_cast<double>(tuple[c]);
-        }
-      }
-    });
+    return a;
   }
-};
+  auto copy = vtkSmartPointer<vtkDoubleArray>::New();
+  copy->DeepCopy(a);
+  return copy;
+}
 
-void CopyComponents(vtkDataArray* array, int nc, double* out)
+/// Calls f with the typed pointer of a float or double array (float* null
+/// for no array).
+template <typename F>
+void WithRealPointer(vtkDataArray* a, F&& f)
 {
-  using Dispatcher = vtkArrayDispatch::DispatchByValueType<vtkArrayDispatch::Reals>;
-  if (!Dispatcher::Execute(array, CopyToDouble{}, out, nc))
+  if (auto* d = vtkDoubleArray::SafeDownCast(a))
   {
-    CopyToDouble{}(array, out, nc); // other value types through the generic API
+    f(static_cast<const double*>(d->GetPointer(0)));
+  }
+  else if (auto* fl = vtkFloatArray::SafeDownCast(a))
+  {
+    f(static_cast<const float*>(fl->GetPointer(0)));
+  }
+  else
+  {
+    f(static_cast<const float*>(nullptr));
   }
 }
 
-/// Appends the triangles of one cell. Polygons are ear-cut (concave ones
-/// too); when ear cutting fails on a degenerate polygon a fan is used, whose
-/// degenerate triangles are then skipped by the maths.
-void AppendTriangles(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,
-  vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris, std::vector<Triangle>& out)
+/// The triangles that polys and strips decompose into: 3 point ids each, and
+/// the face (poly, then strip) each came from.
+struct TriangleList
+{
+  std::vector<vtkIdType> Own;
+  const vtkIdType* Corners = nullptr;
+  std::vector<vtkIdType> Face; // empty: triangle i is face i
+  vtkIdType Count = 0;
+  vtkIdType NumberOfFaces = 0;
+
+  vtkIdType FaceOf(vtkIdType t) const { return Face.empty() ? t : Face[t]; }
+
+  void Build(vtkPolyData* input);
+
+private:
+  void AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,
+    vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris);
+  void Add(vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType face)
+  {
+    Own.insert(Own.end(), { a, b, c });
+    Face.push_back(face);
+  }
+};
+
+void TriangleList::Build(vtkPolyData* input)
+{
+  vtkCellArray* polys = input->GetPolys();
+  NumberOfFaces = input->GetNumberOfPolys() + input->GetNumberOfStrips();
+  // All triangles, 64-bit storage: use the connectivity as it is.
+  if (input->GetNumberOfStrips() == 0 && polys->GetNumberOfCells() > 0 &&
+    polys->IsStorage64Bit() && polys->IsHomogeneous() == 3 &&
+    sizeof(vtkIdType) == sizeof(vtkTypeInt64))
+  {
+    Corners = reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
+    Count = polys->GetNumberOfCells();
+    return;
+  }
+  vtkNew<vtkPolygon> polygon;
+  vtkNew<vtkIdList> localTris;
+  Own.reserve(3 * (polys->GetNumberOfConnectivityIds() + input->GetStrips()->GetNumberOfConnectivityIds()));
+  vtkIdType face = 0;
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkCellArray* cells : { polys, input->GetStrips() })
+  {
+    const bool isStrip = cells == input->GetStrips();
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++face)
+    {
+      it->GetCurrentCell(npts, pts);
+      AppendCell(npts, pts, face, isStrip, input->GetPoints(), polygon, localTris);
+    }
+  }
+  Corners = Own.data();
+  Count = static_cast<vtkIdType>(Face.size());
+}
+
+/// Polygons are ear-cut (concave ones too); when ear cutting fails on a
+/// degenerate polygon a fan is used, whose degenerate triangles the maths skips.
+void TriangleList::AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,
+  vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris)
 {
   if (npts < 3)
   {
@@ -168,20 +282,21 @@ void AppendTriangles(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool 
   {
     for (vtkIdType i = 0; i + 2 < npts; ++i)
     {
+      // Every second strip triangle has the opposite winding.
       if (i % 2 == 0)
       {
-        out.push_back({ { pts[i], pts[i + 1], pts[i + 2] }, face });
+        Add(pts[i], pts[i + 1], pts[i + 2], face);
       }
       else
       {
-        out.push_back({ { pts[i + 1], pts[i], pts[i + 2] }, face });
+        Add(pts[i + 1], pts[i], pts[i + 2], face);
       }
     }
     return;
   }
   if (npts == 3)
   {
-    out.push_back({ { pts[0], pts[1], pts[2] }, face });
+    Add(pts[0], pts[1], pts[2], face);
     return;
   }
   polygon->PointIds->SetNumberOfIds(npts);
@@ -196,418 +311,523 @@ void AppendTriangles(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool 
   {
     for (vtkIdType i = 0; i < localTris->GetNumberOfIds(); i += 3)
     {
-      out.push_back({ { pts[localTris->GetId(i)], pts[localTris->GetId(i + 1)],
-                        pts[localTris->GetId(i + 2)] },
-        face });
+      Add(pts[localTris->GetId(i)], pts[localTris->GetId(i + 1)], pts[localTris->GetId(i + 2)],
+        face);
     }
     return;
   }
   for (vtkIdType i = 1; i + 1 < npts; ++i)
   {
-    out.push_back({ { pts[0], pts[i], pts[i + 1] }, face });
+    Add(pts[0], pts[i], pts[i + 1], face);
   }
 }
 
-/// All the state of one execution.
+/// What one triangle contributes to its corners.
+struct TriangleFrame
+{
+  enum Status : std::uint8_t
+  {
+    USED,
+    DEGENERATE,
+    NON_FINITE
+  };
+  dvec3 T, B, FaceNormal; // FaceNormal = E1 x E2 (twice the area)
+  double CornerWeight[3];
+  int Sign; // handedness relative to the vertex normals, 0 when not USED
+  Status State;
+};
+
+/// Counts of one execution.
+struct Counts
+{
+  vtkIdType Skipped = 0, NonFinite = 0, FromNeighbors = 0, Default = 0, RepairedNormals = 0,
+            Split = 0, Welded = 0;
+};
+
+/// One execution, for points, texture coordinates and normals of value types
+/// PT, UT and NT (float or double).
+template <typename PT, typename UT, typename NT>
 class TangentSpaceBuilder
 {
 public:
-  // inputs (as doubles)
-  std::vector<dvec3> P;
-  std::vector<dvec2> UV;
-  std::vector<dvec3> InputNormals; // empty when the input has none
-  std::vector<Triangle> Triangles;
-  vtkIdType NumberOfFaces = 0;
-  int Weighting = vtkTangentSpaceFilter::ANGLE;
-
-  // per triangle
-  std::vector<TriangleFrame> Frames;
-  // per face (only with splitting): +1 or -1
-  std::vector<std::int8_t> FaceSide;
-  // per output point
-  std::vector<vtkIdType> SourcePoint; // output point -> input point
-  std::vector<vtkIdType> SplitCopy;   // input point -> its mirrored copy, or -1
-  std::vector<dvec3> AccT, AccB, AccN;
-  std::vector<double> AccSign;
-  std::vector<double> AccTLength; // sum of |contribution|: detects cancellation
-  std::vector<dvec3> N, T;
-  std::vector<double> W;
-
-  // counts
-  vtkIdType Skipped = 0, NonFinite = 0, FromNeighbors = 0, Default = 0, RepairedNormals = 0,
-            Split = 0, Welded = 0, Used = 0;
-
-  vtkIdType NumberOfOutputPoints() const { return static_cast<vtkIdType>(SourcePoint.size()); }
-
-  vtkIdType CornerPoint(const Triangle& tri, int k) const
+  TangentSpaceBuilder(const PT* p, const UT* uv, int uvStride, const NT* normals,
+    vtkIdType numPoints, const TriangleList& tris, int weighting)
+    : P(p)
+    , UV(uv)
+    , UVStride(uvStride)
+    , InN(normals)
+    , NumInputPoints(numPoints)
+    , Tris(tris)
+    , Weighting(weighting)
   {
-    const vtkIdType v = tri.V[k];
-    if (!FaceSide.empty() && FaceSide[tri.Face] < 0 && SplitCopy[v] >= 0)
+  }
+
+  void SplitMirroredPoints();
+  void Accumulate();
+  bool HasMirroredPoints() const
+  {
+    for (std::size_t v = 0; v < Flags.size(); ++v)
+    {
+      if ((Flags[v] & (SEEN_POSITIVE | SEEN_NEGATIVE)) == (SEEN_POSITIVE | SEEN_NEGATIVE))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  void FindCoincidentPoints();
+  void WeldNormals();
+  void ComputeNormals();
+  void WeldTangents();
+  void ComputeTangents();
+  void RepairTangents();
+  void Write(float* tangents, int tangentComponents, float* binormals, float* normals) const;
+
+  vtkIdType NumberOfOutputPoints() const
+  {
+    return NumInputPoints + static_cast<vtkIdType>(SplitSource.size());
+  }
+  vtkIdType SourceOf(vtkIdType v) const
+  {
+    return v < NumInputPoints ? v : SplitSource[v - NumInputPoints];
+  }
+  bool IsMirroredFace(vtkIdType face) const { return !FaceSide.empty() && FaceSide[face] < 0; }
+  vtkIdType CopyOf(vtkIdType v) const { return SplitCopy.empty() ? -1 : SplitCopy[v]; }
+  vtkIdType UsedTriangles() const { return Tris.Count - C.Skipped; }
+  const Counts& GetCounts() const { return C; }
+  vtkIdType CountRepairedNormals() const
+  {
+    vtkIdType n = 0;
+    for (std::size_t v = 0; v < Flags.size(); ++v)
+    {
+      n += (Flags[v] & NORMAL_REPAIRED) != 0;
+    }
+    return n;
+  }
+
+private:
+  dvec3 Position(vtkIdType i) const { return dvec3(P[3 * i], P[3 * i + 1], P[3 * i + 2]); }
+  dvec2 TCoord(vtkIdType i) const { return dvec2(UV[UVStride * i], UV[UVStride * i + 1]); }
+  dvec3 InputNormal(vtkIdType i) const
+  {
+    return dvec3(InN[3 * i], InN[3 * i + 1], InN[3 * i + 2]);
+  }
+  vtkIdType Corner(vtkIdType t, int k) const
+  {
+    const vtkIdType v = Tris.Corners[3 * t + k];
+    if (!SplitCopy.empty() && SplitCopy[v] >= 0 && FaceSide[Tris.FaceOf(t)] < 0)
     {
       return SplitCopy[v];
     }
     return v;
   }
+  TriangleFrame FrameOf(vtkIdType t, bool withTangents) const;
+  dvec3 CellOrigin(vtkIdType v, std::int64_t q[3]) const;
 
-  void ComputeTriangleFrames();
-  void AssignFaceSides();
-  void SplitMirroredPoints();
-  void Accumulate();
-  void ComputeNormals(bool weld);
-  void WeldSeams();
-  void OrthonormaliseTangents();
-  void RepairTangents();
-  void ComputeHandedness();
+  const PT* P;
+  const UT* UV;
+  int UVStride;
+  const NT* InN; // null without input normals
+  vtkIdType NumInputPoints;
+  const TriangleList& Tris;
+  int Weighting;
 
-private:
-  TriangleFrame FrameOf(const Triangle& tri) const;
-  std::vector<std::vector<vtkIdType>> CoincidentPointGroups() const;
+  std::vector<std::int8_t> FaceSide;   // per face: -1 mirrored, +1 (only when splitting)
+  std::vector<vtkIdType> SplitCopy;    // per input point: its mirrored copy, or -1
+  std::vector<vtkIdType> SplitSource;  // per copy: the input point it copies
+  // Per output point. T and N hold the sums first, the unit vectors later.
+  struct Frame
+  {
+    dvec3 T, B, N;
+    double SignSum;   // handedness of the triangles, weighted
+    double TanLength; // sum of |contribution|: detects cancellation
+  };
+  ZeroedArray<Frame> F;
+  ZeroedArray<std::uint8_t> Flags;
+  std::vector<std::vector<vtkIdType>> Coincident; // groups of >= 2 points
+  double CellSize = 0;
+  dvec3 GridOrigin{ 0.0 };
+  Counts C;
 };
 
-TriangleFrame TangentSpaceBuilder::FrameOf(const Triangle& tri) const
+template <typename PT, typename UT, typename NT>
+TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t, bool withTangents) const
 {
-  TriangleFrame f;
-  const dvec3 &p0 = P[tri.V[0]], &p1 = P[tri.V[1]], &p2 = P[tri.V[2]];
-  const dvec2 &t0 = UV[tri.V[0]], &t1 = UV[tri.V[1]], &t2 = UV[tri.V[2]];
+  TriangleFrame f{ dvec3(0.0), dvec3(0.0), dvec3(0.0), { 1.0, 1.0, 1.0 }, 0,
+    TriangleFrame::NON_FINITE };
+  const vtkIdType* c = Tris.Corners + 3 * t;
+  const dvec3 p0 = Position(c[0]), p1 = Position(c[1]), p2 = Position(c[2]);
+  const dvec2 t0 = TCoord(c[0]), t1 = TCoord(c[1]), t2 = TCoord(c[2]);
   if (!IsFinite(p0) || !IsFinite(p1) || !IsFinite(p2) || !IsFinite(t0) || !IsFinite(t1) ||
     !IsFinite(t2))
   {
-    f.Status = NON_FINITE;
     return f;
   }
-  dvec3 normalSum(0.0);
-  if (!InputNormals.empty())
+  double facing = 1.0;
+  if (InN)
   {
-    for (int k = 0; k < 3; ++k)
+    const dvec3 n0 = InputNormal(c[0]), n1 = InputNormal(c[1]), n2 = InputNormal(c[2]);
+    if (!IsFinite(n0) || !IsFinite(n1) || !IsFinite(n2))
     {
-      const dvec3& n = InputNormals[tri.V[k]];
-      if (!IsFinite(n))
-      {
-        f.Status = NON_FINITE;
-        return f;
-      }
-      normalSum += SafeNormalize(n);
+      return f;
     }
+    facing = glm::dot(n0 + n1 + n2, glm::cross(p1 - p0, p2 - p0));
   }
   const dvec3 e1 = p1 - p0, e2 = p2 - p0;
+  const dvec3 n = glm::cross(e1, e2);
+  if (!IsFinite(n))
+  {
+    return f; // finite coordinates near DBL_MAX can still overflow
+  }
+  f.State = TriangleFrame::DEGENERATE;
+  const double area2 = std::sqrt(glm::dot(n, n));
+  if (!(area2 > kDegenerateRelative * std::sqrt(glm::dot(e1, e1) * glm::dot(e2, e2))))
+  {
+    return f; // zero area: collinear or repeated points
+  }
+  f.FaceNormal = n;
   const dvec2 d1 = t1 - t0, d2 = t2 - t0;
-  f.FaceNormal = glm::cross(e1, e2);
-  if (!IsFinite(f.FaceNormal))
-  {
-    // Finite coordinates near DBL_MAX can still overflow.
-    f.FaceNormal = dvec3(0.0);
-    f.Status = NON_FINITE;
-    return f;
-  }
-  const double area2 = glm::length(f.FaceNormal);
-  if (!(area2 > kDegenerateRelative * glm::length(e1) * glm::length(e2)))
-  {
-    f.FaceNormal = dvec3(0.0);
-    f.Status = ZERO_AREA;
-    return f;
-  }
   const double det = d1.x * d2.y - d1.y * d2.x;
   const double detScale = std::abs(d1.x * d2.y) + std::abs(d1.y * d2.x);
-  if (!(std::abs(det) > kDegenerateRelative * detScale) || !std::isfinite(det))
+  if (!(std::abs(det) > kDegenerateRelative * detScale))
   {
-    f.Status = DEGENERATE_UV;
-    return f;
-  }
-  dvec3 t = (d2.y * e1 - d1.y * e2) / det;
-  dvec3 b = (d1.x * e2 - d2.x * e1) / det;
-  if (!IsFinite(t) || !IsFinite(b))
-  {
-    f.Status = NON_FINITE;
-    return f;
+    return f; // collinear or repeated uv
   }
   // T x B = (E1 x E2) / det: the frame is mirrored relative to the winding when
   // det < 0, and relative to the vertex normals when they point the other way.
-  const double facing = InputNormals.empty() ? 1.0 : glm::dot(normalSum, f.FaceNormal);
-  f.Sign = static_cast<std::int8_t>((det > 0) == (facing >= 0) ? 1 : -1);
-
+  f.Sign = (det > 0) == (facing >= 0) ? 1 : -1;
+  f.State = TriangleFrame::USED;
+  if (!withTangents)
+  {
+    return f;
+  }
+  const double inv = 1.0 / det;
+  dvec3 tan = (d2.y * e1 - d1.y * e2) * inv;
+  dvec3 bin = (d1.x * e2 - d2.x * e1) * inv;
+  if (!IsFinite(tan) || !IsFinite(bin))
+  {
+    f.State = TriangleFrame::NON_FINITE;
+    f.Sign = 0;
+    return f;
+  }
   switch (Weighting)
   {
     case vtkTangentSpaceFilter::UNIFORM:
       break;
     case vtkTangentSpaceFilter::AREA:
-    {
-      const double area = 0.5 * area2;
-      t = SafeNormalize(t) * area;
-      b = SafeNormalize(b) * area;
+      tan = SafeNormalize(tan) * (0.5 * area2);
+      bin = SafeNormalize(bin) * (0.5 * area2);
       break;
-    }
     default:
     {
-      t = SafeNormalize(t);
-      b = SafeNormalize(b);
+      tan = SafeNormalize(tan);
+      bin = SafeNormalize(bin);
+      // The angle between edges a and b is atan2(|a x b|, a.b), and |a x b| is
+      // twice the area for every pair of the triangle's edges.
       const dvec3 e12 = p2 - p1;
-      f.CornerWeight[0] = AngleBetween(e1, e2);
-      f.CornerWeight[1] = AngleBetween(-e1, e12);
-      f.CornerWeight[2] = AngleBetween(-e2, -e12);
+      f.CornerWeight[0] = std::atan2(area2, glm::dot(e1, e2));
+      f.CornerWeight[1] = std::atan2(area2, -glm::dot(e1, e12));
+      f.CornerWeight[2] = std::atan2(area2, glm::dot(e2, e12));
       break;
     }
   }
-  f.T = t;
-  f.B = b;
+  f.T = tan;
+  f.B = bin;
   return f;
 }
 
-void TangentSpaceBuilder::ComputeTriangleFrames()
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::SplitMirroredPoints()
 {
-  const vtkIdType n = static_cast<vtkIdType>(Triangles.size());
-  Frames.resize(Triangles.size());
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
+  // Handedness of each face: the sign most of its triangles have.
+  std::vector<std::int8_t> triSign(Tris.Count);
+  vtkSMPTools::For(0, Tris.Count, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
     {
-      Frames[i] = FrameOf(Triangles[i]);
+      triSign[t] = static_cast<std::int8_t>(FrameOf(t, false).Sign);
     }
   });
-  for (const TriangleFrame& f : Frames)
+  std::vector<vtkIdType> balance(Tris.NumberOfFaces, 0);
+  for (vtkIdType t = 0; t < Tris.Count; ++t)
   {
-    Skipped += f.Status != USED;
-    NonFinite += f.Status == NON_FINITE;
+    balance[Tris.FaceOf(t)] += triSign[t];
   }
-  Used = n - Skipped;
-}
-
-void TangentSpaceBuilder::AssignFaceSides()
-{
-  std::vector<vtkIdType> balance(NumberOfFaces, 0);
-  for (std::size_t i = 0; i < Triangles.size(); ++i)
+  std::vector<std::int8_t> side(Tris.NumberOfFaces);
+  bool anyMirrored = false;
+  for (vtkIdType f = 0; f < Tris.NumberOfFaces; ++f)
   {
-    balance[Triangles[i].Face] += Frames[i].Sign;
+    side[f] = balance[f] < 0 ? -1 : 1;
+    anyMirrored = anyMirrored || balance[f] < 0;
   }
-  FaceSide.resize(NumberOfFaces);
-  for (vtkIdType f = 0; f < NumberOfFaces; ++f)
+  if (!anyMirrored)
   {
-    FaceSide[f] = balance[f] < 0 ? -1 : 1;
+    return;
   }
-}
-
-void TangentSpaceBuilder::SplitMirroredPoints()
-{
-  const vtkIdType nIn = static_cast<vtkIdType>(P.size());
-  std::vector<std::uint8_t> sides(nIn, 0); // bit 0: used by a + face, bit 1: by a - face
-  for (std::size_t i = 0; i < Triangles.size(); ++i)
+  std::vector<std::uint8_t> used(NumInputPoints, 0); // bit 0: by a + face, bit 1: by a - face
+  for (vtkIdType t = 0; t < Tris.Count; ++t)
   {
-    const std::uint8_t bit = FaceSide[Triangles[i].Face] < 0 ? 2 : 1;
-    for (vtkIdType v : Triangles[i].V)
-    {
-      sides[v] |= bit;
-    }
-  }
-  SplitCopy.assign(nIn, -1);
-  for (vtkIdType v = 0; v < nIn; ++v)
-  {
-    if (sides[v] == 3)
-    {
-      SplitCopy[v] = static_cast<vtkIdType>(SourcePoint.size());
-      SourcePoint.push_back(v);
-    }
-  }
-  Split = static_cast<vtkIdType>(SourcePoint.size()) - nIn;
-}
-
-// Sequential on purpose: every point sums its triangles in triangle order, so
-// the result does not depend on the number of threads.
-void TangentSpaceBuilder::Accumulate()
-{
-  const vtkIdType n = NumberOfOutputPoints();
-  AccT.assign(n, dvec3(0.0));
-  AccB.assign(n, dvec3(0.0));
-  AccN.assign(n, dvec3(0.0));
-  AccSign.assign(n, 0.0);
-  AccTLength.assign(n, 0.0);
-  for (std::size_t i = 0; i < Triangles.size(); ++i)
-  {
-    const TriangleFrame& f = Frames[i];
-    if (f.Status == NON_FINITE)
-    {
-      continue;
-    }
+    const std::uint8_t bit = side[Tris.FaceOf(t)] < 0 ? 2 : 1;
     for (int k = 0; k < 3; ++k)
     {
-      const vtkIdType v = CornerPoint(Triangles[i], k);
-      AccN[v] += f.FaceNormal;
-      if (f.Status == USED)
+      used[Tris.Corners[3 * t + k]] |= bit;
+    }
+  }
+  SplitCopy.assign(NumInputPoints, -1);
+  for (vtkIdType v = 0; v < NumInputPoints; ++v)
+  {
+    if (used[v] == 3)
+    {
+      SplitCopy[v] = NumInputPoints + static_cast<vtkIdType>(SplitSource.size());
+      SplitSource.push_back(v);
+    }
+  }
+  C.Split = static_cast<vtkIdType>(SplitSource.size());
+  FaceSide.swap(side);
+}
+
+// Each thread owns a contiguous range of points and visits all triangles in
+// order, adding only to its own points: every point sums its triangles in
+// triangle order whatever the number of threads, so results are bit-identical.
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
+{
+  const vtkIdType n = NumberOfOutputPoints();
+  F = ZeroedArray<Frame>(n);
+  Flags = ZeroedArray<std::uint8_t>(n);
+  const int chunks = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  std::vector<Counts> chunkCounts(chunks);
+  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType chunkBegin, vtkIdType chunkEnd) {
+    for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
+    {
+      const vtkIdType lo = n * chunk / chunks, hi = n * (chunk + 1) / chunks;
+      Counts& counts = chunkCounts[chunk];
+      for (vtkIdType t = 0; t < Tris.Count; ++t)
       {
-        const double w = f.CornerWeight[k];
-        AccT[v] += w * f.T;
-        AccTLength[v] += w * glm::length(f.T);
-        AccB[v] += w * f.B;
-        AccSign[v] += w * f.Sign;
+        const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
+        const bool in[3] = { c[0] >= lo && c[0] < hi, c[1] >= lo && c[1] < hi,
+          c[2] >= lo && c[2] < hi };
+        if (!(in[0] || in[1] || in[2]))
+        {
+          continue;
+        }
+        const TriangleFrame f = FrameOf(t, true);
+        const double tanLength = std::sqrt(glm::dot(f.T, f.T));
+        for (int k = 0; k < 3; ++k)
+        {
+          if (!in[k])
+          {
+            continue;
+          }
+          Frame& fr = F[c[k]];
+          fr.N += f.FaceNormal;
+          if (f.State == TriangleFrame::USED)
+          {
+            const double w = f.CornerWeight[k];
+            fr.T += w * f.T;
+            fr.B += w * f.B;
+            fr.TanLength += w * tanLength;
+            fr.SignSum += w * f.Sign;
+            Flags[c[k]] |= f.Sign > 0 ? SEEN_POSITIVE : SEEN_NEGATIVE;
+          }
+        }
+        // Each triangle is counted by the chunk that owns its corner 0.
+        if (in[0])
+        {
+          counts.Skipped += f.State != TriangleFrame::USED;
+          counts.NonFinite += f.State == TriangleFrame::NON_FINITE;
+        }
       }
     }
+  });
+  C.Skipped = C.NonFinite = 0;
+  for (const Counts& counts : chunkCounts)
+  {
+    C.Skipped += counts.Skipped;
+    C.NonFinite += counts.NonFinite;
   }
 }
 
-std::vector<std::vector<vtkIdType>> TangentSpaceBuilder::CoincidentPointGroups() const
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
 {
   // Quantise positions on a grid of kWeldPositionRelative * diagonal, whose
   // origin is offset by an irrational fraction of a cell so that symmetric
-  // coordinates such as 0 do not sit on cell boundaries.
+  // coordinates such as 0 do not sit on cell boundaries; then find equal cells
+  // with an open-addressing hash table, in point order (deterministic).
   dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (const dvec3& p : P)
+  for (vtkIdType i = 0; i < NumInputPoints; ++i)
   {
+    const dvec3 p = Position(i);
     if (IsFinite(p))
     {
       lo = glm::min(lo, p);
       hi = glm::max(hi, p);
     }
   }
-  std::vector<std::vector<vtkIdType>> groups;
   if (!(hi.x >= lo.x))
   {
-    return groups;
+    return;
   }
-  const double cell = kWeldPositionRelative * std::max(glm::length(hi - lo), 1e-300);
-  if (!std::isfinite(cell) || !(cell > 0))
+  CellSize = kWeldPositionRelative * glm::length(hi - lo);
+  if (!std::isfinite(CellSize) || !(CellSize > 0))
   {
-    return groups;
+    return;
   }
-  const dvec3 origin = lo - cell * dvec3(0.6180339887, 0.4142135624, 0.7320508076);
-  struct Key
-  {
-    std::int64_t Q[3];
-    vtkIdType Point;
-    bool operator<(const Key& o) const
-    {
-      return std::tie(Q[0], Q[1], Q[2], Point) < std::tie(o.Q[0], o.Q[1], o.Q[2], o.Point);
-    }
-    bool SamePlace(const Key& o) const
-    {
-      return Q[0] == o.Q[0] && Q[1] == o.Q[1] && Q[2] == o.Q[2];
-    }
-  };
+  GridOrigin = lo - CellSize * dvec3(0.6180339887, 0.4142135624, 0.7320508076);
   const vtkIdType n = NumberOfOutputPoints();
-  std::vector<Key> keys;
-  keys.reserve(n);
+  std::size_t size = 1;
+  while (size < static_cast<std::size_t>(2 * n))
+  {
+    size <<= 1;
+  }
+  std::vector<vtkIdType> slots(size, -1);
+  std::vector<std::pair<vtkIdType, vtkIdType>> pairs; // (first point there, other point)
   for (vtkIdType v = 0; v < n; ++v)
   {
-    const dvec3& p = P[SourcePoint[v]];
-    if (IsFinite(p))
+    std::int64_t q[3];
+    if (!IsFinite(CellOrigin(v, q)))
     {
-      const dvec3 q = glm::floor((p - origin) / cell);
-      keys.push_back({ { static_cast<std::int64_t>(q.x), static_cast<std::int64_t>(q.y),
-                         static_cast<std::int64_t>(q.z) },
-        v });
+      continue;
     }
-  }
-  vtkSMPTools::Sort(keys.begin(), keys.end());
-  for (std::size_t i = 0; i < keys.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < keys.size() && keys[j].SamePlace(keys[i]))
+    std::uint64_t h = static_cast<std::uint64_t>(q[0]) * 0x9E3779B97F4A7C15ull ^
+      static_cast<std::uint64_t>(q[1]) * 0xC2B2AE3D27D4EB4Full ^
+      static_cast<std::uint64_t>(q[2]) * 0x165667B19E3779F9ull;
+    h ^= h >> 29;
+    for (std::size_t s = h & (size - 1);; s = (s + 1) & (size - 1))
     {
-      ++j;
-    }
-    if (j - i > 1)
-    {
-      groups.emplace_back();
-      for (std::size_t k = i; k < j; ++k)
+      if (slots[s] < 0)
       {
-        groups.back().push_back(keys[k].Point);
+        slots[s] = v;
+        break;
       }
-    }
-    i = j;
-  }
-  return groups;
-}
-
-void TangentSpaceBuilder::ComputeNormals(bool weld)
-{
-  const vtkIdType n = NumberOfOutputPoints();
-  N.assign(n, dvec3(0.0));
-  std::vector<dvec3> computed = AccN;
-  if (weld && InputNormals.empty())
-  {
-    // A seam point sees the faces of one side only: share the face normals of
-    // coincident points whose one-sided normals agree (not across creases).
-    for (const auto& group : CoincidentPointGroups())
-    {
-      std::vector<bool> taken(group.size(), false);
-      for (std::size_t a = 0; a < group.size(); ++a)
+      std::int64_t o[3];
+      CellOrigin(slots[s], o);
+      if (o[0] == q[0] && o[1] == q[1] && o[2] == q[2])
       {
-        if (taken[a])
-        {
-          continue;
-        }
-        std::vector<std::size_t> members{ a };
-        dvec3 sum = AccN[group[a]];
-        for (std::size_t b = a + 1; b < group.size(); ++b)
-        {
-          if (!taken[b] &&
-            glm::dot(SafeNormalize(AccN[group[a]]), SafeNormalize(AccN[group[b]])) >=
-              kWeldNormalCos)
-          {
-            taken[b] = true;
-            members.push_back(b);
-            sum += AccN[group[b]];
-          }
-        }
-        for (std::size_t m : members)
-        {
-          computed[group[m]] = sum;
-        }
+        pairs.emplace_back(slots[s], v);
+        break;
       }
     }
   }
-  for (vtkIdType v = 0; v < n; ++v)
+  std::sort(pairs.begin(), pairs.end());
+  for (std::size_t i = 0; i < pairs.size(); ++i)
   {
-    dvec3 nv(0.0);
-    if (!InputNormals.empty())
+    if (i == 0 || pairs[i].first != pairs[i - 1].first)
     {
-      nv = SafeNormalize(InputNormals[SourcePoint[v]]);
+      Coincident.push_back({ pairs[i].first });
     }
-    if (nv == dvec3(0.0))
-    {
-      nv = SafeNormalize(computed[v]);
-      if (nv == dvec3(0.0))
-      {
-        // No face to take a normal from: one from the tangent frame if any.
-        nv = SafeNormalize(glm::cross(AccT[v], AccB[v]) * (AccSign[v] < 0 ? -1.0 : 1.0));
-      }
-      if (nv == dvec3(0.0))
-      {
-        nv = dvec3(0, 0, 1);
-      }
-      if (!InputNormals.empty() || AccN[v] == dvec3(0.0))
-      {
-        ++RepairedNormals;
-      }
-    }
-    N[v] = nv;
+    Coincident.back().push_back(pairs[i].second);
   }
 }
 
-void TangentSpaceBuilder::WeldSeams()
+/// The grid cell of output point v (q), and its position (NaN when not finite).
+template <typename PT, typename UT, typename NT>
+dvec3 TangentSpaceBuilder<PT, UT, NT>::CellOrigin(vtkIdType v, std::int64_t q[3]) const
 {
-  for (const auto& group : CoincidentPointGroups())
+  const dvec3 p = Position(SourceOf(v));
+  if (!IsFinite(p))
+  {
+    return p;
+  }
+  const dvec3 c = glm::floor((p - GridOrigin) / CellSize);
+  q[0] = static_cast<std::int64_t>(c.x);
+  q[1] = static_cast<std::int64_t>(c.y);
+  q[2] = static_cast<std::int64_t>(c.z);
+  return p;
+}
+
+// A seam point sees the faces of one side only: share the face normals of
+// coincident points whose one-sided normals agree (not across creases).
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::WeldNormals()
+{
+  for (const auto& group : Coincident)
   {
     std::vector<bool> taken(group.size(), false);
+    std::vector<dvec3> sums;
+    std::vector<std::vector<vtkIdType>> clusters;
     for (std::size_t a = 0; a < group.size(); ++a)
     {
       if (taken[a])
       {
         continue;
       }
-      const vtkIdType va = group[a];
-      const dvec3 ta = OrthogonalTangent(AccT[va], N[va]);
-      if (ta == dvec3(0.0))
+      const dvec3 na = SafeNormalize(F[group[a]].N);
+      clusters.push_back({ group[a] });
+      sums.push_back(F[group[a]].N);
+      for (std::size_t b = a + 1; b < group.size(); ++b)
       {
-        continue; // no direction to compare with: repaired from its neighbours later
+        if (!taken[b] && glm::dot(na, SafeNormalize(F[group[b]].N)) >= kWeldNormalCos)
+        {
+          taken[b] = true;
+          clusters.back().push_back(group[b]);
+          sums.back() += F[group[b]].N;
+        }
       }
-      const bool sideA = AccSign[va] >= 0;
+    }
+    for (std::size_t k = 0; k < clusters.size(); ++k)
+    {
+      for (vtkIdType v : clusters[k])
+      {
+        F[v].N = sums[k];
+      }
+    }
+  }
+}
+
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
+{
+  vtkSMPTools::For(0, NumberOfOutputPoints(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      dvec3 nv = InN ? SafeNormalize(InputNormal(SourceOf(v))) : dvec3(0.0);
+      if (nv != dvec3(0.0))
+      {
+        F[v].N = nv;
+        continue;
+      }
+      nv = SafeNormalize(F[v].N); // from the faces
+      if (nv == dvec3(0.0))
+      {
+        // No face to take a normal from: one from the tangent frame if any.
+        nv = SafeNormalize(glm::cross(F[v].T, F[v].B) * (F[v].SignSum < 0 ? -1.0 : 1.0));
+      }
+      if (nv == dvec3(0.0))
+      {
+        nv = dvec3(0, 0, 1);
+      }
+      if (InN || F[v].N == dvec3(0.0))
+      {
+        Flags[v] |= NORMAL_REPAIRED;
+      }
+      F[v].N = nv;
+    }
+  });
+}
+
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
+{
+  for (const auto& group : Coincident)
+  {
+    std::vector<bool> taken(group.size(), false);
+    for (std::size_t a = 0; a < group.size(); ++a)
+    {
+      const vtkIdType va = group[a];
+      const dvec3 ta = OrthogonalTangent(F[va].T, F[va].N);
+      if (taken[a] || ta == dvec3(0.0))
+      {
+        continue; // nothing to compare with: repaired from its neighbours later
+      }
+      const bool sideA = F[va].SignSum >= 0;
       std::vector<vtkIdType> members{ va };
       for (std::size_t b = a + 1; b < group.size(); ++b)
       {
         const vtkIdType vb = group[b];
-        if (taken[b] || (AccSign[vb] >= 0) != sideA || glm::dot(N[va], N[vb]) < kWeldNormalCos)
-        {
-          continue;
-        }
-        const dvec3 tb = OrthogonalTangent(AccT[vb], N[vb]);
-        if (glm::dot(ta, tb) >= kWeldTangentCos)
+        if (!taken[b] && (F[vb].SignSum >= 0) == sideA &&
+          glm::dot(F[va].N, F[vb].N) >= kWeldNormalCos &&
+          glm::dot(ta, OrthogonalTangent(F[vb].T, F[vb].N)) >= kWeldTangentCos)
         {
           taken[b] = true;
           members.push_back(vb);
@@ -621,120 +841,131 @@ void TangentSpaceBuilder::WeldSeams()
       double sumSign = 0.0, sumLength = 0.0;
       for (vtkIdType m : members)
       {
-        sumT += AccT[m];
-        sumB += AccB[m];
-        sumSign += AccSign[m];
-        sumLength += AccTLength[m];
+        sumT += F[m].T;
+        sumB += F[m].B;
+        sumSign += F[m].SignSum;
+        sumLength += F[m].TanLength;
       }
       for (vtkIdType m : members)
       {
-        AccT[m] = sumT;
-        AccB[m] = sumB;
-        AccSign[m] = sumSign;
-        AccTLength[m] = sumLength;
+        F[m].T = sumT;
+        F[m].B = sumB;
+        F[m].SignSum = sumSign;
+        F[m].TanLength = sumLength;
       }
-      Welded += static_cast<vtkIdType>(members.size());
+      C.Welded += static_cast<vtkIdType>(members.size());
     }
   }
 }
 
-void TangentSpaceBuilder::OrthonormaliseTangents()
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents()
 {
-  const vtkIdType n = NumberOfOutputPoints();
-  T.assign(n, dvec3(0.0));
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(0, NumberOfOutputPoints(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
       // Contributions that (nearly) cancel, as on a mirror line, leave no
       // direction: such points are repaired below.
-      if (glm::length(AccT[v]) > kParallelRelative * AccTLength[v])
-      {
-        T[v] = OrthogonalTangent(AccT[v], N[v]);
-      }
+      const bool cancelled = !(std::sqrt(glm::dot(F[v].T, F[v].T)) > kParallelRelative * F[v].TanLength);
+      F[v].T = cancelled ? dvec3(0.0) : OrthogonalTangent(F[v].T, F[v].N);
     }
   });
 }
 
-void TangentSpaceBuilder::RepairTangents()
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
 {
   const vtkIdType n = NumberOfOutputPoints();
-  std::vector<dvec3> fromNeighbors(n, dvec3(0.0));
-  bool anyMissing = false;
-  for (vtkIdType v = 0; v < n && !anyMissing; ++v)
+  std::vector<vtkIdType> missing;
+  for (vtkIdType v = 0; v < n; ++v)
   {
-    anyMissing = T[v] == dvec3(0.0);
+    if (F[v].T == dvec3(0.0))
+    {
+      missing.push_back(v);
+    }
   }
-  if (!anyMissing)
+  if (missing.empty())
   {
     return;
   }
-  // Every triangle, skipped ones included, links its corners as neighbours.
-  for (const Triangle& tri : Triangles)
+  std::vector<vtkIdType> slot(n, -1);
+  for (std::size_t i = 0; i < missing.size(); ++i)
   {
-    const vtkIdType c[3] = { CornerPoint(tri, 0), CornerPoint(tri, 1), CornerPoint(tri, 2) };
+    slot[missing[i]] = static_cast<vtkIdType>(i);
+  }
+  // Every triangle, skipped ones included, links its corners as neighbours.
+  std::vector<dvec3> fromNeighbors(missing.size(), dvec3(0.0));
+  for (vtkIdType t = 0; t < Tris.Count; ++t)
+  {
+    const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
     for (int k = 0; k < 3; ++k)
     {
-      if (T[c[k]] != dvec3(0.0))
+      if (slot[c[k]] >= 0)
       {
-        continue;
-      }
-      for (int j = 0; j < 3; ++j)
-      {
-        fromNeighbors[c[k]] += T[c[j]]; // zero for the other missing corners
+        fromNeighbors[slot[c[k]]] += F[c[0]].T + F[c[1]].T + F[c[2]].T; // missing ones are 0
       }
     }
   }
-  for (vtkIdType v = 0; v < n; ++v)
+  for (std::size_t i = 0; i < missing.size(); ++i)
   {
-    if (T[v] != dvec3(0.0))
+    const vtkIdType v = missing[i];
+    F[v].T = OrthogonalTangent(fromNeighbors[i], F[v].N);
+    if (F[v].T != dvec3(0.0))
     {
-      continue;
-    }
-    T[v] = OrthogonalTangent(fromNeighbors[v], N[v]);
-    if (T[v] != dvec3(0.0))
-    {
-      ++FromNeighbors;
+      Flags[v] |= TANGENT_FROM_NEIGHBORS;
+      ++C.FromNeighbors;
     }
     else
     {
-      T[v] = PerpendicularTo(N[v]);
-      ++Default;
+      F[v].T = PerpendicularTo(F[v].N);
+      Flags[v] |= TANGENT_DEFAULT;
+      ++C.Default;
     }
   }
 }
 
-void TangentSpaceBuilder::ComputeHandedness()
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::Write(
+  float* tangents, int tangentComponents, float* binormals, float* normals) const
 {
-  const vtkIdType n = NumberOfOutputPoints();
-  W.assign(n, 1.0);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+  vtkSMPTools::For(0, NumberOfOutputPoints(), [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType v = begin; v < end; ++v)
     {
-      const double side = glm::dot(glm::cross(N[v], T[v]), SafeNormalize(AccB[v]));
-      if (std::abs(side) > kParallelRelative)
+      const dvec3& t = F[v].T;
+      const dvec3& nv = F[v].N;
+      // Handedness: which side of N x T the summed binormals lie on; the
+      // triangles' signs decide when the binormals give no answer.
+      const double side = glm::dot(glm::cross(nv, t), SafeNormalize(F[v].B));
+      const double w = std::abs(side) > kParallelRelative ? (side < 0 ? -1.0 : 1.0)
+                                                          : (F[v].SignSum < 0 ? -1.0 : 1.0);
+      float* out = tangents + v * tangentComponents;
+      out[0] = static_cast<float>(t.x);
+      out[1] = static_cast<float>(t.y);
+      out[2] = static_cast<float>(t.z);
+      if (tangentComponents == 4)
       {
-        W[v] = side < 0 ? -1.0 : 1.0;
+        out[3] = static_cast<float>(w);
       }
-      else
+      if (binormals)
       {
-        W[v] = AccSign[v] < 0 ? -1.0 : 1.0;
+        const dvec3 b = w * glm::cross(nv, t);
+        binormals[3 * v] = static_cast<float>(b.x);
+        binormals[3 * v + 1] = static_cast<float>(b.y);
+        binormals[3 * v + 2] = static_cast<float>(b.z);
+      }
+      if (normals)
+      {
+        normals[3 * v] = static_cast<float>(nv.x);
+        normals[3 * v + 1] = static_cast<float>(nv.y);
+        normals[3 * v + 2] = static_cast<float>(nv.z);
       }
     }
   });
 }
 
-vtkSmartPointer<vtkFloatArray> MakeFloatArray(const char* name, int nc, vtkIdType n)
-{
-  auto a = vtkSmartPointer<vtkFloatArray>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(nc);
-  a->SetNumberOfTuples(n);
-  return a;
-}
-
 /// Copies each cell, replacing the points of mirrored faces by their copies.
-vtkSmartPointer<vtkCellArray> RemapCells(
-  vtkCellArray* cells, vtkIdType firstFace, const TangentSpaceBuilder& b)
+template <typename Builder>
+vtkSmartPointer<vtkCellArray> RemapCells(vtkCellArray* cells, vtkIdType firstFace, const Builder& b)
 {
   auto out = vtkSmartPointer<vtkCellArray>::New();
   out->AllocateExact(cells->GetNumberOfCells(), cells->GetNumberOfConnectivityIds());
@@ -747,19 +978,132 @@ vtkSmartPointer<vtkCellArray> RemapCells(
   {
     it->GetCurrentCell(npts, pts);
     ids.assign(pts, pts + npts);
-    if (b.FaceSide[face] < 0)
+    if (b.IsMirroredFace(face))
     {
       for (vtkIdType& id : ids)
       {
-        if (b.SplitCopy[id] >= 0)
-        {
-          id = b.SplitCopy[id];
-        }
+        id = b.CopyOf(id) >= 0 ? b.CopyOf(id) : id;
       }
     }
     out->InsertNextCell(npts, ids.data());
   }
   return out;
+}
+
+vtkSmartPointer<vtkFloatArray> MakeFloatArray(const char* name, int nc, vtkIdType n)
+{
+  auto a = vtkSmartPointer<vtkFloatArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(nc);
+  const vtkIdType values = nc * n;
+  a->SetArray(static_cast<float*>(AllocateZeroed(std::max<vtkIdType>(values, 1) * sizeof(float))),
+    values, /*save=*/0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+  a->SetArrayFreeFunction(FreeZeroed);
+  return a;
+}
+
+struct Options
+{
+  int Weighting;
+  bool Split, Weld, Handedness, Binormals;
+};
+
+/// Runs the builder and fills the output; returns the error message, empty on
+/// success, and the counts.
+template <typename PT, typename UT, typename NT>
+std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* output,
+  const TriangleList& tris, const PT* points, const UT* uv, int uvStride, const NT* normals,
+  Counts& counts)
+{
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  TangentSpaceBuilder<PT, UT, NT> b(points, uv, uvStride, normals, numPoints, tris, opt.Weighting);
+  b.Accumulate();
+  if (opt.Split && b.HasMirroredPoints())
+  {
+    // Rare: mirrored uv. Split those points, then sum again with the copies.
+    b.SplitMirroredPoints();
+    b.Accumulate();
+  }
+  counts = b.GetCounts();
+  if (b.UsedTriangles() == 0)
+  {
+    std::ostringstream msg;
+    msg << "None of the " << tris.Count << " triangles has usable texture coordinates ("
+        << counts.NonFinite << " with NaN/Inf values, the others with "
+        << "zero area or a zero uv determinant): no tangent is defined.";
+    return msg.str();
+  }
+  if (opt.Weld)
+  {
+    b.FindCoincidentPoints();
+    if (!normals)
+    {
+      b.WeldNormals();
+    }
+  }
+  b.ComputeNormals();
+  if (opt.Weld)
+  {
+    b.WeldTangents();
+  }
+  b.ComputeTangents();
+  b.RepairTangents();
+
+  // Output: the input as it is, plus split copies, plus the frame arrays.
+  const vtkIdType numOut = b.NumberOfOutputPoints();
+  if (numOut == numPoints)
+  {
+    output->ShallowCopy(input);
+  }
+  else
+  {
+    vtkPoints* inPoints = input->GetPoints();
+    vtkNew<vtkPoints> outPoints;
+    outPoints->SetDataType(inPoints->GetDataType());
+    outPoints->SetNumberOfPoints(numOut);
+    vtkPointData* outPD = output->GetPointData();
+    outPD->CopyAllocate(input->GetPointData(), numOut);
+    for (vtkIdType v = 0; v < numOut; ++v)
+    {
+      outPoints->SetPoint(v, inPoints->GetPoint(b.SourceOf(v)));
+      outPD->CopyData(input->GetPointData(), b.SourceOf(v), v);
+    }
+    output->SetPoints(outPoints);
+    output->SetVerts(input->GetVerts());
+    output->SetLines(input->GetLines());
+    output->SetPolys(RemapCells(input->GetPolys(), 0, b));
+    output->SetStrips(RemapCells(input->GetStrips(), input->GetNumberOfPolys(), b));
+    output->GetCellData()->PassData(input->GetCellData());
+    output->GetFieldData()->PassData(input->GetFieldData());
+  }
+
+  const int tangentComponents = opt.Handedness ? 4 : 3;
+  auto tangents = MakeFloatArray("Tangents", tangentComponents, numOut);
+  auto binormals = MakeFloatArray("Binormals", 3, opt.Binormals ? numOut : 0);
+  auto outNormals = MakeFloatArray("Normals", 3, normals ? 0 : numOut);
+  b.Write(tangents->GetPointer(0), tangentComponents,
+    opt.Binormals ? binormals->GetPointer(0) : nullptr,
+    normals ? nullptr : outNormals->GetPointer(0));
+  if (tangentComponents == 3)
+  {
+    output->GetPointData()->SetTangents(tangents);
+  }
+  else
+  {
+    // vtkDataSetAttributes accepts only 3-component TANGENTS.
+    output->GetPointData()->AddArray(tangents);
+  }
+  if (opt.Binormals)
+  {
+    output->GetPointData()->AddArray(binormals);
+  }
+  if (!normals)
+  {
+    output->GetPointData()->SetNormals(outNormals);
+  }
+  counts = b.GetCounts();
+  counts.RepairedNormals = b.CountRepairedNormals();
+  return std::string();
 }
 } // namespace
 
@@ -800,40 +1144,9 @@ int vtkTangentSpaceFilter::RequestData(
     inNormals = nullptr;
   }
 
-  TangentSpaceBuilder b;
-  b.Weighting = this->Weighting;
-  b.P.resize(numPoints);
-  b.UV.resize(numPoints);
-  CopyComponents(inPoints->GetData(), 3, &b.P[0].x);
-  CopyComponents(tcoords, 2, &b.UV[0].x);
-  if (inNormals)
-  {
-    b.InputNormals.resize(numPoints);
-    CopyComponents(inNormals, 3, &b.InputNormals[0].x);
-  }
-
-  // Triangles of polys, then strips.
-  {
-    vtkNew<vtkPolygon> polygon;
-    vtkNew<vtkIdList> localTris;
-    b.Triangles.reserve(input->GetPolys()->GetNumberOfConnectivityIds() +
-      input->GetStrips()->GetNumberOfConnectivityIds());
-    vtkIdType face = 0;
-    vtkIdType npts;
-    const vtkIdType* pts;
-    for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
-    {
-      const bool isStrip = cells == input->GetStrips();
-      auto it = vtk::TakeSmartPointer(cells->NewIterator());
-      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++face)
-      {
-        it->GetCurrentCell(npts, pts);
-        AppendTriangles(npts, pts, face, isStrip, inPoints, polygon, localTris, b.Triangles);
-      }
-    }
-    b.NumberOfFaces = face;
-  }
-  if (b.Triangles.empty())
+  TriangleList tris;
+  tris.Build(input);
+  if (tris.Count == 0)
   {
     vtkErrorMacro("Input has no polygons or triangle strips ("
       << input->GetNumberOfVerts() << " verts, " << input->GetNumberOfLines()
@@ -842,148 +1155,62 @@ int vtkTangentSpaceFilter::RequestData(
   }
   this->UpdateProgress(0.1);
 
-  b.ComputeTriangleFrames();
-  this->NumberOfSkippedTriangles = b.Skipped;
-  this->NumberOfNonFiniteTriangles = b.NonFinite;
-  if (b.Used == 0)
+  const auto points = AsReal(inPoints->GetData());
+  const auto uv = AsReal(tcoords);
+  const auto normals = AsReal(inNormals);
+  const Options opt{ this->Weighting, this->SplitMirroredVertices, this->WeldSeams,
+    this->TangentsWithHandedness, this->ComputeBinormals };
+  Counts counts;
+  std::string error;
+  WithRealPointer(points, [&](auto* p) {
+    WithRealPointer(uv, [&](auto* t) {
+      WithRealPointer(normals, [&](auto* n) {
+        error = ComputeFrames(
+          opt, input, output, tris, p, t, uv->GetNumberOfComponents(), n, counts);
+      });
+    });
+  });
+  this->NumberOfSkippedTriangles = counts.Skipped;
+  this->NumberOfNonFiniteTriangles = counts.NonFinite;
+  if (!error.empty())
   {
-    vtkErrorMacro("None of the " << b.Triangles.size()
-                                 << " triangles has usable texture coordinates ("
-                                 << b.NonFinite << " with NaN/Inf values, the others with "
-                                 << "zero area or a zero uv determinant): no tangent is defined.");
+    output->Initialize();
+    vtkErrorMacro(<< error);
     return 0;
   }
-  this->UpdateProgress(0.4);
-
-  b.SourcePoint.resize(numPoints);
-  for (vtkIdType v = 0; v < numPoints; ++v)
-  {
-    b.SourcePoint[v] = v;
-  }
-  if (this->SplitMirroredVertices)
-  {
-    b.AssignFaceSides();
-    b.SplitMirroredPoints();
-  }
-  b.Accumulate();
-  this->UpdateProgress(0.6);
-  b.ComputeNormals(this->WeldSeams);
-  if (this->WeldSeams)
-  {
-    b.WeldSeams();
-  }
-  b.OrthonormaliseTangents();
-  b.RepairTangents();
-  b.ComputeHandedness();
-  this->UpdateProgress(0.8);
-
-  // Output: the input as it is, plus split copies, plus the frame arrays.
-  const vtkIdType numOut = b.NumberOfOutputPoints();
-  if (b.Split == 0)
-  {
-    output->ShallowCopy(input);
-  }
-  else
-  {
-    vtkNew<vtkPoints> outPoints;
-    outPoints->SetDataType(inPoints->GetDataType());
-    outPoints->SetNumberOfPoints(numOut);
-    vtkPointData* outPD = output->GetPointData();
-    outPD->CopyAllocate(input->GetPointData(), numOut);
-    for (vtkIdType v = 0; v < numOut; ++v)
-    {
-      outPoints->SetPoint(v, inPoints->GetPoint(b.SourcePoint[v]));
-      outPD->CopyData(input->GetPointData(), b.SourcePoint[v], v);
-    }
-    output->SetPoints(outPoints);
-    output->SetVerts(input->GetVerts());
-    output->SetLines(input->GetLines());
-    output->SetPolys(RemapCells(input->GetPolys(), 0, b));
-    output->SetStrips(RemapCells(input->GetStrips(), input->GetNumberOfPolys(), b));
-    output->GetCellData()->PassData(input->GetCellData());
-    output->GetFieldData()->PassData(input->GetFieldData());
-  }
-
-  const int tangentComponents = this->TangentsWithHandedness ? 4 : 3;
-  auto tangents = MakeFloatArray("Tangents", tangentComponents, numOut);
-  auto binormals = MakeFloatArray("Binormals", 3, this->ComputeBinormals ? numOut : 0);
-  float* tp = tangents->GetPointer(0);
-  float* bp = binormals->GetPointer(0);
-  const bool withBinormals = this->ComputeBinormals;
-  vtkSMPTools::For(0, numOut, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
-    {
-      const dvec3& t = b.T[v];
-      float* out = tp + v * tangentComponents;
-      out[0] = static_cast<float>(t.x);
-      out[1] = static_cast<float>(t.y);
-      out[2] = static_cast<float>(t.z);
-      if (tangentComponents == 4)
-      {
-        out[3] = static_cast<float>(b.W[v]);
-      }
-      if (withBinormals)
-      {
-        const dvec3 bv = b.W[v] * glm::cross(b.N[v], t);
-        bp[3 * v] = static_cast<float>(bv.x);
-        bp[3 * v + 1] = static_cast<float>(bv.y);
-        bp[3 * v + 2] = static_cast<float>(bv.z);
-      }
-    }
-  });
-  if (tangentComponents == 3)
-  {
-    output->GetPointData()->SetTangents(tangents);
-  }
-  else
-  {
-    // vtkDataSetAttributes accepts only 3-component TANGENTS.
-    output->GetPointData()->AddArray(tangents);
-  }
-  if (withBinormals)
-  {
-    output->GetPointData()->AddArray(binormals);
-  }
-  if (!inNormals)
-  {
-    auto normals = MakeFloatArray("Normals", 3, numOut);
-    float* np = normals->GetPointer(0);
-    for (vtkIdType v = 0; v < numOut; ++v)
-    {
-      np[3 * v] = static_cast<float>(b.N[v].x);
-      np[3 * v + 1] = static_cast<float>(b.N[v].y);
-      np[3 * v + 2] = static_cast<float>(b.N[v].z);
-    }
-    output->GetPointData()->SetNormals(normals);
-  }
-
-  this->NumberOfPointsRepairedFromNeighbors = b.FromNeighbors;
-  this->NumberOfPointsWithDefaultTangent = b.Default;
-  this->NumberOfRepairedNormals = b.RepairedNormals;
-  this->NumberOfSplitPoints = b.Split;
-  this->NumberOfWeldedPoints = b.Welded;
-
-  if (b.FromNeighbors + b.Default + b.RepairedNormals + b.NonFinite > 0)
-  {
-    std::ostringstream msg;
-    msg << "Repaired the tangent frames of " << (b.FromNeighbors + b.Default) << " of "
-        << numOut << " points: " << b.FromNeighbors
-        << " took their neighbours' tangent and " << b.Default
-        << " (no usable neighbour) a default perpendicular to the normal; " << b.RepairedNormals
-        << " normals were unusable or missing and were replaced; " << b.Skipped << " of "
-        << b.Triangles.size() << " triangles were skipped (" << b.NonFinite
-        << " with NaN/Inf positions, normals or texture coordinates, the others with zero area"
-        << " or zero uv determinant).";
-    vtkWarningMacro(<< msg.str());
-  }
-  else if (b.Skipped > 0)
-  {
-    vtkDebugMacro(<< b.Skipped << " degenerate triangles contributed nothing.");
-  }
+  this->NumberOfPointsRepairedFromNeighbors = counts.FromNeighbors;
+  this->NumberOfPointsWithDefaultTangent = counts.Default;
+  this->NumberOfRepairedNormals = counts.RepairedNormals;
+  this->NumberOfSplitPoints = counts.Split;
+  this->NumberOfWeldedPoints = counts.Welded;
+  this->ReportRepairs(output->GetNumberOfPoints(), tris.Count);
   this->UpdateProgress(1.0);
   return 1;
 }
 
+//------------------------------------------------------------------------------
+void vtkTangentSpaceFilter::ReportRepairs(vtkIdType numPoints, vtkIdType numTriangles)
+{
+  const vtkIdType repaired =
+    this->NumberOfPointsRepairedFromNeighbors + this->NumberOfPointsWithDefaultTangent;
+  if (repaired + this->NumberOfRepairedNormals + this->NumberOfNonFiniteTriangles == 0)
+  {
+    vtkDebugMacro(<< this->NumberOfSkippedTriangles
+                  << " degenerate triangles contributed nothing.");
+    return;
+  }
+  std::ostringstream msg;
+  msg << "Repaired the tangent frames of " << repaired << " of " << numPoints
+      << " points: " << this->NumberOfPointsRepairedFromNeighbors
+      << " took their neighbours' tangent and " << this->NumberOfPointsWithDefaultTangent
+      << " (no usable neighbour) a default perpendicular to the normal; "
+      << this->NumberOfRepairedNormals << " normals were unusable or missing and were replaced; "
+      << this->NumberOfSkippedTriangles << " of " << numTriangles << " triangles were skipped ("
+      << this->NumberOfNonFiniteTriangles
+      << " with NaN/Inf positions, normals or texture coordinates, the others with zero area"
+      << " or zero uv determinant).";
+  vtkWarningMacro(<< msg.str());
+}
 //------------------------------------------------------------------------------
 void vtkTangentSpaceFilter::PrintSelf(ostream& os, vtkIndent indent)
 {

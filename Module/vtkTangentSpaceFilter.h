@@ -160,6 +160,8 @@ protected:
   ~vtkTangentSpaceFilter() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// One warning that counts every repair of the last execution.
+  void ReportRepairs(vtkIdType numPoints, vtkIdType numTriangles);
 
   int Weighting = ANGLE;
   bool SplitMirroredVertices = true;

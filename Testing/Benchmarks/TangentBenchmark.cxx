@@ -1,0 +1,266 @@
+// TangentBenchmark: vtkTangentSpaceFilter's weighting modes against VTK 9.1's
+// vtkPolyDataTangents in one run, on vtkTexturedSphereSource spheres and stiff
+// cases. Prints a Markdown table: median time, million triangles per second,
+// mean and max angular error against the analytic tangent dP/du (points more
+// than ~8 degrees from the poles), NaN and zero-vector counts, peak memory.
+//
+// Usage: TangentBenchmark [--quick]   (--quick: small spheres, few repeats)
+#include "vtkTangentSpaceFilter.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataTangents.h"
+#include "vtkSMPTools.h"
+#include "vtkTexturedSphereSource.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct Stats
+{
+  double MedianMs = 0, Mtris = 0, MeanErr = 0, MaxErr = 0;
+  vtkIdType NaNs = 0, Zeros = 0;
+  double PeakMiB = 0;
+};
+
+long ReadStatusKiB(const char* key)
+{
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+  {
+    if (line.rfind(key, 0) == 0)
+    {
+      return std::atol(line.c_str() + std::strlen(key));
+    }
+  }
+  return 0;
+}
+
+/// Peak resident memory above the current level while `run` executes
+/// (Linux: writing 5 to clear_refs resets VmHWM).
+double PeakMiB(const std::function<void()>& run)
+{
+  {
+    std::ofstream c("/proc/self/clear_refs");
+    c << "5";
+  }
+  const long before = ReadStatusKiB("VmRSS:");
+  run();
+  return (ReadStatusKiB("VmHWM:") - before) / 1024.0;
+}
+
+vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
+{
+  vtkNew<vtkTexturedSphereSource> s;
+  s->SetThetaResolution(theta);
+  s->SetPhiResolution(phi);
+  s->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->DeepCopy(s->GetOutput());
+  return pd;
+}
+
+/// Scaled copy (double points) for the scale cases.
+vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* in, double scale)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->DeepCopy(in);
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(in->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)
+  {
+    const double* p = in->GetPoint(i);
+    pts->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
+  }
+  pd->SetPoints(pts);
+  return pd;
+}
+
+/// Collapses the uv of every 7th triangle's third corner onto its first
+/// (det = 0 triangles spread over the sphere).
+vtkSmartPointer<vtkPolyData> WithZeroDeterminants(vtkPolyData* in)
+{
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->DeepCopy(in);
+  vtkDataArray* tc = pd->GetPointData()->GetTCoords();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 0; c < pd->GetNumberOfPolys(); c += 7 * 41)
+  {
+    pd->GetCellPoints(c, npts, pts);
+    tc->SetTuple(pts[2], tc->GetTuple(pts[0]));
+  }
+  return pd;
+}
+
+void Measure(vtkPolyData* out, bool analytic, Stats& s)
+{
+  vtkDataArray* t = out->GetPointData()->GetTangents();
+  if (!t)
+  {
+    t = out->GetPointData()->GetArray("Tangents");
+  }
+  vtkDataArray* tc = out->GetPointData()->GetTCoords();
+  double sum = 0;
+  vtkIdType n = 0;
+  s.MaxErr = 0;
+  for (vtkIdType i = 0; t && i < out->GetNumberOfPoints(); ++i)
+  {
+    double v[4];
+    t->GetTuple(i, v);
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+    {
+      ++s.NaNs;
+      continue;
+    }
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (len < 0.5)
+    {
+      ++s.Zeros;
+      continue;
+    }
+    const double* p = out->GetPoint(i);
+    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    if (!analytic || std::abs(p[2]) > 0.99 * r)
+    {
+      continue;
+    }
+    const double th = 2.0 * M_PI * tc->GetComponent(i, 0);
+    const double a[3] = { -std::sin(th), std::cos(th), 0.0 };
+    const double cx = v[1] * a[2] - v[2] * a[1], cy = v[2] * a[0] - v[0] * a[2],
+                 cz = v[0] * a[1] - v[1] * a[0];
+    const double err = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz),
+                         v[0] * a[0] + v[1] * a[1] + v[2] * a[2]) *
+      180.0 / M_PI;
+    sum += err;
+    s.MaxErr = std::max(s.MaxErr, err);
+    ++n;
+  }
+  s.MeanErr = n ? sum / n : 0;
+}
+
+struct Method
+{
+  std::string Name;
+  std::function<vtkSmartPointer<vtkPolyData>(vtkPolyData*)> Run;
+};
+
+vtkSmartPointer<vtkPolyData> RunOurs(vtkPolyData* in, int weighting, bool weld, bool split)
+{
+  vtkNew<vtkTangentSpaceFilter> f;
+  f->SetWeighting(weighting);
+  f->SetWeldSeams(weld);
+  f->SetSplitMirroredVertices(split);
+  f->SetInputData(in);
+  f->GlobalWarningDisplayOff(); // repairs are counted in the table instead
+  f->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(f->GetOutput());
+  return out;
+}
+
+vtkSmartPointer<vtkPolyData> RunVTK(vtkPolyData* in)
+{
+  vtkNew<vtkPolyDataTangents> f;
+  f->ComputePointTangentsOn();
+  f->ComputeCellTangentsOff();
+  f->SetInputData(in);
+  f->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(f->GetOutput());
+  return out;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  vtkObject::GlobalWarningDisplayOff();
+
+  std::vector<Method> methods = {
+    { "ours Uniform, no weld/split", [](vtkPolyData* p) { return RunOurs(p, 0, false, false); } },
+    { "ours Uniform", [](vtkPolyData* p) { return RunOurs(p, 0, true, true); } },
+    { "ours Area", [](vtkPolyData* p) { return RunOurs(p, 1, true, true); } },
+    { "ours Angle (default)", [](vtkPolyData* p) { return RunOurs(p, 2, true, true); } },
+    { "ours Angle, no weld", [](vtkPolyData* p) { return RunOurs(p, 2, false, true); } },
+    { "vtkPolyDataTangents", [](vtkPolyData* p) { return RunVTK(p); } },
+  };
+
+  struct Case
+  {
+    std::string Name;
+    vtkSmartPointer<vtkPolyData> Mesh;
+    bool Analytic;
+    int Repeats;
+  };
+  std::vector<Case> cases;
+  if (quick)
+  {
+    cases.push_back({ "sphere 256x128", Sphere(256, 128), true, 3 });
+  }
+  else
+  {
+    cases.push_back({ "sphere 256x128", Sphere(256, 128), true, 11 });
+    cases.push_back({ "sphere 1024x512", Sphere(1024, 512), true, 7 });
+    cases.push_back({ "sphere 2048x1024", Sphere(2048, 1024), true, 5 });
+  }
+  auto stiffBase = Sphere(256, 128);
+  cases.push_back({ "stiff: det=0 triangles", WithZeroDeterminants(stiffBase), false, 3 });
+  cases.push_back({ "stiff: scale 1e-20", Scaled(stiffBase, 1e-20), true, 3 });
+  cases.push_back({ "stiff: scale 1e+20", Scaled(stiffBase, 1e20), true, 3 });
+
+  std::printf("| case | method | threads | median ms | Mtri/s | mean err deg | max err deg | "
+              "NaN | zero | peak MiB |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const Case& c : cases)
+  {
+    const double ntri = static_cast<double>(c.Mesh->GetNumberOfPolys());
+    for (const Method& m : methods)
+    {
+      for (int threads : { 1, 2 })
+      {
+        vtkSMPTools::Initialize(threads);
+        Stats s;
+        std::vector<double> ms;
+        vtkSmartPointer<vtkPolyData> out;
+        s.PeakMiB = PeakMiB([&] { out = m.Run(c.Mesh); });
+        for (int r = 0; r < c.Repeats; ++r)
+        {
+          const auto t0 = std::chrono::steady_clock::now();
+          out = m.Run(c.Mesh);
+          ms.push_back(std::chrono::duration<double, std::milli>(
+            std::chrono::steady_clock::now() - t0).count());
+        }
+        std::sort(ms.begin(), ms.end());
+        s.MedianMs = ms[ms.size() / 2];
+        s.Mtris = ntri / (s.MedianMs * 1e3);
+        Measure(out, c.Analytic, s);
+        std::printf("| %s | %s | %d | %.1f | %.1f | %s | %s | %lld | %lld | %.0f |\n",
+          c.Name.c_str(), m.Name.c_str(), threads, s.MedianMs, s.Mtris,
+          c.Analytic ? std::to_string(s.MeanErr).c_str() : "-",
+          c.Analytic ? std::to_string(s.MaxErr).c_str() : "-", static_cast<long long>(s.NaNs),
+          static_cast<long long>(s.Zeros), s.PeakMiB);
+        std::fflush(stdout);
+      }
+    }
+  }
+  std::printf("\n%s triangles: sphere 2048x1024 = %.0f\n", "number of",
+    quick ? 0.0 : static_cast<double>(cases[2].Mesh->GetNumberOfPolys()));
+  return 0;
+}
