@@ -23,6 +23,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <tuple>
@@ -48,36 +50,69 @@ const double kWeldTangentCos = std::cos(45.0 * M_PI / 180.0);
 constexpr double kWeldPositionRelative = 1e-7;
 
 // Large per-point buffers come straight from mmap, zeroed by the kernel and
-// with transparent huge pages requested: on a virtual machine first-touch page
-// faults otherwise cost more than the tangent maths. A 64-byte header keeps the
-// mapping size, so the memory can be handed to a vtkFloatArray with a free
+// 2 MiB-aligned with transparent huge pages requested: on a virtual machine
+// first-touch page faults otherwise cost more than the tangent maths. Small
+// ones use calloc (recycled by malloc). A 64-byte header records how the block
+// was made, so the memory can be handed to a vtkFloatArray with a free
 // function that only gets the pointer.
 constexpr std::size_t kHeader = 64;
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+struct BlockHeader
+{
+  void* Base;         // what to free or unmap
+  std::size_t Length; // mapping length, 0 for calloc
+};
 
 void* AllocateZeroed(std::size_t bytes)
 {
-  const std::size_t total = bytes + kHeader;
-  void* base = mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  if (base == MAP_FAILED)
+  char* block;
+  BlockHeader header;
+  if (bytes + kHeader < kHugePage)
   {
-    throw std::bad_alloc();
+    header.Base = std::calloc(1, bytes + kHeader);
+    header.Length = 0;
+    if (!header.Base)
+    {
+      throw std::bad_alloc();
+    }
+    block = static_cast<char*>(header.Base);
   }
+  else
+  {
+    header.Length = bytes + kHeader + kHugePage;
+    header.Base =
+      mmap(nullptr, header.Length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (header.Base == MAP_FAILED)
+    {
+      throw std::bad_alloc();
+    }
+    const std::uintptr_t aligned =
+      (reinterpret_cast<std::uintptr_t>(header.Base) + kHugePage - 1) & ~(kHugePage - 1);
+    block = reinterpret_cast<char*>(aligned);
 #ifdef MADV_HUGEPAGE
-  if (total >= (std::size_t(2) << 20))
-  {
-    madvise(base, total, MADV_HUGEPAGE);
-  }
+    madvise(block, header.Length - (block - static_cast<char*>(header.Base)), MADV_HUGEPAGE);
 #endif
-  *static_cast<std::size_t*>(base) = total;
-  return static_cast<char*>(base) + kHeader;
+  }
+  std::memcpy(block, &header, sizeof(header));
+  return block + kHeader;
 }
 
 void FreeZeroed(void* p)
 {
-  if (p)
+  if (!p)
   {
-    void* base = static_cast<char*>(p) - kHeader;
-    munmap(base, *static_cast<std::size_t*>(base));
+    return;
+  }
+  BlockHeader header;
+  std::memcpy(&header, static_cast<char*>(p) - kHeader, sizeof(header));
+  if (header.Length == 0)
+  {
+    std::free(header.Base);
+  }
+  else
+  {
+    munmap(header.Base, header.Length);
   }
 }
 
