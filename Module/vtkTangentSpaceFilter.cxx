@@ -773,39 +773,43 @@ dvec3 TangentSpaceBuilder<PT, UT, NT>::CellOrigin(vtkIdType v, std::int64_t q[3]
 
 // A seam point sees the faces of one side only: share the face normals of
 // coincident points whose one-sided normals agree (not across creases).
+// Greedy clustering in point order; unit vectors are computed once per member
+// because a pole can gather thousands of coincident points.
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::WeldNormals()
 {
+  std::vector<dvec3> unit;
+  std::vector<int> cluster;
   for (const auto& group : Coincident)
   {
-    std::vector<bool> taken(group.size(), false);
-    std::vector<dvec3> sums;
-    std::vector<std::vector<vtkIdType>> clusters;
-    for (std::size_t a = 0; a < group.size(); ++a)
+    const std::size_t m = group.size();
+    unit.resize(m);
+    cluster.assign(m, -1);
+    for (std::size_t i = 0; i < m; ++i)
     {
-      if (taken[a])
+      unit[i] = SafeNormalize(F[group[i]].N);
+    }
+    std::vector<dvec3> sums;
+    for (std::size_t a = 0; a < m; ++a)
+    {
+      if (cluster[a] >= 0)
       {
         continue;
       }
-      const dvec3 na = SafeNormalize(F[group[a]].N);
-      clusters.push_back({ group[a] });
+      cluster[a] = static_cast<int>(sums.size());
       sums.push_back(F[group[a]].N);
-      for (std::size_t b = a + 1; b < group.size(); ++b)
+      for (std::size_t b = a + 1; b < m; ++b)
       {
-        if (!taken[b] && glm::dot(na, SafeNormalize(F[group[b]].N)) >= kWeldNormalCos)
+        if (cluster[b] < 0 && glm::dot(unit[a], unit[b]) >= kWeldNormalCos)
         {
-          taken[b] = true;
-          clusters.back().push_back(group[b]);
+          cluster[b] = cluster[a];
           sums.back() += F[group[b]].N;
         }
       }
     }
-    for (std::size_t k = 0; k < clusters.size(); ++k)
+    for (std::size_t i = 0; i < m; ++i)
     {
-      for (vtkIdType v : clusters[k])
-      {
-        F[v].N = sums[k];
-      }
+      F[group[i]].N = sums[cluster[i]];
     }
   }
 }
@@ -844,49 +848,53 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
 {
+  std::vector<dvec3> unit;
+  std::vector<bool> taken;
+  std::vector<vtkIdType> members;
   for (const auto& group : Coincident)
   {
-    std::vector<bool> taken(group.size(), false);
-    for (std::size_t a = 0; a < group.size(); ++a)
+    const std::size_t m = group.size();
+    unit.resize(m);
+    taken.assign(m, false);
+    for (std::size_t i = 0; i < m; ++i)
     {
-      const vtkIdType va = group[a];
-      const dvec3 ta = OrthogonalTangent(F[va].T, F[va].N);
-      if (taken[a] || ta == dvec3(0.0))
+      unit[i] = OrthogonalTangent(F[group[i]].T, F[group[i]].N);
+    }
+    for (std::size_t a = 0; a < m; ++a)
+    {
+      const Frame& fa = F[group[a]];
+      if (taken[a] || unit[a] == dvec3(0.0))
       {
         continue; // nothing to compare with: repaired from its neighbours later
       }
-      const bool sideA = F[va].SignSum >= 0;
-      std::vector<vtkIdType> members{ va };
-      for (std::size_t b = a + 1; b < group.size(); ++b)
+      const bool sideA = fa.SignSum >= 0;
+      members.assign(1, group[a]);
+      for (std::size_t b = a + 1; b < m; ++b)
       {
-        const vtkIdType vb = group[b];
-        if (!taken[b] && (F[vb].SignSum >= 0) == sideA &&
-          glm::dot(F[va].N, F[vb].N) >= kWeldNormalCos &&
-          glm::dot(ta, OrthogonalTangent(F[vb].T, F[vb].N)) >= kWeldTangentCos)
+        const Frame& fb = F[group[b]];
+        if (!taken[b] && (fb.SignSum >= 0) == sideA && glm::dot(fa.N, fb.N) >= kWeldNormalCos &&
+          glm::dot(unit[a], unit[b]) >= kWeldTangentCos)
         {
           taken[b] = true;
-          members.push_back(vb);
+          members.push_back(group[b]);
         }
       }
       if (members.size() < 2)
       {
         continue;
       }
-      dvec3 sumT(0.0), sumB(0.0);
-      double sumSign = 0.0, sumLength = 0.0;
-      for (vtkIdType m : members)
+      Frame sum{ dvec3(0.0), dvec3(0.0), dvec3(0.0), 0.0, 0.0 };
+      for (vtkIdType v : members)
       {
-        sumT += F[m].T;
-        sumB += F[m].B;
-        sumSign += F[m].SignSum;
-        sumLength += F[m].TanLength;
+        sum.T += F[v].T;
+        sum.B += F[v].B;
+        sum.SignSum += F[v].SignSum;
+        sum.TanLength += F[v].TanLength;
       }
-      for (vtkIdType m : members)
+      for (vtkIdType v : members)
       {
-        F[m].T = sumT;
-        F[m].B = sumB;
-        F[m].SignSum = sumSign;
-        F[m].TanLength = sumLength;
+        sum.N = F[v].N;
+        F[v] = sum;
       }
       C.Welded += static_cast<vtkIdType>(members.size());
     }
