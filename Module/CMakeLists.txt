@@ -1,8 +1,36 @@
 set(classes
+  vtkHeightMapToNormalMap
+  vtkPlanetMapper
+  vtkPlanetShaderComposer
   vtkTangentSpaceFilter)
 
+# GLSL snippets, embedded as C strings: nothing is read from disk at run time.
+set(shader_files
+  planet_clouds
+  planet_day
+  planet_light_directional
+  planet_light_headlight
+  planet_light_positional
+  planet_lighting
+  planet_night
+  planet_normal_map
+  planet_shading_geometric)
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN LISTS shader_files)
+  vtk_encode_string(
+    INPUT         "${CMAKE_CURRENT_SOURCE_DIR}/../shaders/${shader}.glsl"
+    NAME          "${shader}"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
 vtk_module_add_module(PlanetShading::PlanetShading
-  CLASSES ${classes})
+  CLASSES         ${classes}
+  SOURCES         ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})
 
 # GLM is header-only and used only inside the .cxx files.
 vtk_module_link(PlanetShading::PlanetShading PRIVATE glm::glm)

@@ -1,0 +1,182 @@
+/**
+ * @class   vtkPlanetMapper
+ * @brief   renders a planet with day colour, city lights, clouds and normal maps
+ *
+ * vtkPlanetMapper is a vtkOpenGLPolyDataMapper that replaces VTK's lighting
+ * with layered planet shading, injected into VTK's own shader templates
+ * through the Replace* hooks, so everything else VTK does (picking, clipping,
+ * depth peeling, lights, camera) keeps working.
+ *
+ * Layers are textures on the actor's vtkProperty, under these names:
+ *
+ * | layer | texture name | colour space | what it does |
+ * |---|---|---|---|
+ * | DAY | "planetDay" | sRGB | surface colour, lit with Blinn-Phong |
+ * | NIGHT | "planetNight" | sRGB | emissive city lights, only on the night side |
+ * | CLOUDS | "planetClouds" | sRGB | cloud colour, lit by the geometric normal |
+ * | CLOUD_MASK | "planetCloudMask" | linear | cloud density (red channel), 0..1 |
+ * | NORMAL_MAP | "planetNormal" | linear | tangent-space normal map |
+ *
+ * Why property textures: they are how VTK users already attach textures
+ * (vtkProperty::SetTexture, as for VTK's own "albedoTex"/"normalTex"), VTK
+ * uploads, binds and releases them and declares their samplers, and one mapper
+ * can then draw several planets with different actors. SetLayerTexture() sets
+ * one with the layer's colour space and sampling; the mapper also sets the
+ * colour space on the textures it finds (UseSRGBColorSpace on for colour
+ * layers, off for the mask and the normal map), because the shading is done in
+ * linear light and encoded to sRGB once at the end.
+ *
+ * A layer that is absent puts no code in the shader and no data on the GPU.
+ * Without a mask the cloud density is the cloud texture's alpha when it has 4
+ * components, otherwise its luminance (of the stored sRGB values, so a grey
+ * cloud image is its own density). Density 1 shows only the lit clouds, 0 the
+ * surface and city lights exactly as without clouds.
+ *
+ * Lighting: every light of the renderer (headlight, directional, positional
+ * and spot scene lights) with the property's ambient, diffuse, specular and
+ * specular power; the specular term uses the half vector (Blinn-Phong). City
+ * lights appear where all lights are below the geometric horizon, fading in
+ * over a twilight band (TwilightWidth) that ends at the terminator, so they are
+ * never on the lit side.
+ *
+ * Normal map: needs point normals and tangent frames on the mesh, as
+ * vtkTangentSpaceFilter makes them: 3-component "Tangents" plus "Binormals",
+ * or 4-component tangents with handedness. The vertex shader builds the
+ * transpose of (T B N) in view coordinates and moves the vertex-to-light and
+ * vertex-to-eye vectors into tangent space; the fragment shader lights with the
+ * normal read from the map. The tangent attributes are uploaded only while a
+ * normal map is present. A normal map on a mesh without frames is ignored with
+ * a warning (the vertex normal is used), never drawn black.
+ *
+ * Changing the layers (adding or removing a texture, changing the lights)
+ * rebuilds the shader on the next render; an unchanged layer set reuses the
+ * compiled program. The parameters below are uniforms: changing them does not
+ * rebuild shaders or buffers.
+ *
+ * @sa vtkTangentSpaceFilter vtkPlanetShaderComposer
+ */
+
+#ifndef vtkPlanetMapper_h
+#define vtkPlanetMapper_h
+
+#include "PlanetShadingModule.h" // for export macro
+#include "vtkNew.h"              // for vtkNew
+#include "vtkOpenGLPolyDataMapper.h"
+
+#include <map>    // for std::map
+#include <string> // for std::string
+
+class vtkPlanetShaderComposer;
+class vtkProperty;
+class vtkTexture;
+
+class PLANETSHADING_EXPORT vtkPlanetMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkPlanetMapper* New();
+  vtkTypeMacro(vtkPlanetMapper, vtkOpenGLPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Layers
+  {
+    DAY = 0,
+    NIGHT = 1,
+    CLOUDS = 2,
+    CLOUD_MASK = 3,
+    NORMAL_MAP = 4,
+    NUMBER_OF_LAYERS = 5
+  };
+
+  /// The vtkProperty texture name of a layer ("planetDay", ...), or null.
+  static const char* GetTextureName(int layer);
+
+  /**
+   * Puts `texture` on `property` as `layer` (null removes the layer), with the
+   * layer's colour space, linear interpolation, mipmaps and repeat in u.
+   */
+  static void SetLayerTexture(vtkProperty* property, int layer, vtkTexture* texture);
+
+  ///@{
+  /// Brightness of the city lights (default 1).
+  void SetNightLightGain(double gain);
+  double GetNightLightGain() const { return this->NightLightGain; }
+  ///@}
+
+  ///@{
+  /**
+   * Width of the twilight band in which city lights fade in, as the cosine of
+   * the sun's elevation below the horizon (default 0.1, about 6 degrees).
+   * Clamped to [1e-4, 1].
+   */
+  void SetTwilightWidth(double width);
+  double GetTwilightWidth() const { return this->TwilightWidth; }
+  ///@}
+
+  ///@{
+  /// Scale of the normal map's tangential components (default 1, 0 = flat).
+  void SetNormalMapStrength(double strength);
+  double GetNormalMapStrength() const { return this->NormalMapStrength; }
+  ///@}
+
+  ///@{
+  /**
+   * Green channel convention of the normal map: true (default) for OpenGL
+   * maps, green = +v (+Y up); false for DirectX maps, green = -v.
+   */
+  void SetNormalMapGreenUp(bool up);
+  bool GetNormalMapGreenUp() const { return this->NormalMapGreenUp; }
+  ///@}
+
+  ///@{
+  /// Point arrays with the tangent frames (defaults "Tangents", "Binormals").
+  vtkSetStringMacro(TangentArrayName);
+  vtkGetStringMacro(TangentArrayName);
+  vtkSetStringMacro(BinormalArrayName);
+  vtkGetStringMacro(BinormalArrayName);
+  ///@}
+
+  /**
+   * The layer set and lights the last render used, e.g.
+   * "day+night+clouds(mask)|lights 3x1" (see vtkPlanetShaderComposer::GetKey).
+   */
+  std::string GetLayerKey() const;
+
+  /// Whether the last render drew `layer` (a normal map without frames is not).
+  bool GetLayerUsed(int layer) const;
+
+protected:
+  vtkPlanetMapper();
+  ~vtkPlanetMapper() override;
+
+  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+
+  /// Finds the layers of this render and prepares textures and attributes.
+  void UpdateLayers(vtkActor* act);
+  /// Whether the input has frames the normal map can use; says why not.
+  bool HasTangentFrames(std::string& why, bool& withHandedness);
+  /// Maps or unmaps the tangent attributes so they are uploaded only when used.
+  void UpdateTangentAttributes(bool wanted, bool withHandedness);
+
+  double NightLightGain = 1.0;
+  double TwilightWidth = 0.1;
+  double NormalMapStrength = 1.0;
+  bool NormalMapGreenUp = true;
+  char* TangentArrayName = nullptr;
+  char* BinormalArrayName = nullptr;
+
+  vtkNew<vtkPlanetShaderComposer> Composer;
+  bool LayerUsed[NUMBER_OF_LAYERS] = { false, false, false, false, false };
+  int MappedTangents = 0; // 0 none, 3 tangents + binormals, 4 tangents with handedness
+  std::string LastWarning;
+  std::map<const vtkOpenGLHelper*, std::string> BuiltKeys;
+
+private:
+  vtkPlanetMapper(const vtkPlanetMapper&) = delete;
+  void operator=(const vtkPlanetMapper&) = delete;
+};
+
+#endif

@@ -1,0 +1,189 @@
+#include "vtkPlanetShaderComposer.h"
+
+#include "vtkObjectFactory.h"
+
+// GLSL snippets from shaders/*.glsl, embedded at build time.
+#include "planet_clouds.h"
+#include "planet_day.h"
+#include "planet_light_directional.h"
+#include "planet_light_headlight.h"
+#include "planet_light_positional.h"
+#include "planet_lighting.h"
+#include "planet_night.h"
+#include "planet_normal_map.h"
+#include "planet_shading_geometric.h"
+
+#include <cstring>
+#include <sstream>
+
+vtkStandardNewMacro(vtkPlanetShaderComposer);
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::Section(const char* snippet, const char* name, int light)
+{
+  const std::string text(snippet);
+  const std::string marker = std::string("//@section ") + name + "\n";
+  std::size_t begin = text.find(marker);
+  if (begin == std::string::npos)
+  {
+    return std::string();
+  }
+  begin += marker.size();
+  std::size_t end = text.find("//@section ", begin);
+  std::string body = text.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  if (light >= 0)
+  {
+    const std::string index = std::to_string(light);
+    for (std::size_t at = body.find("@N@"); at != std::string::npos; at = body.find("@N@", at))
+    {
+      body.replace(at, 3, index);
+      at += index.size();
+    }
+  }
+  return body;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkPlanetShaderComposer::LightSnippet() const
+{
+  switch (this->LightComplexity)
+  {
+    case 1:
+      return planet_light_headlight;
+    case 2:
+      return planet_light_directional;
+    default:
+      return planet_light_positional;
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::PerLight(const char* snippet, const char* section) const
+{
+  std::string code;
+  for (int i = 0; i < this->LightsInCode(); ++i)
+  {
+    code += Section(snippet, section, i);
+  }
+  return code;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::GetVertexDeclarations() const
+{
+  if (!this->UsesNormalMap())
+  {
+    return std::string();
+  }
+  return Section(planet_normal_map, "VSDec") +
+    Section(planet_normal_map, this->TangentsWithHandedness ? "VSDecHandedness" : "VSDecBinormal") +
+    this->PerLight(this->LightSnippet(), "VSPerLightDec") +
+    this->PerLight(planet_normal_map, "VSPerLightDec");
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::GetVertexImplementation() const
+{
+  if (!this->UsesNormalMap())
+  {
+    return std::string();
+  }
+  return Section(planet_normal_map, "VSImpl") +
+    Section(planet_normal_map, this->TangentsWithHandedness ? "VSImplHandedness" : "VSImplBinormal") +
+    Section(planet_normal_map, "VSImplTransform") + this->PerLight(this->LightSnippet(), "VSPerLight") +
+    this->PerLight(planet_normal_map, "VSPerLightTransform");
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
+{
+  std::string code = "// PlanetShading layers: " + this->GetKey() + "\n";
+  code += Section(planet_lighting, "FSDec");
+  if (this->NightLayer)
+  {
+    code += Section(planet_night, "FSDec");
+  }
+  if (this->UsesNormalMap())
+  {
+    code += Section(planet_normal_map, "FSDec") + this->PerLight(planet_normal_map, "FSPerLightDec");
+  }
+  return code;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
+{
+  const char* shading = this->UsesNormalMap() ? planet_normal_map : planet_shading_geometric;
+  std::string code = Section(planet_lighting, this->LightsInCode() ? "FSNormal" : "FSNoNormal") +
+    Section(planet_lighting, "FSImpl") + Section(shading, "FSImpl");
+  if (this->CloudLayer)
+  {
+    code += Section(planet_clouds, "FSImpl");
+  }
+  if (this->LightsInCode() == 0)
+  {
+    code += Section(planet_lighting, "FSUnlit");
+    if (this->CloudLayer)
+    {
+      code += Section(planet_clouds, "FSUnlit");
+    }
+  }
+  for (int i = 0; i < this->LightsInCode(); ++i)
+  {
+    code += Section(this->LightSnippet(), "FSPerLight", i) + Section(shading, "FSPerLight", i) +
+      Section(planet_lighting, "FSPerLightShade", i);
+    if (this->CloudLayer)
+    {
+      code += Section(planet_clouds, "FSPerLight", i);
+    }
+  }
+  code += this->DayLayer ? Section(planet_day, "FSImpl") : Section(planet_lighting, "FSDefaultAlbedo");
+  code += Section(planet_lighting, "FSSurface");
+  if (this->NightLayer)
+  {
+    code += Section(planet_night, "FSImpl");
+  }
+  if (this->CloudLayer)
+  {
+    const char* density = this->CloudMaskLayer ? "FSDensityMask"
+      : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "FSDensityAlpha"
+                                                       : "FSDensityLuminance";
+    code += Section(planet_clouds, density) + Section(planet_clouds, "FSComposite");
+  }
+  code += Section(planet_lighting, "FSOutput");
+  return code;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::GetKey() const
+{
+  std::ostringstream key;
+  const char* sep = "";
+  auto add = [&](bool on, const char* name) {
+    if (on)
+    {
+      key << sep << name;
+      sep = "+";
+    }
+  };
+  add(this->DayLayer, "day");
+  add(this->NightLayer, "night");
+  add(this->CloudLayer,
+    this->CloudMaskLayer ? "clouds(mask)"
+      : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "clouds(alpha)"
+                                                       : "clouds(luminance)");
+  add(this->UsesNormalMap(), this->TangentsWithHandedness ? "normalmap(T4)" : "normalmap(T3+B)");
+  if (*sep == '\0')
+  {
+    key << "colour only";
+  }
+  key << "|lights " << this->LightComplexity << "x" << this->LightsInCode();
+  return key.str();
+}
+
+//------------------------------------------------------------------------------
+void vtkPlanetShaderComposer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Key: " << this->GetKey() << "\n";
+}

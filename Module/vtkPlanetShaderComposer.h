@@ -1,0 +1,134 @@
+/**
+ * @class   vtkPlanetShaderComposer
+ * @brief   turns a set of planet layers and a light setup into GLSL
+ *
+ * vtkPlanetShaderComposer is the pure, OpenGL-free part of vtkPlanetMapper:
+ * given which layers a scene has (day colour, night lights, clouds with or
+ * without a density mask, normal map) and VTK's lighting complexity and light
+ * count, it returns the GLSL that vtkPlanetMapper inserts into VTK's polydata
+ * shader templates. The code comes from the snippets in shaders/*.glsl,
+ * embedded at build time; a layer that is off contributes no code at all.
+ *
+ * The vertex code goes at `//VTK::Light::Dec` and `//VTK::Light::Impl` of the
+ * vertex shader (it needs `vertexVCVSOutput`, computed before it); the
+ * fragment declarations at `//VTK::Light::Dec` (before VTK's light uniforms)
+ * and the fragment code after VTK's own lighting, at `//VTK::Light::Impl`,
+ * where it replaces VTK's result `fragOutput0`.
+ *
+ * @sa vtkPlanetMapper
+ */
+
+#ifndef vtkPlanetShaderComposer_h
+#define vtkPlanetShaderComposer_h
+
+#include "PlanetShadingModule.h" // for export macro
+#include "vtkObject.h"
+
+#include <string> // for std::string
+
+class PLANETSHADING_EXPORT vtkPlanetShaderComposer : public vtkObject
+{
+public:
+  static vtkPlanetShaderComposer* New();
+  vtkTypeMacro(vtkPlanetShaderComposer, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Where the cloud density comes from when there is no mask texture.
+  enum CloudDensitySources
+  {
+    DENSITY_FROM_LUMINANCE = 0, ///< luminance of the (sRGB) cloud colour
+    DENSITY_FROM_ALPHA = 1      ///< alpha channel of the cloud texture
+  };
+
+  ///@{
+  /// The layers (all off by default).
+  vtkSetMacro(DayLayer, bool);
+  vtkGetMacro(DayLayer, bool);
+  vtkBooleanMacro(DayLayer, bool);
+  vtkSetMacro(NightLayer, bool);
+  vtkGetMacro(NightLayer, bool);
+  vtkBooleanMacro(NightLayer, bool);
+  vtkSetMacro(CloudLayer, bool);
+  vtkGetMacro(CloudLayer, bool);
+  vtkBooleanMacro(CloudLayer, bool);
+  /// The density mask is used only together with the cloud layer.
+  vtkSetMacro(CloudMaskLayer, bool);
+  vtkGetMacro(CloudMaskLayer, bool);
+  vtkBooleanMacro(CloudMaskLayer, bool);
+  vtkSetMacro(NormalMapLayer, bool);
+  vtkGetMacro(NormalMapLayer, bool);
+  vtkBooleanMacro(NormalMapLayer, bool);
+  ///@}
+
+  ///@{
+  /// Cloud density without a mask (default DENSITY_FROM_LUMINANCE).
+  vtkSetClampMacro(CloudDensitySource, int, DENSITY_FROM_LUMINANCE, DENSITY_FROM_ALPHA);
+  vtkGetMacro(CloudDensitySource, int);
+  ///@}
+
+  ///@{
+  /**
+   * Normal map frames: 4-component tangents with handedness (true), or
+   * 3-component tangents plus a binormal attribute (false, default).
+   */
+  vtkSetMacro(TangentsWithHandedness, bool);
+  vtkGetMacro(TangentsWithHandedness, bool);
+  vtkBooleanMacro(TangentsWithHandedness, bool);
+  ///@}
+
+  ///@{
+  /**
+   * VTK's lighting complexity (0 none, 1 headlight, 2 directional, 3
+   * positional) and number of lights, as vtkOpenGLRenderer reports them.
+   */
+  vtkSetClampMacro(LightComplexity, int, 0, 3);
+  vtkGetMacro(LightComplexity, int);
+  vtkSetClampMacro(NumberOfLights, int, 0, 64);
+  vtkGetMacro(NumberOfLights, int);
+  ///@}
+
+  ///@{
+  /// The generated code.
+  std::string GetVertexDeclarations() const;
+  std::string GetVertexImplementation() const;
+  std::string GetFragmentDeclarations() const;
+  std::string GetFragmentImplementation() const;
+  ///@}
+
+  /// Names the layer set and lights ("day+night+clouds(mask)|lights 3x1"):
+  /// equal keys give equal code.
+  std::string GetKey() const;
+
+  /**
+   * A section of a snippet: the lines after `//@section name` up to the next
+   * section, with every `@N@` replaced by `light` (when light >= 0). Empty if
+   * the snippet has no such section.
+   */
+  static std::string Section(const char* snippet, const char* name, int light = -1);
+
+protected:
+  vtkPlanetShaderComposer() = default;
+  ~vtkPlanetShaderComposer() override = default;
+
+  bool DayLayer = false;
+  bool NightLayer = false;
+  bool CloudLayer = false;
+  bool CloudMaskLayer = false;
+  bool NormalMapLayer = false;
+  int CloudDensitySource = DENSITY_FROM_LUMINANCE;
+  bool TangentsWithHandedness = false;
+  int LightComplexity = 1;
+  int NumberOfLights = 1;
+
+private:
+  vtkPlanetShaderComposer(const vtkPlanetShaderComposer&) = delete;
+  void operator=(const vtkPlanetShaderComposer&) = delete;
+
+  int LightsInCode() const { return this->LightComplexity == 0 ? 0 : this->NumberOfLights; }
+  // Relief needs light: without lighting VTK passes no normals to the shaders.
+  bool UsesNormalMap() const { return this->NormalMapLayer && this->LightsInCode() > 0; }
+  const char* LightSnippet() const;
+  std::string PerLight(const char* snippet, const char* section) const;
+};
+
+#endif

@@ -1,0 +1,198 @@
+// A planet scene for the mapper tests: a textured sphere of radius 1 (north
+// along +z, Greenwich meridian towards -x) through vtkTangentSpaceFilter into
+// vtkPlanetMapper, one white scene light (the seed's sun at (15,15,15) unless
+// moved), a camera placed by geographic longitude and latitude.
+#ifndef PlanetTestScene_h
+#define PlanetTestScene_h
+
+#include "vtkPlanetMapper.h"
+#include "vtkTangentSpaceFilter.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTestUtilities.h"
+#include "vtkTexture.h"
+#include "vtkTexturedSphereSource.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <string>
+
+namespace planet_test
+{
+/// Direction of geographic longitude/latitude (degrees) on the test sphere.
+inline void GeoDirection(double lonDeg, double latDeg, double out[3])
+{
+  const double lon = (lonDeg + 180.0) * M_PI / 180.0, lat = latDeg * M_PI / 180.0;
+  out[0] = std::cos(lat) * std::cos(lon);
+  out[1] = std::cos(lat) * std::sin(lon);
+  out[2] = std::sin(lat);
+}
+
+/// Reads a bundled texture (path relative to the -D data directory).
+inline vtkSmartPointer<vtkImageData> ReadImage(int argc, char* argv[], const char* relative)
+{
+  char* path = vtkTestUtilities::ExpandDataFileName(argc, argv, relative);
+  const std::string file(path);
+  delete[] path;
+  vtkSmartPointer<vtkImageReader2> reader =
+    vtkSmartPointer<vtkImageReader2>::Take(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
+  if (!reader)
+  {
+    std::cerr << "FAILED: cannot read texture " << file << "\n";
+    return nullptr;
+  }
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->ShallowCopy(reader->GetOutput());
+  return image;
+}
+
+/// A constant or generated image: f(u, v) returns the components.
+inline vtkSmartPointer<vtkImageData> MakeImage(
+  int w, int h, int nc, const std::function<void(double, double, unsigned char*)>& f)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, h, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, nc);
+  auto* p = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      f((i + 0.5) / w, (j + 0.5) / h, p + nc * (j * w + i));
+    }
+  }
+  return image;
+}
+
+struct Scene
+{
+  vtkNew<vtkTexturedSphereSource> Sphere;
+  vtkNew<vtkTangentSpaceFilter> Frames;
+  vtkNew<vtkPlanetMapper> Mapper;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkLight> Sun;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderWindowInteractor> Interactor;
+
+  explicit Scene(int width = 400, int height = 400, int resolution = 128)
+  {
+    Sphere->SetRadius(1.0);
+    Sphere->SetThetaResolution(2 * resolution);
+    Sphere->SetPhiResolution(resolution);
+    Frames->SetInputConnection(Sphere->GetOutputPort());
+    Frames->GlobalWarningDisplayOff(); // the two pole points it repairs
+    Mapper->SetInputConnection(Frames->GetOutputPort());
+    Actor->SetMapper(Mapper);
+    Actor->GetProperty()->SetColor(1, 1, 1);
+    Actor->GetProperty()->SetAmbient(0.0);
+    Actor->GetProperty()->SetDiffuse(1.0);
+    Actor->GetProperty()->SetSpecular(0.0);
+    Renderer->AddActor(Actor);
+    Renderer->SetBackground(0, 0, 0);
+    Sun->SetLightTypeToSceneLight();
+    Sun->SetPositional(true);
+    Sun->SetConeAngle(180.0);
+    Sun->SetPosition(15, 15, 15);
+    Sun->SetFocalPoint(0, 0, 0);
+    Sun->SetColor(1, 1, 1);
+    Renderer->AddLight(Sun);
+    Window->SetMultiSamples(0);
+    Window->SetSize(width, height);
+    Window->AddRenderer(Renderer);
+    Interactor->SetRenderWindow(Window);
+    LookFrom(0, 0);
+  }
+
+  void SetLayer(int layer, vtkImageData* image)
+  {
+    if (!image)
+    {
+      vtkPlanetMapper::SetLayerTexture(Actor->GetProperty(), layer, nullptr);
+      return;
+    }
+    vtkNew<vtkTexture> t;
+    t->SetInputData(image);
+    vtkPlanetMapper::SetLayerTexture(Actor->GetProperty(), layer, t);
+  }
+
+  /// Camera looking at the centre from geographic (lon, lat), `distance` radii away.
+  void LookFrom(double lonDeg, double latDeg, double distance = 4.4)
+  {
+    double d[3];
+    GeoDirection(lonDeg, latDeg, d);
+    vtkCamera* cam = Renderer->GetActiveCamera();
+    cam->SetFocalPoint(0, 0, 0);
+    cam->SetPosition(distance * d[0], distance * d[1], distance * d[2]);
+    cam->SetViewUp(0, 0, 1);
+    cam->SetViewAngle(30);
+    Renderer->ResetCameraClippingRange();
+  }
+
+  /// The sun 26 radii away (as far as (15,15,15)) above geographic (lon, lat).
+  void SunFrom(double lonDeg, double latDeg)
+  {
+    double d[3];
+    GeoDirection(lonDeg, latDeg, d);
+    Sun->SetPosition(26 * d[0], 26 * d[1], 26 * d[2]);
+  }
+
+  void Render() { Window->Render(); }
+
+  /// The rendered RGB image.
+  vtkSmartPointer<vtkImageData> Capture()
+  {
+    Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(Window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->DeepCopy(grab->GetOutput());
+    return image;
+  }
+};
+
+/// Largest per-channel difference of two equally sized RGB captures, and the
+/// number of pixels that differ by more than `tolerance` levels.
+inline int MaxDifference(vtkImageData* a, vtkImageData* b, int tolerance, vtkIdType* over = nullptr)
+{
+  auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+  auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+  const vtkIdType n = a->GetNumberOfPoints() * a->GetNumberOfScalarComponents();
+  int worst = 0;
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const int d = std::abs(int(pa[i]) - int(pb[i]));
+    worst = std::max(worst, d);
+    count += d > tolerance;
+  }
+  if (over)
+  {
+    *over = count;
+  }
+  return worst;
+}
+} // namespace planet_test
+
+#endif

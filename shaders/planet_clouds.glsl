@@ -1,0 +1,20 @@
+//@section FSImpl
+  // Clouds, lit by the geometric normal (diffuse only).
+  vec3 planetCloudLight = vec3(0.0);
+//@section FSUnlit
+  planetCloudLight = vec3(1.0);
+//@section FSPerLight
+  planetCloudLight += max(dot(planetNg, planetLightVC@N@), 0.0) * planetLightColor@N@;
+//@section FSDensityMask
+  float planetCloudDensity = texture(planetCloudMask, tcoordVCVSOutput).r;
+//@section FSDensityAlpha
+  float planetCloudDensity = texture(planetClouds, tcoordVCVSOutput).a;
+//@section FSDensityLuminance
+  // luminance of the stored (sRGB) values: a grey texture's value is its density
+  float planetCloudDensity = dot(planetLinearToSRGB(texture(planetClouds, tcoordVCVSOutput).rgb),
+    vec3(0.2126, 0.7152, 0.0722));
+//@section FSComposite
+  // Density 1 hides surface and city lights, density 0 leaves them untouched.
+  vec3 planetCloudColor = texture(planetClouds, tcoordVCVSOutput).rgb
+    * (ambientColor + diffuseColor * planetCloudLight);
+  planetColor = mix(planetColor, planetCloudColor, clamp(planetCloudDensity, 0.0, 1.0));

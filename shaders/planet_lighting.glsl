@@ -1,0 +1,47 @@
+//@section FSDec
+// PlanetShading: lighting helpers. Colours are linear here.
+vec3 planetLinearToSRGB(vec3 c)
+{
+  c = clamp(c, 0.0, 1.0);
+  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+}
+
+// Blinn-Phong for one light: n, l and v are unit vectors (normal, towards the
+// light, towards the eye); the specular term uses the half vector.
+void planetBlinnPhong(vec3 n, vec3 l, vec3 v, vec3 lightColor, float power,
+  inout vec3 diffuse, inout vec3 specular)
+{
+  float nl = dot(n, l);
+  if (nl > 0.0)
+  {
+    diffuse += nl * lightColor;
+    specular += pow(max(dot(n, normalize(l + v)), 0.0), power) * lightColor;
+  }
+}
+//@section FSNormal
+  // PlanetShading: geometric normal and eye direction, view coordinates.
+  vec3 planetNg = normalVCVSOutput;
+//@section FSNoNormal
+  // PlanetShading, unlit: VTK declares no normal then.
+  vec3 planetNg = vec3(0.0, 0.0, 1.0);
+//@section FSImpl
+  vec3 planetV = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vertexVC.xyz);
+  vec3 planetDiffuseLight = vec3(0.0);
+  vec3 planetSpecularLight = vec3(0.0);
+  // Largest cosine of a light's elevation over the geometric horizon.
+  float planetSunFacing = -1.0;
+//@section FSUnlit
+  // Lighting is off: the colour as it is, and no night side.
+  planetDiffuseLight = vec3(1.0);
+  planetSunFacing = 1.0;
+//@section FSPerLightShade
+  planetBlinnPhong(planetN, planetL@N@, planetVs, planetLightColor@N@, specularPower,
+    planetDiffuseLight, planetSpecularLight);
+  planetSunFacing = max(planetSunFacing, dot(planetNg, planetLightVC@N@));
+//@section FSDefaultAlbedo
+  vec3 planetAlbedo = vec3(1.0);
+//@section FSSurface
+  vec3 planetColor = planetAlbedo * (ambientColor + diffuseColor * planetDiffuseLight)
+    + specularColor * planetSpecularLight;
+//@section FSOutput
+  fragOutput0 = vec4(planetLinearToSRGB(planetColor), opacity);

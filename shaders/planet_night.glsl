@@ -1,0 +1,11 @@
+//@section FSDec
+uniform float planetNightGain;
+uniform float planetTwilightWidth;
+//@section FSImpl
+  // City lights: emissive where every light is below the geometric horizon,
+  // fading in over a twilight band of planetTwilightWidth (in the cosine of
+  // the sun's elevation) that ends at the terminator: never on the lit side.
+  float planetNightWeight = 1.0 - smoothstep(-planetTwilightWidth, 0.0, planetSunFacing);
+  vec3 planetEmission = planetNightGain * planetNightWeight
+    * texture(planetNight, tcoordVCVSOutput).rgb;
+  planetColor += planetEmission;
