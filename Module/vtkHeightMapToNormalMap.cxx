@@ -99,8 +99,9 @@ int vtkHeightMapToNormalMap::RequestData(
         }
         else
         {
-          out->SetTuple3(t, std::round((n.x + 1.0) * 127.5), std::round((n.y + 1.0) * 127.5),
-            std::round((n.z + 1.0) * 127.5));
+          // 128 + 127 n: the flat normal is exactly (128, 128, 255).
+          out->SetTuple3(
+            t, std::round(128.0 + 127.0 * n.x), std::round(128.0 + 127.0 * n.y), std::round(128.0 + 127.0 * n.z));
         }
       }
     }

@@ -16,7 +16,8 @@
  * MinimumCosLatitude to keep the poles finite). Central differences, wrapping
  * in longitude, one-sided at the poles.
  *
- * Output: 3-component unsigned char (n + 1) / 2 * 255 with green = +v (the
+ * Output: 3-component unsigned char 128 + 127 n (flat = (128, 128, 255), as
+ * vtkPlanetMapper decodes it) with green = +v (the
  * OpenGL convention vtkPlanetMapper expects by default), or float components in
  * [-1, 1] with OutputFloatOn().
  *

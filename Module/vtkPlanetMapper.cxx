@@ -239,6 +239,27 @@ void vtkPlanetMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 }
 
 //------------------------------------------------------------------------------
+void vtkPlanetMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  vtkPolyData* input = this->CurrentInput;
+  if (!input || !input->GetPointData()->GetTangents())
+  {
+    this->Superclass::BuildBufferObjects(ren, act);
+    return;
+  }
+  // VTK uploads the TANGENTS attribute as "tangentMC" for its own normal
+  // mapping, which this mapper's shading replaces. Build from a view of the
+  // input without that attribute flag, so tangents reach the GPU only as our
+  // attributes, and only with a normal map.
+  vtkNew<vtkPolyData> view;
+  view->ShallowCopy(input);
+  view->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::TANGENTS);
+  this->CurrentInput = view;
+  this->Superclass::BuildBufferObjects(ren, act);
+  this->CurrentInput = input;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPlanetMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {

@@ -15,7 +15,7 @@
  * | NIGHT | "planetNight" | sRGB | emissive city lights, only on the night side |
  * | CLOUDS | "planetClouds" | sRGB | cloud colour, lit by the geometric normal |
  * | CLOUD_MASK | "planetCloudMask" | linear | cloud density (red channel), 0..1 |
- * | NORMAL_MAP | "planetNormal" | linear | tangent-space normal map |
+ * | NORMAL_MAP | "planetNormal" | linear | tangent-space normal map, n = (rgb - 128) / 127 |
  *
  * Why property textures: they are how VTK users already attach textures
  * (vtkProperty::SetTexture, as for VTK's own "albedoTex"/"normalTex"), VTK
@@ -153,6 +153,7 @@ protected:
   void ReplaceShaderValues(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
 
   /// Finds the layers of this render and prepares textures and attributes.
   void UpdateLayers(vtkActor* act);

@@ -34,8 +34,9 @@ in vec3 planetViewTS;
 //@section FSPerLightDec
 in vec3 planetLightTS@N@;
 //@section FSImpl
-  // Normal from the map: RGB in [0,1] to [-1,1]; green flipped for DirectX maps.
-  vec3 planetNts = texture(planetNormal, tcoordVCVSOutput).rgb * 2.0 - 1.0;
+  // Normal from the map: 8-bit RGB to [-1,1] with 128 as 0, so that the flat
+  // texel (128,128,255) is exactly (0,0,1); green flipped for DirectX maps.
+  vec3 planetNts = (texture(planetNormal, tcoordVCVSOutput).rgb * 255.0 - 128.0) / 127.0;
   planetNts.y *= planetNormalGreenSign;
   planetNts.xy *= planetNormalStrength;
   vec3 planetN = normalize(planetNts);

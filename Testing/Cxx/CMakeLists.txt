@@ -1,16 +1,28 @@
-# Unit tests of the filter's numbers (no OpenGL).
+# Unit tests (no OpenGL): the filter's numbers and the shader composition.
 vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestPlanetShaderComposer.cxx
   TestTangentSpacePlane.cxx
   TestTangentSpaceSphere.cxx
   TestTangentSpaceStiff.cxx)
 
-# Image regression tests: each compares against Testing/Data/Baseline/<name>.png.
+# Rendering tests that measure pixels instead of comparing with a baseline.
+vtk_add_test_cxx(PlanetShadingCxxTests property_tests
+  NO_VALID NO_OUTPUT
+  TestPlanetLayerProperties.cxx)
+
+# Image regression tests: each compares against Testing/Data/Baseline/<name>.png
+# and fails when the baseline is missing.
 vtk_add_test_cxx(PlanetShadingCxxTests render_tests
+  TestPlanetEarthClouds.cxx
+  TestPlanetEarthDay.cxx
+  TestPlanetEarthNight.cxx
+  TestPlanetEarthTerminator.cxx
+  TestPlanetMars.cxx
+  TestPlanetMoon.cxx
   TestTangentSpaceGlyphs.cxx)
 
-set(all_tests ${unit_tests} ${render_tests})
+set(all_tests ${unit_tests} ${property_tests} ${render_tests})
 vtk_test_cxx_executable(PlanetShadingCxxTests all_tests
   RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS)
-

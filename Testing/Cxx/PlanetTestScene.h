@@ -22,6 +22,7 @@
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
+#include "vtkTestErrorObserver.h"
 #include "vtkTestUtilities.h"
 #include "vtkTexture.h"
 #include "vtkTexturedSphereSource.h"
@@ -35,10 +36,11 @@
 
 namespace planet_test
 {
-/// Direction of geographic longitude/latitude (degrees) on the test sphere.
-inline void GeoDirection(double lonDeg, double latDeg, double out[3])
+/// World direction of geographic longitude/latitude (degrees) on the test
+/// sphere turned by `rotationDeg` about +z.
+inline void GeoDirection(double lonDeg, double latDeg, double out[3], double rotationDeg = 0.0)
 {
-  const double lon = (lonDeg + 180.0) * M_PI / 180.0, lat = latDeg * M_PI / 180.0;
+  const double lon = (lonDeg + 180.0 + rotationDeg) * M_PI / 180.0, lat = latDeg * M_PI / 180.0;
   out[0] = std::cos(lat) * std::cos(lon);
   out[1] = std::cos(lat) * std::sin(lon);
   out[2] = std::sin(lat);
@@ -86,6 +88,7 @@ struct Scene
 {
   vtkNew<vtkTexturedSphereSource> Sphere;
   vtkNew<vtkTangentSpaceFilter> Frames;
+  vtkNew<vtkTest::ErrorObserver> FrameWarnings;
   vtkNew<vtkPlanetMapper> Mapper;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkLight> Sun;
@@ -99,7 +102,8 @@ struct Scene
     Sphere->SetThetaResolution(2 * resolution);
     Sphere->SetPhiResolution(resolution);
     Frames->SetInputConnection(Sphere->GetOutputPort());
-    Frames->GlobalWarningDisplayOff(); // the two pole points it repairs
+    // The filter warns about the two pole points it repairs: expected here.
+    Frames->AddObserver(vtkCommand::WarningEvent, FrameWarnings);
     Mapper->SetInputConnection(Frames->GetOutputPort());
     Actor->SetMapper(Mapper);
     Actor->GetProperty()->SetColor(1, 1, 1);
@@ -122,6 +126,14 @@ struct Scene
     LookFrom(0, 0);
   }
 
+  /// Turns the planet about its axis (the actor's orientation).
+  void RotatePlanet(double deg)
+  {
+    Rotation = deg;
+    Actor->SetOrientation(0, 0, deg);
+  }
+  double Rotation = 0.0;
+
   void SetLayer(int layer, vtkImageData* image)
   {
     if (!image)
@@ -138,7 +150,7 @@ struct Scene
   void LookFrom(double lonDeg, double latDeg, double distance = 4.4)
   {
     double d[3];
-    GeoDirection(lonDeg, latDeg, d);
+    GeoDirection(lonDeg, latDeg, d, Rotation);
     vtkCamera* cam = Renderer->GetActiveCamera();
     cam->SetFocalPoint(0, 0, 0);
     cam->SetPosition(distance * d[0], distance * d[1], distance * d[2]);
@@ -151,11 +163,59 @@ struct Scene
   void SunFrom(double lonDeg, double latDeg)
   {
     double d[3];
-    GeoDirection(lonDeg, latDeg, d);
+    GeoDirection(lonDeg, latDeg, d, Rotation);
     Sun->SetPosition(26 * d[0], 26 * d[1], 26 * d[2]);
   }
 
   void Render() { Window->Render(); }
+
+  /// A camera and sun placement (geographic degrees).
+  struct View
+  {
+    double Lon, Lat, SunLon, SunLat;
+  };
+
+  /// Replaces the single view by four in a 2x2 grid (row-major from the top
+  /// left), each with its own camera and sun, all drawing the same actor and
+  /// mapper.
+  void UseFourViews(const View views[4])
+  {
+    Window->RemoveRenderer(Renderer);
+    for (int k = 0; k < 4; ++k)
+    {
+      vtkNew<vtkRenderer> ren;
+      const double x = (k % 2) * 0.5, y = (k < 2) ? 0.5 : 0.0;
+      ren->SetViewport(x, y, x + 0.5, y + 0.5);
+      ren->AddActor(Actor);
+      vtkNew<vtkLight> sun;
+      sun->DeepCopy(Sun);
+      double d[3];
+      GeoDirection(views[k].SunLon, views[k].SunLat, d, Rotation);
+      sun->SetPosition(26 * d[0], 26 * d[1], 26 * d[2]);
+      ren->AddLight(sun);
+      GeoDirection(views[k].Lon, views[k].Lat, d, Rotation);
+      vtkCamera* cam = ren->GetActiveCamera();
+      cam->SetFocalPoint(0, 0, 0);
+      cam->SetPosition(4.4 * d[0], 4.4 * d[1], 4.4 * d[2]);
+      cam->SetViewUp(0, 0, 1);
+      cam->SetViewAngle(30);
+      ren->ResetCameraClippingRange();
+      Window->AddRenderer(ren);
+    }
+  }
+
+  /// Loads the bundled Earth layers (day, night, clouds and their mask).
+  bool LoadEarth(int argc, char* argv[])
+  {
+    auto day = ReadImage(argc, argv, "Textures/earth_day.jpg");
+    auto night = ReadImage(argc, argv, "Textures/earth_night.jpg");
+    auto clouds = ReadImage(argc, argv, "Textures/earth_clouds.jpg");
+    SetLayer(vtkPlanetMapper::DAY, day);
+    SetLayer(vtkPlanetMapper::NIGHT, night);
+    SetLayer(vtkPlanetMapper::CLOUDS, clouds);
+    SetLayer(vtkPlanetMapper::CLOUD_MASK, clouds);
+    return day && night && clouds;
+  }
 
   /// The rendered RGB image.
   vtkSmartPointer<vtkImageData> Capture()

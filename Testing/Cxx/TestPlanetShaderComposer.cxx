@@ -1,0 +1,102 @@
+// The composer puts exactly the code of the layers a scene has into the
+// shaders: for every layer subset and light setup, identifiers of absent
+// layers do not appear, those of present layers do, the normal-map shader
+// declares its tangent attribute, and every placeholder is resolved.
+#include "vtkPlanetShaderComposer.h"
+
+#include "vtkNew.h"
+
+#include <iostream>
+#include <set>
+#include <string>
+
+namespace
+{
+int failures = 0;
+
+bool Has(const std::string& code, const char* what)
+{
+  return code.find(what) != std::string::npos;
+}
+
+void Expect(bool ok, const std::string& what)
+{
+  if (!ok)
+  {
+    std::cerr << "FAILED: " << what << "\n";
+    ++failures;
+  }
+}
+} // namespace
+
+int TestPlanetShaderComposer(int, char*[])
+{
+  std::set<std::string> keys;
+  for (int mask = 0; mask < 32; ++mask)
+  {
+    for (int complexity = 0; complexity <= 3; ++complexity)
+    {
+      const int lights = complexity == 0 ? 0 : (complexity == 1 ? 1 : 2);
+      for (int handed = 0; handed < 2; ++handed)
+      {
+        vtkNew<vtkPlanetShaderComposer> c;
+        const bool day = mask & 1, night = mask & 2, clouds = mask & 4, cloudMask = mask & 8,
+                   normal = mask & 16;
+        c->SetDayLayer(day);
+        c->SetNightLayer(night);
+        c->SetCloudLayer(clouds);
+        c->SetCloudMaskLayer(cloudMask);
+        c->SetNormalMapLayer(normal);
+        c->SetTangentsWithHandedness(handed != 0);
+        c->SetLightComplexity(complexity);
+        c->SetNumberOfLights(lights);
+        const std::string vs = c->GetVertexDeclarations() + c->GetVertexImplementation();
+        const std::string fs = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+        const std::string all = vs + fs;
+        const std::string what = "layers " + c->GetKey();
+        const bool relief = normal && complexity > 0;
+
+        Expect(Has(fs, "texture(planetDay") == day, what + ": day sampling iff day layer");
+        Expect(Has(all, "planetNight") == night, what + ": night code iff night layer");
+        Expect(Has(all, "planetCloud") == clouds, what + ": cloud code iff cloud layer");
+        Expect(Has(all, "planetCloudMask") == (clouds && cloudMask),
+          what + ": mask sampling iff mask and clouds");
+        Expect(Has(all, "planetNormal") == relief && Has(all, "Tangent") == relief &&
+            Has(all, "TS") == relief,
+          what + ": normal-map and tangent code iff normal map (and lighting)");
+        Expect(vs.empty() == !relief, what + ": vertex code only for the normal map");
+        if (relief)
+        {
+          Expect(Has(vs, handed ? "in vec4 planetTangentMC;" : "in vec3 planetTangentMC;"),
+            what + ": declares the tangent attribute");
+          Expect(Has(vs, "in vec3 planetBinormalMC;") == !handed,
+            what + ": binormal attribute only without handedness");
+        }
+        Expect(Has(fs, "fragOutput0 = vec4(planetLinearToSRGB(planetColor), opacity);"),
+          what + ": encodes the linear result once");
+        Expect(!Has(all, "@N@") && !Has(all, "//@section"), what + ": placeholders resolved");
+        // per-light code for every light, none for a missing one
+        for (int i = 0; i < 3; ++i)
+        {
+          const std::string name = "planetLightColor" + std::to_string(i);
+          Expect(Has(fs, name.c_str()) == (i < lights), what + ": code for light " + std::to_string(i));
+        }
+        Expect(Has(fs, "lightPositional") == (complexity == 3),
+          what + ": positional code only for positional lights");
+        keys.insert(c->GetKey());
+      }
+    }
+  }
+  // Distinct code, distinct keys: day x night x {no clouds, mask, luminance}
+  // = 12 sets, times {none, T3+B, T4} normal maps for each of the 3 lit setups,
+  // and without the normal map unlit (it needs light): 12 * 3 * 3 + 12 = 120.
+  std::cout << keys.size() << " distinct keys\n";
+  Expect(keys.size() == 120, "keys tell the layer sets apart");
+
+  // Section(): extraction and light index substitution.
+  const char* snippet = "//@section A\nx@N@ = 1;\n//@section B\ny = 2;\n";
+  Expect(vtkPlanetShaderComposer::Section(snippet, "A", 3) == "x3 = 1;\n", "Section A, light 3");
+  Expect(vtkPlanetShaderComposer::Section(snippet, "B") == "y = 2;\n", "Section B");
+  Expect(vtkPlanetShaderComposer::Section(snippet, "C").empty(), "missing section is empty");
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
