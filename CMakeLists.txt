@@ -16,7 +16,8 @@ find_package(MPI COMPONENTS C REQUIRED)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersSources FiltersGeneral ImagingCore IOImage
-  RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
+  CommonSystem
   TestingCore TestingRendering)
 find_package(glm REQUIRED)
 

@@ -1,0 +1,16 @@
+# PlanetViewer: the program a user runs first (interactive, or batch to PNG).
+add_executable(PlanetViewer PlanetViewer.cxx)
+target_link_libraries(PlanetViewer PRIVATE
+  PlanetShading::PlanetShading
+  VTK::FiltersSources VTK::IOImage VTK::InteractionStyle VTK::RenderingAnnotation
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::CommonSystem)
+# The bundled textures: the source tree when run from the build tree; an
+# installed viewer finds <prefix>/share/PlanetShading/textures.
+target_compile_definitions(PlanetViewer PRIVATE
+  "PLANETSHADING_TEXTURE_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/Textures\"")
+vtk_module_autoinit(TARGETS PlanetViewer
+  MODULES PlanetShading::PlanetShading VTK::InteractionStyle VTK::RenderingAnnotation
+          VTK::RenderingFreeType VTK::RenderingOpenGL2)
+install(TARGETS PlanetViewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/Testing/Data/Textures/"
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/PlanetShading/textures")

@@ -1,6 +1,7 @@
 # Unit tests (no OpenGL): the filter's numbers and the shader composition.
 vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestHeightMapToNormalMap.cxx
   TestPlanetShaderComposer.cxx
   TestTangentSpacePlane.cxx
   TestTangentSpaceSphere.cxx

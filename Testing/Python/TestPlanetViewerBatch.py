@@ -1,0 +1,97 @@
+"""PlanetViewer's batch mode: each planet writes a PNG of the asked size whose
+lit disc is centred where the camera looks, with the radius the camera
+distance and view angle give; bad arguments and bad textures exit non-zero
+with a message that names the problem, and write no image.
+
+Usage: TestPlanetViewerBatch.py PLANETVIEWER TEXTURE_DIR TEMP_DIR
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+viewer, textures, temp = sys.argv[1:4]
+os.makedirs(temp, exist_ok=True)
+failures = []
+
+
+def check(ok, what):
+    print(("ok: " if ok else "FAILED: ") + what)
+    if not ok:
+        failures.append(what)
+
+
+def run(*args):
+    return subprocess.run([viewer, *args], capture_output=True, text=True, timeout=300)
+
+
+def disc(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    scalars = image.GetPointData().GetScalars()
+    nc = scalars.GetNumberOfComponents()
+    data = bytes(memoryview(scalars))
+    xs, ys = [], []
+    for i in range(w * h):
+        if max(data[nc * i:nc * i + 3]) > 12:
+            xs.append(i % w)
+            ys.append(i // w)
+    if not xs:
+        return w, h, None, None, 0.0
+    return w, h, sum(xs) / len(xs), sum(ys) / len(ys), math.sqrt(len(xs) / math.pi)
+
+
+for body, distance in (("0", 4.4), ("1", 6.0), ("2", 4.4)):
+    out = os.path.join(temp, "viewer-%s.png" % body)
+    if os.path.exists(out):
+        os.remove(out)
+    # Sun behind the camera: the whole disc is lit.
+    r = run(body, "--offscreen", "--output", out, "--size", "320x240",
+            "--camera", "10,0,%g" % distance, "--sun", "10,0", "--resolution", "64")
+    check(r.returncode == 0 and os.path.getsize(out) > 1000, "planet %s: image written" % body)
+    w, h, cx, cy, radius = disc(out)
+    expected = (h / 2) * math.tan(math.asin(1 / distance)) / math.tan(math.radians(15))
+    print("  %dx%d, disc centre (%s, %s), radius %.1f px, expected %.1f" % (w, h, cx, cy, radius, expected))
+    check((w, h) == (320, 240), "planet %s: size 320x240" % body)
+    check(cx is not None and abs(cx - (w - 1) / 2) < 2 and abs(cy - (h - 1) / 2) < 2,
+          "planet %s: disc centred where the camera looks" % body)
+    check(abs(radius - expected) < 0.03 * expected,
+          "planet %s: disc radius matches the camera distance" % body)
+
+# Bad arguments: non-zero exit, a message, no image.
+bad_out = os.path.join(temp, "viewer-bad.png")
+cases = [
+    (["--bogus"], "unknown argument '--bogus'"),
+    (["--size", "12x9000", "--offscreen", "--output", bad_out], "--size"),
+    (["--camera", "1,2,0.5", "--offscreen", "--output", bad_out], "--camera"),
+    (["--offscreen"], "--offscreen needs --output"),
+    (["3"], "unknown argument '3'"),
+    (["--textures", os.path.join(temp, "nowhere"), "--offscreen", "--output", bad_out], "is not a folder"),
+]
+# A texture folder with a truncated JPEG and one with a file missing.
+broken = os.path.join(temp, "broken-textures")
+shutil.rmtree(broken, ignore_errors=True)
+shutil.copytree(textures, broken)
+with open(os.path.join(textures, "earth_day.jpg"), "rb") as f:
+    data = f.read()
+with open(os.path.join(broken, "earth_day.jpg"), "wb") as f:
+    f.write(data[: len(data) // 3])
+os.remove(os.path.join(broken, "moon_normal.png"))
+cases.append((["0", "--textures", broken, "--offscreen", "--output", bad_out], "earth_day.jpg"))
+cases.append((["1", "--textures", broken, "--offscreen", "--output", bad_out], "missing texture"))
+for args, message in cases:
+    if os.path.exists(bad_out):
+        os.remove(bad_out)
+    r = run(*args)
+    said = r.stderr.strip().splitlines()[0] if r.stderr.strip() else "(nothing)"
+    check(r.returncode != 0 and message in r.stderr and not os.path.exists(bad_out),
+          "%s -> exit %d, says: %s" % (" ".join(args), r.returncode, said))
+
+print("%d passed, %d failed" % (3 * 4 + len(cases) - len(failures), len(failures)))
+sys.exit(1 if failures else 0)
