@@ -261,13 +261,20 @@ public:
 };
 
 /// libjpeg reads a truncated JPEG without an error (it pads the image grey),
-/// so look for the end-of-image marker near the end of the file ourselves.
+/// so look for the end-of-image marker near the end of a JPEG file ourselves.
+/// Files that are not JPEG (by their first bytes) pass.
 bool JPEGLooksComplete(const std::string& file)
 {
   FILE* f = std::fopen(file.c_str(), "rb");
   if (!f)
   {
     return false;
+  }
+  unsigned char magic[2] = { 0, 0 };
+  if (std::fread(magic, 1, 2, f) != 2 || magic[0] != 0xFF || magic[1] != 0xD8)
+  {
+    std::fclose(f);
+    return true;
   }
   std::fseek(f, 0, SEEK_END);
   const long size = std::ftell(f);
@@ -301,9 +308,7 @@ vtkSmartPointer<vtkImageData> ReadTexture(const std::string& dir, const std::str
   {
     throw std::runtime_error("cannot read texture " + file + ": not a PNG or JPEG image (" + what + ")");
   }
-  const std::string ext =
-    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(file));
-  if ((ext == ".jpg" || ext == ".jpeg") && !JPEGLooksComplete(file))
+  if (!JPEGLooksComplete(file))
   {
     throw std::runtime_error("cannot read texture " + file + " (" + what +
       "): truncated JPEG, no end-of-image marker");

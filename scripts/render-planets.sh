@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The main job: set up and build (scripts/setup.sh), then render the Earth,
+# the Moon and Mars with PlanetViewer's batch mode into OUTDIR (default
+# build/renders). `scripts/render-planets.sh docs/images` remakes the pictures
+# of the README and docs/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-build/renders}"
+scripts/setup.sh
+mkdir -p "$out"
+viewer=build/bin/PlanetViewer
+render() {
+  local name=$1
+  shift
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$viewer" "$@" --offscreen --size 800x600 \
+    --output "$out/$name.png"
+}
+# Earth: the seed's sun at (15,15,15), longitude 20 E turned towards it.
+render earth-day 0 --camera 15,20
+render earth-night 0 --camera 20,35 --sun -145,-10
+render earth-terminator 0 --camera -10,25 --sun 80,5
+render moon-sun-east 1 --camera 0,0 --sun 75,0
+render moon-sun-west 1 --camera 0,0 --sun -75,0
+render mars-sun-east 2 --camera -60,10 --sun 15,0
+render mars-sun-west 2 --camera -60,10 --sun -135,0
+echo "Renders are in $out"
