@@ -15,18 +15,34 @@ find_package(MPI COMPONENTS C REQUIRED)
 # Always name components: without them Debian's VTK config asks for Qt.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-  FiltersCore FiltersSources FiltersGeneral ImagingCore IOImage
+  FiltersCore FiltersSources FiltersGeneral ImagingCore IOImage IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
   CommonSystem
   TestingCore TestingRendering)
 find_package(glm REQUIRED)
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
-option(PLANETSHADING_WRAP_PYTHON "Build the Python module 'planetshading'" OFF)
+option(PLANETSHADING_WRAP_PYTHON "Build the Python package 'planetshading'" ON)
+
+# Installed programs, the library and the Python module find the library
+# next to them (bin/../lib, lib, lib/python3/dist-packages/planetshading/../../..).
+set(CMAKE_INSTALL_RPATH
+  "$ORIGIN" "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}" "$ORIGIN/../../..")
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+if (PLANETSHADING_WRAP_PYTHON)
+  # Debian's interpreter, which has vtkmodules (a pyenv shim on PATH does not).
+  if (NOT DEFINED Python3_EXECUTABLE AND EXISTS "/usr/bin/python3")
+    set(Python3_EXECUTABLE "/usr/bin/python3" CACHE FILEPATH "Python 3 with VTK's vtkmodules")
+  endif ()
+  find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
+  # lib/python3/dist-packages on Debian, like python3-vtk9 (the tests need it
+  # before the module is built).
+  vtk_module_python_default_destination(PLANETSHADING_PYTHON_DESTINATION)
+endif ()
 
 vtk_module_scan(
   MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Module/vtk.module"
@@ -46,6 +62,43 @@ vtk_module_build(
   TEST_INPUT_DATA_DIRECTORY  "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data"
   TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data"
   TEST_OUTPUT_DIRECTORY      "${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
+
+if (PLANETSHADING_WRAP_PYTHON)
+  vtk_module_wrap_python(
+    MODULES             ${planetshading_modules}
+    PYTHON_PACKAGE      "planetshading"
+    MODULE_DESTINATION  "${PLANETSHADING_PYTHON_DESTINATION}"
+    CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/PlanetShading"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    INSTALL_EXPORT      PlanetShadingPython
+    INSTALL_HEADERS     OFF
+    TARGET              PlanetShading::PythonModules)
+  # VTK 9.1 writes no __init__.py: the package re-exports the module's classes,
+  # so that `from planetshading import vtkPlanetMapper` works.
+  set(python_init "${CMAKE_BINARY_DIR}/${PLANETSHADING_PYTHON_DESTINATION}/planetshading/__init__.py")
+  file(WRITE "${python_init}"
+    "\"\"\"PlanetShading: tangent frames and layered planet shading for VTK.\"\"\"\n"
+    "from .PlanetShading import *  # noqa: F401,F403\n")
+  install(FILES "${python_init}"
+    DESTINATION "${PLANETSHADING_PYTHON_DESTINATION}/planetshading")
+endif ()
+
+# The CMake package config for find_package(PlanetShading).
+include(CMakePackageConfigHelpers)
+set(config_dir "${CMAKE_INSTALL_LIBDIR}/cmake/PlanetShading")
+if (PLANETSHADING_WRAP_PYTHON)
+  # Relative, so that the package works wherever `cmake --install --prefix` puts it.
+  file(RELATIVE_PATH PLANETSHADING_CONFIG_TO_PYTHON "/prefix/${config_dir}"
+    "/prefix/${PLANETSHADING_PYTHON_DESTINATION}")
+endif ()
+configure_file(Module/PlanetShadingConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/PlanetShadingConfig.cmake" @ONLY)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/PlanetShadingConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
+install(FILES
+  "${CMAKE_BINARY_DIR}/PlanetShadingConfig.cmake"
+  "${CMAKE_BINARY_DIR}/PlanetShadingConfigVersion.cmake"
+  DESTINATION "${config_dir}")
 
 add_subdirectory(Examples)
 add_subdirectory(Testing/Benchmarks)

@@ -14,3 +14,9 @@ vtk_module_autoinit(TARGETS PlanetViewer
 install(TARGETS PlanetViewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/Testing/Data/Textures/"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/PlanetShading/textures")
+
+# TangentFrames: the smallest pipeline, writing a .vtp file.
+add_executable(TangentFrames TangentFrames.cxx)
+target_link_libraries(TangentFrames PRIVATE
+  PlanetShading::PlanetShading VTK::FiltersSources VTK::IOXML)
+vtk_module_autoinit(TARGETS TangentFrames MODULES PlanetShading::PlanetShading VTK::IOXML)

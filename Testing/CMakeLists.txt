@@ -2,7 +2,11 @@ add_subdirectory(Cxx)
 
 # The Python interpreter that sees Debian's vtkmodules (a pyenv shim on PATH
 # does not).
-set(PLANETSHADING_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python 3 with VTK's vtkmodules")
+if (DEFINED Python3_EXECUTABLE)
+  set(PLANETSHADING_PYTHON "${Python3_EXECUTABLE}")
+else ()
+  set(PLANETSHADING_PYTHON "/usr/bin/python3")
+endif ()
 
 # PlanetViewer's batch mode: image size, disc position, errors on bad input.
 add_test(NAME PlanetShading::PlanetViewerBatch
@@ -11,3 +15,35 @@ add_test(NAME PlanetShading::PlanetViewerBatch
           "${CMAKE_BINARY_DIR}/Testing/Temporary/viewer")
 set_tests_properties(PlanetShading::PlanetViewerBatch PROPERTIES
   FAIL_REGULAR_EXPRESSION "FAILED: ")
+
+if (PLANETSHADING_WRAP_PYTHON)
+  set(python_path "${CMAKE_BINARY_DIR}/${PLANETSHADING_PYTHON_DESTINATION}")
+  # The wrapped filter gives the C++ filter's arrays.
+  add_test(NAME PlanetShading::PythonTangentSpace
+    COMMAND "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestTangentSpacePython.py"
+            "$<TARGET_FILE:TangentFrames>" "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
+  # An Earth built in Python matches the C++ test's baseline.
+  add_test(NAME PlanetShading::PythonEarth
+    COMMAND "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPlanetEarthPython.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/TestPlanetEarthDay.png"
+            "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  # The Python example's batch mode.
+  add_test(NAME PlanetShading::PythonViewerExample
+    COMMAND "${PLANETSHADING_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
+            1 --offscreen --size 320x240 --output "${CMAKE_BINARY_DIR}/Testing/Temporary/python-moon.png"
+            --textures "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures")
+  set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonEarth
+    PlanetShading::PythonViewerExample PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${python_path}"
+    FAIL_REGULAR_EXPRESSION "FAILED: ;Traceback")
+
+  # Install into a fresh prefix; a downstream project finds it with
+  # find_package and runs; the installed Python package imports.
+  add_test(NAME PlanetShading::InstallDownstream
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Install/run-install-test.sh"
+            "${CMAKE_BINARY_DIR}" "${CMAKE_BINARY_DIR}/Testing/Temporary/install"
+            "${PLANETSHADING_PYTHON}")
+  set_tests_properties(PlanetShading::InstallDownstream PROPERTIES
+    FAIL_REGULAR_EXPRESSION "FAILED")
+endif ()

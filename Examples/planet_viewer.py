@@ -1,0 +1,190 @@
+#!/usr/bin/env python3
+"""planet_viewer.py: the Python twin of PlanetViewer's pipeline.
+
+    planet_viewer.py [0|1|2] [--offscreen] [--output FILE.png] [--size WxH]
+                     [--camera LON,LAT[,DIST]] [--sun LON,LAT] [--rotation DEG]
+                     [--night-gain G] [--textures DIR] [--resolution N]
+
+0 the Earth with all four layers, 1 the Moon normal-mapped, 2 Mars
+normal-mapped (relief derived from its albedo). Run it with Debian's
+/usr/bin/python3 and PYTHONPATH pointing at the built or installed
+`planetshading` package, e.g.
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/planet_viewer.py 1
+"""
+import argparse
+import math
+import os
+import sys
+
+from planetshading import vtkHeightMapToNormalMap, vtkPlanetMapper, vtkTangentSpaceFilter
+from vtkmodules.vtkFiltersSources import vtkTexturedSphereSource
+from vtkmodules.vtkIOImage import vtkImageReader2Factory, vtkPNGWriter
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkRenderWindow,
+                                         vtkRenderWindowInteractor, vtkRenderer,
+                                         vtkTexture, vtkWindowToImageFilter)
+import vtkmodules.vtkInteractionStyle  # noqa: F401  (trackball camera)
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL implementation)
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DEFAULT_TEXTURES = os.path.join(HERE, "..", "Testing", "Data", "Textures")
+
+
+def numbers(text, count, sep=","):
+    try:
+        values = [float(v) for v in text.split(sep)]
+    except ValueError:
+        raise argparse.ArgumentTypeError("expected numbers separated by '%s', got '%s'" % (sep, text))
+    if len(values) not in count or not all(math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError("expected %s numbers, got '%s'" % (" or ".join(map(str, count)), text))
+    return values
+
+
+def parse(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("body", nargs="?", type=int, choices=(0, 1, 2), default=0)
+    p.add_argument("--offscreen", action="store_true")
+    p.add_argument("--output")
+    p.add_argument("--size", type=lambda t: [int(v) for v in numbers(t, (2,), "x")], default=[800, 600])
+    p.add_argument("--camera", type=lambda t: numbers(t, (2, 3)), default=[-25.0, 20.0])
+    p.add_argument("--sun", type=lambda t: numbers(t, (2,)))
+    p.add_argument("--rotation", type=float, default=45.0 - 180.0 - 20.0)
+    p.add_argument("--night-gain", type=float, default=3.0)
+    p.add_argument("--textures", default=os.environ.get("PLANETSHADING_TEXTURES", DEFAULT_TEXTURES))
+    p.add_argument("--resolution", type=int, default=256)
+    args = p.parse_args(argv)
+    if args.offscreen and not args.output:
+        p.error("--offscreen needs --output FILE.png")
+    if args.output and not args.output.lower().endswith(".png"):
+        p.error("--output must name a .png file")
+    if not os.path.isdir(args.textures):
+        p.error("--textures: '%s' is not a folder" % args.textures)
+    return args
+
+
+def read_image(folder, name, what):
+    path = os.path.join(folder, name)
+    if not os.path.isfile(path):
+        sys.exit("planet_viewer.py: missing texture %s (%s)" % (path, what))
+    reader = vtkImageReader2Factory.CreateImageReader2(path)
+    if reader is None:
+        sys.exit("planet_viewer.py: cannot read texture %s: not a PNG or JPEG image (%s)" % (path, what))
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def texture(image):
+    t = vtkTexture()
+    t.SetInputData(image)
+    return t
+
+
+def geo_direction(lon, lat, rotation):
+    lon, lat = math.radians(lon + 180.0 + rotation), math.radians(lat)
+    return (math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat))
+
+
+def build(args):
+    sphere = vtkTexturedSphereSource()
+    sphere.SetRadius(1.0)
+    sphere.SetThetaResolution(2 * args.resolution)
+    sphere.SetPhiResolution(args.resolution)
+    frames = vtkTangentSpaceFilter()  # tangents, binormals and normals
+    frames.GlobalWarningDisplayOff()  # the uv sphere's two pole points are repaired
+    frames.SetInputConnection(sphere.GetOutputPort())
+    mapper = vtkPlanetMapper()
+    mapper.SetInputConnection(frames.GetOutputPort())
+    mapper.SetNightLightGain(args.night_gain)
+    planet = vtkActor()
+    planet.SetMapper(mapper)
+    planet.SetOrientation(0, 0, args.rotation)
+    prop = planet.GetProperty()
+    prop.SetColor(1, 1, 1)  # the seed's white material
+    prop.SetAmbient(0.0)
+    prop.SetDiffuse(1.0)
+    prop.SetSpecular(0.15 if args.body == 0 else 0.0)
+    prop.SetSpecularPower(30)
+    d = args.textures
+    layers = {}
+    if args.body == 0:
+        clouds = texture(read_image(d, "earth_clouds.jpg", "Earth cloud colour and density"))
+        layers = {vtkPlanetMapper.DAY: texture(read_image(d, "earth_day.jpg", "Earth day colour")),
+                  vtkPlanetMapper.NIGHT: texture(read_image(d, "earth_night.jpg", "Earth city lights")),
+                  vtkPlanetMapper.CLOUDS: clouds, vtkPlanetMapper.CLOUD_MASK: clouds}
+    elif args.body == 1:
+        layers = {vtkPlanetMapper.DAY: texture(read_image(d, "moon_color.jpg", "Moon colour")),
+                  vtkPlanetMapper.NORMAL_MAP: texture(read_image(d, "moon_normal.png", "Moon normal map"))}
+        mapper.SetNormalMapGreenUp(False)  # Stellarium's map: green points down the image
+    else:
+        colour = read_image(d, "mars_color.jpg", "Mars colour")
+        relief = vtkHeightMapToNormalMap()  # albedo as a height proxy: no Mars normal map is packaged
+        relief.SetInputData(colour)
+        relief.SetHeightScale(0.004)
+        relief.Update()
+        layers = {vtkPlanetMapper.DAY: texture(colour), vtkPlanetMapper.NORMAL_MAP: texture(relief.GetOutput())}
+    for layer, t in layers.items():
+        vtkPlanetMapper.SetLayerTexture(prop, layer, t)
+
+    sun = vtkLight()
+    sun.SetLightTypeToSceneLight()
+    sun.SetPositional(True)
+    sun.SetConeAngle(180)
+    if args.sun:
+        x, y, z = geo_direction(args.sun[0], args.sun[1], args.rotation)
+        sun.SetPosition(26 * x, 26 * y, 26 * z)
+    else:
+        sun.SetPosition(15, 15, 15)  # the seed's sun
+    sun.SetFocalPoint(0, 0, 0)
+    renderer = vtkRenderer()
+    renderer.AddActor(planet)
+    renderer.AddLight(sun)
+    renderer.SetBackground(0, 0, 0)
+    distance = args.camera[2] if len(args.camera) == 3 else 4.4
+    x, y, z = geo_direction(args.camera[0], args.camera[1], args.rotation)
+    camera = renderer.GetActiveCamera()
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(distance * x, distance * y, distance * z)
+    camera.SetViewUp(0, 0, 1)
+    camera.SetViewAngle(30)
+    renderer.ResetCameraClippingRange()
+    window = vtkRenderWindow()
+    window.SetSize(*args.size)
+    window.SetMultiSamples(0)
+    window.AddRenderer(renderer)
+    return window, mapper, (frames, sphere, layers)
+
+
+def write_png(window, path):
+    window.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    writer = vtkPNGWriter()
+    writer.SetInputConnection(grab.GetOutputPort())
+    partial = path + ".partial"  # never a half-written image under the real name
+    writer.SetFileName(partial)
+    writer.Write()
+    os.replace(partial, path)
+    print("wrote %s (%dx%d)" % (path, *window.GetSize()))
+
+
+def main(argv):
+    args = parse(argv)
+    window, mapper, keep = build(args)
+    if args.offscreen:
+        window.SetOffScreenRendering(1)
+        write_png(window, args.output)
+        print("layers:", mapper.GetLayerKey())
+        return 0
+    interactor = vtkRenderWindowInteractor()
+    interactor.SetRenderWindow(window)
+    window.Render()
+    if args.output:
+        write_png(window, args.output)
+    interactor.Start()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,8 @@
+# A downstream project that uses an installed PlanetShading with find_package.
+cmake_minimum_required(VERSION 3.12)
+project(PlanetShadingDownstream C CXX)
+find_package(PlanetShading REQUIRED)
+find_package(VTK REQUIRED COMPONENTS FiltersSources RenderingOpenGL2)
+add_executable(downstream downstream.cxx)
+target_link_libraries(downstream PRIVATE PlanetShading::PlanetShading VTK::FiltersSources)
+vtk_module_autoinit(TARGETS downstream MODULES PlanetShading::PlanetShading VTK::RenderingOpenGL2)

@@ -1,0 +1,53 @@
+"""The Python-wrapped vtkTangentSpaceFilter gives the same arrays, bit for bit,
+as the C++ pipeline (the TangentFrames example, which writes a .vtp), with the
+same defaults, and its options work from Python.
+
+Usage: TestTangentSpacePython.py TANGENTFRAMES TEMP_DIR
+"""
+import os
+import subprocess
+import sys
+
+from planetshading import vtkTangentSpaceFilter
+from vtkmodules.vtkFiltersSources import vtkTexturedSphereSource
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+program, temp = sys.argv[1:3]
+os.makedirs(temp, exist_ok=True)
+vtp = os.path.join(temp, "frames-cxx.vtp")
+subprocess.run([program, vtp, "48", "24"], check=True, capture_output=True)
+reader = vtkXMLPolyDataReader()
+reader.SetFileName(vtp)
+reader.Update()
+cxx = reader.GetOutput().GetPointData()
+
+sphere = vtkTexturedSphereSource()
+sphere.SetThetaResolution(48)
+sphere.SetPhiResolution(24)
+frames = vtkTangentSpaceFilter()
+frames.GlobalWarningDisplayOff()
+frames.SetInputConnection(sphere.GetOutputPort())
+frames.Update()
+py = frames.GetOutput().GetPointData()
+
+failures = 0
+for name in ("Tangents", "Binormals", "Normals"):
+    # the sphere source's normals are unnamed: compare the NORMALS attribute
+    a, b = (py.GetNormals(), cxx.GetNormals()) if name == "Normals" else (py.GetArray(name), cxx.GetArray(name))
+    same = a is not None and b is not None and bytes(memoryview(a)) == bytes(memoryview(b))
+    print(("ok: " if same else "FAILED: ") + "%s identical in Python and C++ (%d tuples)"
+          % (name, a.GetNumberOfTuples() if a else 0))
+    failures += not same
+
+frames.TangentsWithHandednessOn()
+frames.ComputeBinormalsOff()
+frames.SetWeightingToUniform()
+frames.Update()
+out = frames.GetOutput().GetPointData()
+options = (out.GetArray("Tangents").GetNumberOfComponents() == 4
+           and out.GetArray("Binormals") is None and frames.GetWeighting() == 0
+           and frames.GetNumberOfPointsRepairedFromNeighbors() == 2)
+print(("ok: " if options else "FAILED: ") + "options and counts from Python")
+failures += not options
+print("%d passed, %d failed" % (4 - failures, failures))
+sys.exit(1 if failures else 0)
