@@ -1,0 +1,320 @@
+// RenderBenchmark: frame times of vtkPlanetMapper's layer sets against VTK's
+// stock mapper with one texture and VTK 9.1's built-in normal mapping, on the
+// same mesh, in one run; then image error against run time for sphere
+// tessellations of the normal-mapped Moon against a 2048x1024 reference.
+// Prints Markdown tables. Needs an X server (xvfb-run -a).
+//
+// Usage: RenderBenchmark TEXTURE_DIR [--quick]
+#include "vtkPlanetMapper.h"
+#include "vtkTangentSpaceFilter.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkImageData.h"
+#include "vtkImageReader2.h"
+#include "vtkImageReader2Factory.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTexture.h"
+#include "vtkTexturedSphereSource.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+vtkSmartPointer<vtkTexture> Texture(const std::string& dir, const char* name, bool srgb)
+{
+  const std::string file = dir + "/" + name;
+  vtkSmartPointer<vtkImageReader2> reader =
+    vtkSmartPointer<vtkImageReader2>::Take(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
+  if (!reader)
+  {
+    std::fprintf(stderr, "cannot read %s\n", file.c_str());
+    std::exit(1);
+  }
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  auto t = vtkSmartPointer<vtkTexture>::New();
+  t->SetInputData(reader->GetOutput());
+  t->InterpolateOn();
+  t->MipmapOn();
+  t->SetUseSRGBColorSpace(srgb);
+  return t;
+}
+
+vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
+{
+  vtkNew<vtkTexturedSphereSource> s;
+  s->SetRadius(1.0);
+  s->SetThetaResolution(theta);
+  s->SetPhiResolution(phi);
+  vtkNew<vtkTangentSpaceFilter> frames;
+  frames->SetInputConnection(s->GetOutputPort());
+  frames->GlobalWarningDisplayOff();
+  frames->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->ShallowCopy(frames->GetOutput());
+  return pd;
+}
+
+/// One window per run (X servers limit how many GLX windows come and go);
+/// each variant gets a fresh actor in it.
+struct Scene
+{
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkRenderWindow> Window;
+  vtkSmartPointer<vtkActor> Actor;
+  vtkNew<vtkLight> Sun;
+
+  Scene()
+  {
+    Sun->SetLightTypeToSceneLight();
+    Sun->SetPositional(true);
+    Sun->SetConeAngle(180);
+    Sun->SetPosition(20, 12, 8);
+    Sun->SetFocalPoint(0, 0, 0);
+    Renderer->AddLight(Sun);
+    vtkCamera* cam = Renderer->GetActiveCamera();
+    cam->SetPosition(3.2, 1.5, 1.0);
+    cam->SetFocalPoint(0, 0, 0);
+    cam->SetViewUp(0, 0, 1);
+    cam->SetViewAngle(30);
+    Window->SetOffScreenRendering(1);
+    Window->SetMultiSamples(0);
+    Window->AddRenderer(Renderer);
+  }
+
+  vtkActor* NewActor(int w, int h)
+  {
+    if (Actor)
+    {
+      Renderer->RemoveActor(Actor);
+      Actor->ReleaseGraphicsResources(Window);
+    }
+    Actor = vtkSmartPointer<vtkActor>::New();
+    Actor->GetProperty()->SetAmbient(0.0);
+    Actor->GetProperty()->SetDiffuse(1.0);
+    Actor->GetProperty()->SetSpecular(0.1);
+    Renderer->AddActor(Actor);
+    Renderer->ResetCameraClippingRange();
+    Window->SetSize(w, h);
+    return Actor;
+  }
+
+  void Frame()
+  {
+    Window->Render();
+    vtkOpenGLRenderWindow::SafeDownCast(Window)->WaitForCompletion();
+  }
+};
+
+struct Timing
+{
+  double FirstMs, MedianMs;
+};
+
+Timing Time(Scene& s, int frames)
+{
+  const auto t0 = Clock::now();
+  s.Frame();
+  const double first = Ms(t0, Clock::now());
+  for (int i = 0; i < 3; ++i)
+  {
+    s.Frame();
+  }
+  std::vector<double> ms;
+  for (int i = 0; i < frames; ++i)
+  {
+    // Turn the planet a little so that every frame really draws.
+    s.Actor->RotateZ(0.5);
+    const auto a = Clock::now();
+    s.Frame();
+    ms.push_back(Ms(a, Clock::now()));
+  }
+  std::sort(ms.begin(), ms.end());
+  return { first, ms[ms.size() / 2] };
+}
+
+vtkSmartPointer<vtkImageData> Grab(vtkRenderWindow* w)
+{
+  vtkNew<vtkWindowToImageFilter> g;
+  g->SetInput(w);
+  g->SetInputBufferTypeToRGB();
+  g->ReadFrontBufferOff();
+  g->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(g->GetOutput());
+  return image;
+}
+
+void Difference(vtkImageData* a, vtkImageData* b, double& mean, double& rms, double& over8)
+{
+  auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
+  auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
+  const vtkIdType n = a->GetNumberOfPoints() * 3;
+  double sum = 0, sq = 0;
+  vtkIdType count = 0;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double d = std::abs(int(pa[i]) - int(pb[i]));
+    sum += d;
+    sq += d * d;
+    count += d > 8;
+  }
+  mean = sum / n;
+  rms = std::sqrt(sq / n);
+  over8 = 100.0 * count / n;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "Usage: RenderBenchmark TEXTURE_DIR [--quick]\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  const bool quick = argc > 2 && std::strcmp(argv[2], "--quick") == 0;
+  const int frames = quick ? 5 : 40;
+  const int theta = 512, phi = 256;
+  auto mesh = Sphere(theta, phi);
+  auto day = Texture(dir, "earth_day.jpg", true);
+  auto night = Texture(dir, "earth_night.jpg", true);
+  auto clouds = Texture(dir, "earth_clouds.jpg", true);
+  auto mask = Texture(dir, "earth_clouds.jpg", false);
+  auto moon = Texture(dir, "moon_color.jpg", true);
+  auto moonNormal = Texture(dir, "moon_normal.png", false);
+
+  struct Variant
+  {
+    const char* Name;
+    std::function<vtkSmartPointer<vtkMapper>(vtkActor*)> Setup;
+  };
+  const std::vector<Variant> variants = {
+    { "stock vtkOpenGLPolyDataMapper, 1 texture",
+      [&](vtkActor* a) {
+        auto m = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+        a->SetTexture(day);
+        return m;
+      } },
+    { "vtkPlanetMapper day only",
+      [&](vtkActor* a) {
+        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
+        return m;
+      } },
+    { "vtkPlanetMapper full Earth (4 layers)",
+      [&](vtkActor* a) {
+        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::CLOUDS, clouds);
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::CLOUD_MASK, mask);
+        return m;
+      } },
+    { "vtkPlanetMapper Moon, normal-mapped",
+      [&](vtkActor* a) {
+        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, moon);
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NORMAL_MAP, moonNormal);
+        m->SetNormalMapGreenUp(false);
+        return m;
+      } },
+    { "VTK 9.1 built-in normal mapping (normalTex + our tangents)",
+      [&](vtkActor* a) {
+        auto m = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+        a->SetTexture(moon);
+        a->GetProperty()->SetNormalTexture(moonNormal);
+        return m;
+      } },
+  };
+
+  std::printf("Mesh: vtkTexturedSphereSource %dx%d (%lld triangles) with vtkTangentSpaceFilter frames\n\n",
+    theta, phi, static_cast<long long>(mesh->GetNumberOfPolys()));
+  std::printf("| variant | size | first frame ms (compile + upload) | median frame ms | frames |\n");
+  std::printf("|---|---|---|---|---|\n");
+  const int sizes[2][2] = { { 800, 600 }, { 1920, 1080 } };
+  double median[5][2];
+  Scene scene;
+  for (int s = 0; s < 2; ++s)
+  {
+    for (std::size_t v = 0; v < variants.size(); ++v)
+    {
+      vtkActor* actor = scene.NewActor(sizes[s][0], sizes[s][1]);
+      auto mapper = variants[v].Setup(actor);
+      mapper->SetInputDataObject(mesh);
+      actor->SetMapper(mapper);
+      const Timing t = Time(scene, frames);
+      median[v][s] = t.MedianMs;
+      std::printf("| %s | %dx%d | %.1f | %.2f | %d |\n", variants[v].Name, sizes[s][0], sizes[s][1],
+        t.FirstMs, t.MedianMs, frames);
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\n| ratio (same run) | 800x600 | 1920x1080 | target |\n|---|---|---|---|\n");
+  std::printf("| day only / stock | %.2f | %.2f | <= 1.1 |\n", median[1][0] / median[0][0],
+    median[1][1] / median[0][1]);
+  std::printf("| full Earth / stock | %.2f | %.2f | <= 1.5 |\n", median[2][0] / median[0][0],
+    median[2][1] / median[0][1]);
+  std::printf("| Moon / VTK built-in normal mapping | %.2f | %.2f | <= 1.2 |\n",
+    median[3][0] / median[4][0], median[3][1] / median[4][1]);
+
+  // Error against run time: the normal map carries the detail, so how coarse
+  // can the sphere be? Reference: 2048x1024.
+  std::printf("\nMoon, normal-mapped, 800x600: image difference against a 2048x1024 sphere\n\n");
+  std::printf("| sphere | triangles | median frame ms | mean abs diff (levels) | RMS | %% values off by > 8 |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  auto render = [&](int th, int ph, double& ms, long long& tris) {
+    auto sphere = Sphere(th, ph);
+    tris = sphere->GetNumberOfPolys();
+    vtkNew<vtkPlanetMapper> m;
+    m->SetInputDataObject(sphere);
+    m->SetNormalMapGreenUp(false);
+    vtkActor* actor = scene.NewActor(800, 600);
+    actor->SetMapper(m);
+    vtkPlanetMapper::SetLayerTexture(actor->GetProperty(), vtkPlanetMapper::DAY, moon);
+    vtkPlanetMapper::SetLayerTexture(actor->GetProperty(), vtkPlanetMapper::NORMAL_MAP, moonNormal);
+    ms = Time(scene, quick ? 3 : 15).MedianMs;
+    actor->SetOrientation(0, 0, 0);
+    scene.Frame();
+    return Grab(scene.Window);
+  };
+  double refMs = 0;
+  long long refTris = 0;
+  auto reference = render(2048, 1024, refMs, refTris);
+  const int levels[][2] = { { 32, 16 }, { 64, 32 }, { 128, 64 }, { 256, 128 }, { 512, 256 }, { 1024, 512 } };
+  for (const auto& l : levels)
+  {
+    double ms = 0, mean = 0, rms = 0, over = 0;
+    long long tris = 0;
+    auto image = render(l[0], l[1], ms, tris);
+    Difference(image, reference, mean, rms, over);
+    std::printf("| %dx%d | %lld | %.2f | %.3f | %.3f | %.3f |\n", l[0], l[1], tris, ms, mean, rms, over);
+    std::fflush(stdout);
+  }
+  std::printf("| 2048x1024 (reference) | %lld | %.2f | 0 | 0 | 0 |\n", refTris, refMs);
+  return 0;
+}
