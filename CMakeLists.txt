@@ -23,6 +23,11 @@ find_package(glm REQUIRED)
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PLANETSHADING_WRAP_PYTHON "Build the Python package 'planetshading'" ON)
+option(PLANETSHADING_FUZZ "Build the libFuzzer target (needs clang)" OFF)
+if (PLANETSHADING_FUZZ)
+  # Coverage feedback for the fuzzer from the module's own code.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif ()
 
 # Installed programs, the library and the Python module find the library
 # next to them (bin/../lib, lib, lib/python3/dist-packages/planetshading/../../..).
@@ -102,3 +107,6 @@ install(FILES
 
 add_subdirectory(Examples)
 add_subdirectory(Testing/Benchmarks)
+if (PLANETSHADING_FUZZ)
+  add_subdirectory(Testing/Fuzz)
+endif ()

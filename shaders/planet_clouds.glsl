@@ -1,5 +1,6 @@
 //@section FSImpl
-  // Clouds, lit by the geometric normal (diffuse only).
+  // Clouds, lit by the geometric normal (diffuse only); one read of the texture.
+  vec4 planetCloud = texture(planetClouds, tcoordVCVSOutput);
   vec3 planetCloudLight = vec3(0.0);
 //@section FSUnlit
   planetCloudLight = vec3(1.0);
@@ -8,13 +9,11 @@
 //@section FSDensityMask
   float planetCloudDensity = texture(planetCloudMask, tcoordVCVSOutput).r;
 //@section FSDensityAlpha
-  float planetCloudDensity = texture(planetClouds, tcoordVCVSOutput).a;
+  float planetCloudDensity = planetCloud.a;
 //@section FSDensityLuminance
   // luminance of the stored (sRGB) values: a grey texture's value is its density
-  float planetCloudDensity = dot(planetLinearToSRGB(texture(planetClouds, tcoordVCVSOutput).rgb),
-    vec3(0.2126, 0.7152, 0.0722));
+  float planetCloudDensity = dot(planetLinearToSRGB(planetCloud.rgb), vec3(0.2126, 0.7152, 0.0722));
 //@section FSComposite
   // Density 1 hides surface and city lights, density 0 leaves them untouched.
-  vec3 planetCloudColor = texture(planetClouds, tcoordVCVSOutput).rgb
-    * (ambientColor + diffuseColor * planetCloudLight);
+  vec3 planetCloudColor = planetCloud.rgb * (ambientColor + diffuseColor * planetCloudLight);
   planetColor = mix(planetColor, planetCloudColor, clamp(planetCloudDensity, 0.0, 1.0));

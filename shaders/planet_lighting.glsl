@@ -1,9 +1,16 @@
 //@section FSDec
 // PlanetShading: lighting helpers. Colours are linear here.
+// Linear to sRGB. Above the linear toe it uses Ian Taylor's fit with three
+// square roots (within 0.0002 of 1.055 c^(1/2.4) - 0.055), which costs less
+// than pow() on a software rasteriser.
 vec3 planetLinearToSRGB(vec3 c)
 {
   c = clamp(c, 0.0, 1.0);
-  return mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(vec3(0.0031308), c));
+  vec3 s1 = sqrt(c);
+  vec3 s2 = sqrt(s1);
+  vec3 s3 = sqrt(s2);
+  vec3 curve = 0.662002687 * s1 + 0.684122060 * s2 - 0.323583601 * s3 - 0.0225411470 * c;
+  return mix(12.92 * c, curve, step(vec3(0.0031308), c));
 }
 
 // Blinn-Phong for one light: n, l and v are unit vectors (normal, towards the

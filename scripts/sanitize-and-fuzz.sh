@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# The sanitizer and fuzzing stage: builds the module, the C++ tests and the
+# libFuzzer target with clang 14, AddressSanitizer and UndefinedBehaviorSanitizer
+# in build-asan/, runs the unit tests and rendering tests under Xvfb, then
+# fuzzes vtkTangentSpaceFilter for FUZZ_SECONDS (default 60) from the committed
+# corpus. Installs clang-14 and libclang-rt-14-dev with apt when missing.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh > /dev/null
+missing=()
+for p in clang-14 libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DPLANETSHADING_WRAP_PYTHON=OFF -DPLANETSHADING_FUZZ=ON > build-asan.configure.log
+cmake --build build-asan -j "${PLANETSHADING_JOBS:-2}" --target PlanetShadingCxxTests FuzzTangentSpace
+
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+export LSAN_OPTIONS="suppressions=$PWD/Testing/Sanitizers/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir build-asan --output-on-failure -j 2 \
+  -R "PlanetShadingCxx-"
+
+corpus="build-asan/fuzz-corpus"
+mkdir -p "$corpus"
+./build-asan/bin/FuzzTangentSpace -max_total_time="${FUZZ_SECONDS:-60}" -timeout=10 \
+  -print_final_stats=1 "$corpus" Testing/Fuzz/corpus
