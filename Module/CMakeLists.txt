@@ -32,5 +32,10 @@ vtk_module_add_module(PlanetShading::PlanetShading
   SOURCES         ${shader_sources}
   PRIVATE_HEADERS ${shader_headers})
 
+# sqrt() as one instruction in the tangent maths (errno is never read).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(vtkTangentSpaceFilter.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+endif ()
+
 # GLM is header-only and used only inside the .cxx files.
 vtk_module_link(PlanetShading::PlanetShading PRIVATE glm::glm)

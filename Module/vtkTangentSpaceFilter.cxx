@@ -32,6 +32,13 @@
 
 vtkStandardNewMacro(vtkTangentSpaceFilter);
 
+// The per-triangle helpers are small and hot: make sure they are inlined.
+#if defined(__GNUC__) || defined(__clang__)
+#define PLANET_INLINE inline __attribute__((always_inline))
+#else
+#define PLANET_INLINE inline
+#endif
+
 namespace
 {
 using glm::dvec2;
@@ -163,26 +170,33 @@ enum RepairFlags : std::uint8_t
   SEEN_NEGATIVE = 16
 };
 
-bool IsFinite(const dvec3& v)
+PLANET_INLINE bool IsFinite(const dvec3& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-bool IsFinite(const dvec2& v)
+PLANET_INLINE bool IsFinite(const dvec2& v)
 {
   return std::isfinite(v.x) && std::isfinite(v.y);
 }
 
+dvec3 SafeNormalizeScaled(const dvec3& v);
+
 /// Unit vector, or zero when the input has no usable direction. Very small
 /// and very large vectors are scaled by their largest component first, so
 /// 1e-30 and 1e+30 inputs normalise exactly.
-inline dvec3 SafeNormalize(const dvec3& v)
+PLANET_INLINE dvec3 SafeNormalize(const dvec3& v)
 {
   const double l2 = glm::dot(v, v);
   if (l2 > 1e-280 && l2 < 1e280)
   {
     return v * (1.0 / std::sqrt(l2));
   }
+  return SafeNormalizeScaled(v);
+}
+
+dvec3 SafeNormalizeScaled(const dvec3& v)
+{
   if (!IsFinite(v))
   {
     return dvec3(0.0);
@@ -194,6 +208,27 @@ inline dvec3 SafeNormalize(const dvec3& v)
   }
   const dvec3 s = v / m;
   return s / std::sqrt(glm::dot(s, s));
+}
+
+/// atan2(y, x) for y >= 0 (an angle in [0, pi]) to about 1e-7 rad: a minimax
+/// polynomial for atan on [0, 1] (Abramowitz-Stegun style) instead of libm's
+/// atan2, which cost a fifth of the run time. Used only for angle weights,
+/// where such an error is far below what changes a tangent.
+PLANET_INLINE double AngleFromSinCos(double y, double x)
+{
+  const double ax = std::abs(x);
+  const bool steep = y > ax;
+  const double t = steep ? ax / y : (ax > 0 ? y / ax : 0.0);
+  const double t2 = t * t;
+  double a = t *
+    (0.99999932 +
+      t2 * (-0.33329856 + t2 * (0.19946536 + t2 * (-0.13908534 + t2 * (0.09642004 +
+                                                  t2 * (-0.05590988 + t2 * (0.02186123 - t2 * 0.00405404)))))));
+  if (steep)
+  {
+    a = 0.5 * M_PI - a;
+  }
+  return x < 0 ? M_PI - a : a;
 }
 
 /// Deterministic unit vector perpendicular to a unit n.
@@ -560,9 +595,9 @@ TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t, bool withTan
       // The angle between edges a and b is atan2(|a x b|, a.b), and |a x b| is
       // twice the area for every pair of the triangle's edges.
       const dvec3 e12 = p2 - p1;
-      f.CornerWeight[0] = std::atan2(area2, glm::dot(e1, e2));
-      f.CornerWeight[1] = std::atan2(area2, -glm::dot(e1, e12));
-      f.CornerWeight[2] = std::atan2(area2, glm::dot(e2, e12));
+      f.CornerWeight[0] = AngleFromSinCos(area2, glm::dot(e1, e2));
+      f.CornerWeight[1] = AngleFromSinCos(area2, -glm::dot(e1, e12));
+      f.CornerWeight[2] = AngleFromSinCos(area2, glm::dot(e2, e12));
       break;
     }
   }

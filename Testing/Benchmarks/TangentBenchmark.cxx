@@ -208,6 +208,7 @@ int main(int argc, char* argv[])
     vtkSmartPointer<vtkPolyData> Mesh;
     bool Analytic;
     int Repeats;
+    bool Large = false; // only the default mode and VTK's, 2 threads
   };
   std::vector<Case> cases;
   if (quick)
@@ -224,17 +225,29 @@ int main(int argc, char* argv[])
   cases.push_back({ "stiff: det=0 triangles", WithZeroDeterminants(stiffBase), false, 3 });
   cases.push_back({ "stiff: scale 1e-20", Scaled(stiffBase, 1e-20), true, 3 });
   cases.push_back({ "stiff: scale 1e+20", Scaled(stiffBase, 1e20), true, 3 });
+  if (!quick)
+  {
+    cases.push_back({ "sphere 4096x2048 (16.8M triangles)", Sphere(4096, 2048), true, 1, true });
+  }
 
   std::printf("| case | method | threads | median ms | Mtri/s | mean err deg | max err deg | "
-              "NaN | zero | peak MiB |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+              "NaN | zero | peak MiB | bytes/tri |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Case& c : cases)
   {
     const double ntri = static_cast<double>(c.Mesh->GetNumberOfPolys());
     for (const Method& m : methods)
     {
+      if (c.Large && m.Name != "ours Angle (default)" && m.Name != "vtkPolyDataTangents")
+      {
+        continue;
+      }
       for (int threads : { 1, 2 })
       {
+        if (c.Large && threads == 1)
+        {
+          continue;
+        }
         vtkSMPTools::Initialize(threads);
         Stats s;
         std::vector<double> ms;
@@ -251,11 +264,11 @@ int main(int argc, char* argv[])
         s.MedianMs = ms[ms.size() / 2];
         s.Mtris = ntri / (s.MedianMs * 1e3);
         Measure(out, c.Analytic, s);
-        std::printf("| %s | %s | %d | %.1f | %.1f | %s | %s | %lld | %lld | %.0f |\n",
+        std::printf("| %s | %s | %d | %.1f | %.1f | %s | %s | %lld | %lld | %.0f | %.0f |\n",
           c.Name.c_str(), m.Name.c_str(), threads, s.MedianMs, s.Mtris,
           c.Analytic ? std::to_string(s.MeanErr).c_str() : "-",
           c.Analytic ? std::to_string(s.MaxErr).c_str() : "-", static_cast<long long>(s.NaNs),
-          static_cast<long long>(s.Zeros), s.PeakMiB);
+          static_cast<long long>(s.Zeros), s.PeakMiB, s.PeakMiB * 1048576.0 / ntri);
         std::fflush(stdout);
       }
     }
