@@ -14,6 +14,9 @@
 #include "vtkTexture.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <vector>
 
 vtkStandardNewMacro(vtkPlanetMapper);
 
@@ -43,6 +46,27 @@ bool Insert(vtkShader* shader, const char* tag, const std::string& code, bool ke
   }
   shader->SetSource(source);
   return true;
+}
+/// The source lines a GLSL compiler log points at ("0:LINE(COL): ..."), quoted.
+std::string QuoteErrorLines(const std::string& source, const std::string& log)
+{
+  std::vector<std::string> lines;
+  std::istringstream in(source);
+  for (std::string line; std::getline(in, line);)
+  {
+    lines.push_back(line);
+  }
+  std::ostringstream quoted;
+  std::istringstream errors(log);
+  for (std::string e; std::getline(errors, e);)
+  {
+    unsigned long n = 0;
+    if (std::sscanf(e.c_str(), "%*d:%lu(", &n) == 1 && n >= 1 && n <= lines.size())
+    {
+      quoted << "  line " << n << ": " << lines[n - 1] << "\n";
+    }
+  }
+  return quoted.str();
 }
 } // namespace
 
@@ -83,6 +107,11 @@ void vtkPlanetMapper::SetLayerTexture(vtkProperty* property, int layer, vtkTextu
   texture->InterpolateOn();
   texture->MipmapOn();
   texture->RepeatOn();
+  if (property->GetTexture(name) == texture)
+  {
+    return;
+  }
+  property->RemoveTexture(name); // replacing: no "exists, will be replaced" warning
   property->SetTexture(name, texture);
 }
 
@@ -187,6 +216,14 @@ void vtkPlanetMapper::UpdateLayers(vtkActor* act)
     {
       // vtkSetMacro: modifies the texture only when the value changes.
       textures[layer]->SetUseSRGBColorSpace(IsColourLayer(layer));
+      // VTK maps non-8-bit images through a lookup table (false colours) unless
+      // told that the scalars are the colours.
+      vtkImageData* image = textures[layer]->GetInput();
+      vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+      if (scalars && scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+      {
+        textures[layer]->SetColorModeToDirectScalars();
+      }
     }
   }
 
@@ -287,6 +324,11 @@ void vtkPlanetMapper::ReplaceShaderValues(
   c->SetLightComplexity(info.LastLightComplexity);
   c->SetNumberOfLights(info.LastLightCount);
   const std::string layers = c->GetKey();
+  if (!this->LayerCodeCompiles(layers))
+  {
+    this->Superclass::ReplaceShaderValues(shaders, ren, act); // VTK's own shading
+    return;
+  }
   vtkShader* vs = shaders[vtkShader::Vertex];
   vtkShader* fs = shaders[vtkShader::Fragment];
 
@@ -310,6 +352,36 @@ void vtkPlanetMapper::ReplaceShaderValues(
   {
     Insert(vs, "//VTK::Light::Impl", vsImpl, true, layers, this);
   }
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetMapper::GetLayerSelfCheckShader()
+{
+  return this->Composer->GetSelfCheckFragmentShader();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPlanetMapper::LayerCodeCompiles(const std::string& key)
+{
+  auto known = this->CompiledKeys.find(key);
+  if (known != this->CompiledKeys.end())
+  {
+    return known->second;
+  }
+  vtkNew<vtkShader> check;
+  check->SetType(vtkShader::Fragment);
+  check->SetSource(this->GetLayerSelfCheckShader());
+  const bool ok = check->Compile();
+  if (!ok)
+  {
+    vtkErrorMacro("The fragment shader for the layers " << key << " does not compile: "
+                                                        << check->GetError()
+                                                        << QuoteErrorLines(check->GetSource(), check->GetError())
+                                                        << "Drawing with VTK's own shading instead.");
+  }
+  check->Cleanup();
+  this->CompiledKeys[key] = ok;
+  return ok;
 }
 
 //------------------------------------------------------------------------------

@@ -154,6 +154,15 @@ protected:
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  /**
+   * Compiles the layer code of a new layer set once on its own (the
+   * composer's self-check shader), because VTK 9.1 crashes on a program that
+   * does not compile. When it fails: one error with the layer set and the
+   * compiler's log, and this layer set is drawn with VTK's own shading.
+   */
+  bool LayerCodeCompiles(const std::string& key);
+  /// The self-check shader of the layers (the composer's; a seam for tests).
+  virtual std::string GetLayerSelfCheckShader();
 
   /// Finds the layers of this render and prepares textures and attributes.
   void UpdateLayers(vtkActor* act);
@@ -174,6 +183,7 @@ protected:
   int MappedTangents = 0; // 0 none, 3 tangents + binormals, 4 tangents with handedness
   std::string LastWarning;
   std::map<const vtkOpenGLHelper*, std::string> BuiltKeys;
+  std::map<std::string, bool> CompiledKeys; // layer set -> its code compiles
 
 private:
   vtkPlanetMapper(const vtkPlanetMapper&) = delete;

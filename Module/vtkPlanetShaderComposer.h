@@ -95,6 +95,14 @@ public:
   std::string GetFragmentImplementation() const;
   ///@}
 
+  /**
+   * A complete GLSL 1.50 fragment shader around the layer code, with
+   * stand-ins for the variables VTK's template provides: compiling it checks
+   * the layer code alone, before VTK builds its program (9.1 crashes on a
+   * program that does not compile).
+   */
+  std::string GetSelfCheckFragmentShader() const;
+
   /// Names the layer set and lights ("day+night+clouds(mask)|lights 3x1"):
   /// equal keys give equal code.
   std::string GetKey() const;

@@ -10,7 +10,8 @@ vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
 # Rendering tests that measure pixels instead of comparing with a baseline.
 vtk_add_test_cxx(PlanetShadingCxxTests property_tests
   NO_VALID NO_OUTPUT
-  TestPlanetLayerProperties.cxx)
+  TestPlanetLayerProperties.cxx
+  TestPlanetMapperRobustness.cxx)
 
 # Image regression tests: each compares against Testing/Data/Baseline/<name>.png
 # and fails when the baseline is missing.

@@ -135,7 +135,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   filter->SetSplitMirroredVertices(flags & 8);
   filter->SetWeldSeams(flags & 16);
   filter->SetTangentsWithHandedness(flags & 32);
-  filter->GetExecutive()->GlobalWarningDisplayOff();
   filter->Update();
   vtkPolyData* out = filter->GetOutput();
   vtkDataArray* tangents = out->GetPointData()->GetArray("Tangents");

@@ -1,0 +1,200 @@
+// vtkPlanetMapper on awkward input, measured on pixels and messages:
+// - a texture larger than GL_MAX_TEXTURE_SIZE (VTK resamples it);
+// - cloud masks with 1, 3 and 4 channels, and 16-bit and float images;
+// - a mesh without normals (day only: VTK's derivative normals);
+// - the render window closed and opened again (resources released, same image);
+// - a shader that fails to compile: one error naming the layer set and quoting
+//   the failing line, and VTK's own shading instead of a crash.
+#include "PlanetTestScene.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkShader.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkUnsignedShortArray.h"
+
+using namespace planet_test;
+
+namespace
+{
+int failures = 0;
+
+void Expect(bool ok, const std::string& what)
+{
+  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
+  failures += ok ? 0 : 1;
+}
+
+vtkSmartPointer<vtkImageData> Constant(int nc, int value)
+{
+  return MakeImage(8, 4, nc, [=](double, double, unsigned char* p) {
+    for (int k = 0; k < nc; ++k)
+    {
+      p[k] = static_cast<unsigned char>(k == 3 ? 255 : value);
+    }
+  });
+}
+
+const unsigned char* Pixel(vtkImageData* image, int x, int y)
+{
+  return static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+}
+
+/// A mapper whose layer code has an error, as a broken snippet would.
+class BrokenMapper : public vtkPlanetMapper
+{
+public:
+  static BrokenMapper* New();
+  vtkTypeMacro(BrokenMapper, vtkPlanetMapper);
+
+protected:
+  std::string GetLayerSelfCheckShader() override
+  {
+    std::string code = this->Superclass::GetLayerSelfCheckShader();
+    return code.insert(code.rfind('}'), "  planetColor = undefinedThing;\n");
+  }
+};
+vtkStandardNewMacro(BrokenMapper);
+
+void HugeTexture()
+{
+  Scene s(160, 160, 32);
+  s.LookFrom(0, 0);
+  s.SunFrom(0, 0);
+  s.Render();
+  const int maxSize =
+    vtkTextureObject::GetMaximumTextureSize(vtkOpenGLRenderWindow::SafeDownCast(s.Window));
+  std::cout << "  GL_MAX_TEXTURE_SIZE " << maxSize << "\n";
+  s.SetLayer(vtkPlanetMapper::DAY, MakeImage(maxSize + 64, 4, 3, [](double, double, unsigned char* p) {
+    p[0] = 200;
+    p[1] = 100;
+    p[2] = 50;
+  }));
+  auto image = s.Capture();
+  const unsigned char* c = Pixel(image, 80, 80);
+  std::cout << "  centre " << int(c[0]) << " " << int(c[1]) << " " << int(c[2]) << "\n";
+  Expect(std::abs(c[0] - 200) <= 3 && std::abs(c[1] - 100) <= 3 && std::abs(c[2] - 50) <= 3,
+    "a texture wider than GL_MAX_TEXTURE_SIZE is drawn (resampled), not black");
+}
+
+void MaskChannels()
+{
+  Scene s(120, 120, 32);
+  s.LookFrom(0, 0);
+  s.SunFrom(30, 0);
+  s.SetLayer(vtkPlanetMapper::DAY, Constant(3, 40));
+  s.SetLayer(vtkPlanetMapper::CLOUDS, Constant(3, 230));
+  vtkSmartPointer<vtkImageData> reference;
+  for (int nc : { 1, 3, 4 })
+  {
+    s.SetLayer(vtkPlanetMapper::CLOUD_MASK, Constant(nc, 128));
+    auto image = s.Capture();
+    if (!reference)
+    {
+      reference = image;
+      continue;
+    }
+    Expect(MaxDifference(image, reference, 0) <= 1,
+      "a " + std::to_string(nc) + "-channel mask gives the 1-channel mask's image");
+  }
+  // 16 bits: 32896 / 65535 = 128 / 255.
+  auto wide = vtkSmartPointer<vtkImageData>::New();
+  wide->SetDimensions(8, 4, 1);
+  wide->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+  for (vtkIdType i = 0; i < 32; ++i)
+  {
+    wide->GetPointData()->GetScalars()->SetTuple1(i, 32896);
+  }
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, wide);
+  auto sixteen = s.Capture();
+  Expect(MaxDifference(sixteen, reference, 0) <= 2, "a 16-bit mask reads as its value / 65535");
+  auto real = vtkSmartPointer<vtkImageData>::New();
+  real->SetDimensions(8, 4, 1);
+  real->AllocateScalars(VTK_FLOAT, 1);
+  for (vtkIdType i = 0; i < 32; ++i)
+  {
+    real->GetPointData()->GetScalars()->SetTuple1(i, 128.0 / 255.0);
+  }
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, real);
+  auto floating = s.Capture();
+  Expect(MaxDifference(floating, reference, 0) <= 2, "a float mask in [0, 1] reads as its value");
+}
+
+void NoNormals()
+{
+  Scene s(160, 160, 64);
+  s.LookFrom(0, 0);
+  s.SunFrom(0, 0);
+  s.SetLayer(vtkPlanetMapper::DAY, Constant(3, 180));
+  auto with = s.Capture();
+  vtkNew<vtkPlanetMapper> bare;
+  vtkNew<vtkPolyData> noNormals;
+  s.Sphere->Update();
+  noNormals->ShallowCopy(s.Sphere->GetOutput());
+  noNormals->GetPointData()->SetNormals(nullptr);
+  bare->SetInputData(noNormals);
+  s.Actor->SetMapper(bare);
+  auto without = s.Capture();
+  const int c = Pixel(without, 80, 80)[0];
+  std::cout << "  centre with normals " << int(Pixel(with, 80, 80)[0]) << ", without " << c << "\n";
+  Expect(std::abs(c - Pixel(with, 80, 80)[0]) <= 3, "a mesh without normals is lit (facet normals)");
+}
+
+void CloseAndReopen()
+{
+  Scene s(160, 160, 32);
+  s.LookFrom(0, 0);
+  s.SunFrom(40, 0);
+  s.SetLayer(vtkPlanetMapper::DAY, Constant(3, 180));
+  s.SetLayer(vtkPlanetMapper::NIGHT, Constant(3, 255));
+  auto before = s.Capture();
+  s.Window->Finalize(); // closes the window: releases textures, buffers, programs
+  auto after = s.Capture();
+  Expect(MaxDifference(before, after, 0) == 0, "closed and reopened, the same image");
+}
+
+void CompileFailure()
+{
+  // An observer takes the error (VTK's logger would print it as a test failure).
+  vtkNew<vtkTest::ErrorObserver> errors;
+  vtkSmartPointer<vtkImageData> image;
+  std::string t;
+  {
+    Scene s(64, 64, 16);
+    vtkNew<BrokenMapper> broken;
+    broken->AddObserver(vtkCommand::ErrorEvent, errors);
+    broken->SetInputConnection(s.Frames->GetOutputPort());
+    s.Actor->SetMapper(broken);
+    s.LookFrom(0, 0);
+    s.SunFrom(0, 0);
+    s.SetLayer(vtkPlanetMapper::DAY, Constant(3, 180));
+    s.SetLayer(vtkPlanetMapper::NIGHT, Constant(3, 255));
+    image = s.Capture();
+    t = errors->GetErrorMessage();
+    errors->Clear();
+    s.Render(); // the failed layer set is not compiled again
+  }
+  t += errors->GetErrorMessage();
+  const std::size_t ours = t.find("The fragment shader for the layers day+night|lights 3x1 does not compile");
+  Expect(ours != std::string::npos, "the error names the layer set");
+  Expect(ours != std::string::npos && t.find("undefinedThing", ours) != std::string::npos &&
+      t.find("(", ours) != std::string::npos,
+    "... and carries the compiler's message with the line");
+  Expect(ours != std::string::npos && t.find("The fragment shader", ours + 1) == std::string::npos,
+    "reported once, not every frame");
+  Expect(t.find("line 103: ") != std::string::npos && t.find("planetColor = undefinedThing") != std::string::npos,
+    "... quoting the failing line");
+  Expect(Pixel(image, 32, 32)[0] > 0, "no crash: drawn with VTK's own shading instead");
+}
+} // namespace
+
+int TestPlanetMapperRobustness(int, char*[])
+{
+  HugeTexture();
+  MaskChannels();
+  NoNormals();
+  CloseAndReopen();
+  CompileFailure();
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
