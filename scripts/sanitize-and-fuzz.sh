@@ -30,7 +30,12 @@ cmake --build build-asan -j "${PLANETSHADING_JOBS:-2}" --target PlanetShadingCxx
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$PWD/Testing/Sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir build-asan --output-on-failure -j 2 \
+# Mesa's DRI driver is dlopen()ed and unloaded before LeakSanitizer looks: the
+# blocks its static data still points to (2 x 56 bytes per GL context) then show
+# up as leaks from "<unknown module>". Keeping the driver loaded makes them
+# reachable again, so the report stays clean without suppressing anything.
+dri=$(ls /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so 2>/dev/null || true)
+LD_PRELOAD="${dri}" xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir build-asan --output-on-failure -j 2 \
   -R "PlanetShadingCxx-"
 
 corpus="build-asan/fuzz-corpus"

@@ -141,6 +141,20 @@ void NoNormals()
   Expect(std::abs(c - Pixel(with, 80, 80)[0]) <= 3, "a mesh without normals is lit (facet normals)");
 }
 
+void MaskWithoutClouds()
+{
+  Scene s(96, 96, 16);
+  s.SetLayer(vtkPlanetMapper::DAY, Constant(3, 180));
+  auto plain = s.Capture();
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  s.Mapper->AddObserver(vtkCommand::WarningEvent, warnings);
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, Constant(1, 255));
+  auto masked = s.Capture();
+  Expect(warnings->GetWarningMessage().find("without a cloud texture") != std::string::npos &&
+      !s.Mapper->GetLayerUsed(vtkPlanetMapper::CLOUD_MASK) && MaxDifference(plain, masked, 0) == 0,
+    "a cloud mask without clouds: a warning, and ignored");
+}
+
 void CloseAndReopen()
 {
   Scene s(160, 160, 32);
@@ -194,6 +208,7 @@ int TestPlanetMapperRobustness(int, char*[])
   HugeTexture();
   MaskChannels();
   NoNormals();
+  MaskWithoutClouds();
   CloseAndReopen();
   CompileFailure();
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;

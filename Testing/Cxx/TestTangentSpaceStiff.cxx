@@ -284,6 +284,16 @@ int TestTangentSpaceStiff(int, char*[])
     noCells->SetPolys(nullptr);
     ExpectError(noCells, "no polygons", "points but no cells");
 
+    auto onlyVertsAndLines = MakeGrid(3, 3);
+    onlyVertsAndLines->SetPolys(nullptr);
+    vtkNew<vtkCellArray> verts, lines;
+    const vtkIdType v[3] = { 0, 1, 2 }, l[2] = { 3, 4 };
+    verts->InsertNextCell(3, v);
+    lines->InsertNextCell(2, l);
+    onlyVertsAndLines->SetVerts(verts);
+    onlyVertsAndLines->SetLines(lines);
+    ExpectError(onlyVertsAndLines, "(1 verts, 1 lines)", "only verts and lines");
+
     auto flat = MakeGrid(3, 3);
     flat->GetPointData()->GetTCoords()->Fill(0.25);
     ExpectError(flat, "None of the 8 triangles", "det = 0 everywhere");

@@ -83,8 +83,11 @@ with open(os.path.join(textures, "earth_day.jpg"), "rb") as f:
 with open(os.path.join(broken, "earth_day.jpg"), "wb") as f:
     f.write(data[: len(data) // 3])
 os.remove(os.path.join(broken, "moon_normal.png"))
+with open(os.path.join(broken, "mars_color.jpg"), "wb") as f:
+    f.write(b"this is not an image")
 cases.append((["0", "--textures", broken, "--offscreen", "--output", bad_out], "earth_day.jpg"))
 cases.append((["1", "--textures", broken, "--offscreen", "--output", bad_out], "missing texture"))
+cases.append((["2", "--textures", broken, "--offscreen", "--output", bad_out], "not a PNG or JPEG image"))
 for args, message in cases:
     if os.path.exists(bad_out):
         os.remove(bad_out)
