@@ -750,7 +750,17 @@ void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
   {
     size <<= 1;
   }
-  std::vector<vtkIdType> slots(size, -1);
+  // Slots hold a tag (high hash bits) and point + 1 (0 = empty), in huge
+  // pages: the table is larger than the caches, and the tag avoids reading the
+  // stored point's position on most collisions.
+  struct Slot
+  {
+    std::uint32_t Tag;
+    std::uint32_t Point1;
+  };
+  const bool small = n < (vtkIdType(1) << 32) - 1;
+  ZeroedArray<Slot> slots(small ? size : 0);
+  std::vector<vtkIdType> wide(small ? 0 : size, -1); // more than 4G points
   std::vector<std::pair<vtkIdType, vtkIdType>> pairs; // (first point there, other point)
   for (vtkIdType v = 0; v < n; ++v)
   {
@@ -763,18 +773,37 @@ void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
       static_cast<std::uint64_t>(q[1]) * 0xC2B2AE3D27D4EB4Full ^
       static_cast<std::uint64_t>(q[2]) * 0x165667B19E3779F9ull;
     h ^= h >> 29;
-    for (std::size_t s = h & (size - 1);; s = (s + 1) & (size - 1))
+    const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
+    for (std::size_t i = h & (size - 1);; i = (i + 1) & (size - 1))
     {
-      if (slots[s] < 0)
+      vtkIdType other;
+      if (small)
       {
-        slots[s] = v;
-        break;
+        if (slots[i].Point1 == 0)
+        {
+          slots[i] = { tag, static_cast<std::uint32_t>(v + 1) };
+          break;
+        }
+        if (slots[i].Tag != tag)
+        {
+          continue;
+        }
+        other = static_cast<vtkIdType>(slots[i].Point1) - 1;
+      }
+      else
+      {
+        if (wide[i] < 0)
+        {
+          wide[i] = v;
+          break;
+        }
+        other = wide[i];
       }
       std::int64_t o[3];
-      CellOrigin(slots[s], o);
+      CellOrigin(other, o);
       if (o[0] == q[0] && o[1] == q[1] && o[2] == q[2])
       {
-        pairs.emplace_back(slots[s], v);
+        pairs.emplace_back(other, v);
         break;
       }
     }

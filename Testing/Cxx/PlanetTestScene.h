@@ -29,7 +29,9 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <string>
@@ -231,6 +233,35 @@ struct Scene
     return image;
   }
 };
+
+/// Failed checks of this test program.
+inline int& Failures()
+{
+  static int failures = 0;
+  return failures;
+}
+
+/// Prints and counts one check.
+inline void Expect(bool ok, const std::string& what)
+{
+  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
+  Failures() += ok ? 0 : 1;
+}
+
+inline const unsigned char* Pixel(vtkImageData* image, int x, int y)
+{
+  return static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+}
+
+/// Whether pixel (x, y) is within `tolerance` levels of (r, g, b); prints it.
+inline bool PixelNear(vtkImageData* image, int x, int y, int r, int g, int b, int tolerance)
+{
+  const unsigned char* c = Pixel(image, x, y);
+  std::cout << "  pixel (" << x << ", " << y << ") = " << int(c[0]) << " " << int(c[1]) << " "
+            << int(c[2]) << ", want " << r << " " << g << " " << b << "\n";
+  return std::abs(c[0] - r) <= tolerance && std::abs(c[1] - g) <= tolerance &&
+    std::abs(c[2] - b) <= tolerance;
+}
 
 /// Largest per-channel difference of two equally sized RGB captures, and the
 /// number of pixels that differ by more than `tolerance` levels.

@@ -19,14 +19,6 @@ using namespace planet_test;
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
-
 vtkSmartPointer<vtkImageData> Constant(int r, int g, int b)
 {
   return MakeImage(8, 4, 3, [=](double, double, unsigned char* p) {
@@ -39,11 +31,6 @@ vtkSmartPointer<vtkImageData> Constant(int r, int g, int b)
 vtkSmartPointer<vtkImageData> ConstantGrey(int v)
 {
   return MakeImage(8, 4, 1, [=](double, double, unsigned char* p) { p[0] = static_cast<unsigned char>(v); });
-}
-
-const unsigned char* Pixel(vtkImageData* image, int x, int y)
-{
-  return static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
 }
 
 double SRGBToLinear(double c)
@@ -175,9 +162,7 @@ void Colour()
   s.SunFrom(0, 0); // the sun behind the camera: N.L = 1 at the centre
   s.SetLayer(vtkPlanetMapper::DAY, Constant(200, 120, 60));
   auto image = s.Capture();
-  const unsigned char* c = Pixel(image, 100, 100);
-  std::cout << "  centre " << int(c[0]) << " " << int(c[1]) << " " << int(c[2]) << "\n";
-  Expect(std::abs(c[0] - 200) <= 2 && std::abs(c[1] - 120) <= 2 && std::abs(c[2] - 60) <= 2,
+  Expect(PixelNear(image, 100, 100, 200, 120, 60, 2),
     "a fully lit texel (diffuse 1) reproduces the day colour within 2 levels");
 }
 
@@ -300,5 +285,5 @@ int TestPlanetLayerProperties(int, char*[])
   Colour();
   NormalMaps();
   LayerChanges();
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

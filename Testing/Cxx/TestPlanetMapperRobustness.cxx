@@ -18,14 +18,6 @@ using namespace planet_test;
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool ok, const std::string& what)
-{
-  std::cout << (ok ? "ok: " : "FAILED: ") << what << "\n";
-  failures += ok ? 0 : 1;
-}
-
 vtkSmartPointer<vtkImageData> Constant(int nc, int value)
 {
   return MakeImage(8, 4, nc, [=](double, double, unsigned char* p) {
@@ -34,11 +26,6 @@ vtkSmartPointer<vtkImageData> Constant(int nc, int value)
       p[k] = static_cast<unsigned char>(k == 3 ? 255 : value);
     }
   });
-}
-
-const unsigned char* Pixel(vtkImageData* image, int x, int y)
-{
-  return static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
 }
 
 /// A mapper whose layer code has an error, as a broken snippet would.
@@ -72,9 +59,7 @@ void HugeTexture()
     p[2] = 50;
   }));
   auto image = s.Capture();
-  const unsigned char* c = Pixel(image, 80, 80);
-  std::cout << "  centre " << int(c[0]) << " " << int(c[1]) << " " << int(c[2]) << "\n";
-  Expect(std::abs(c[0] - 200) <= 3 && std::abs(c[1] - 100) <= 3 && std::abs(c[2] - 50) <= 3,
+  Expect(PixelNear(image, 80, 80, 200, 100, 50, 3),
     "a texture wider than GL_MAX_TEXTURE_SIZE is drawn (resampled), not black");
 }
 
@@ -211,5 +196,5 @@ int TestPlanetMapperRobustness(int, char*[])
   MaskWithoutClouds();
   CloseAndReopen();
   CompileFailure();
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
