@@ -43,9 +43,13 @@
  * the Get...() methods below. The tests are scale-free, so coordinates scaled by
  * 1e-30 or 1e+30 give the same frames as at scale 1.
  *
- * Choice of the default weighting: see docs/benchmarks.md for the error
- * against run time table. Angle weighting has the lowest error on uv spheres
- * at a run time close to the others, so it is the default.
+ * Choice of the default weighting (docs/benchmarks.md has the error against
+ * run time table): on a 1024x512 uv sphere Angle weighting has a mean error of
+ * 0.000059 deg against the analytic tangent, 7x less than Uniform and Area
+ * (0.00041 deg), and a maximum of 0.0005 deg (0.0028), for 40-55 % more run
+ * time. Frames that look right matter more here than the last millisecond, so
+ * Angle is the default; Uniform with WeldSeams and SplitMirroredVertices off is
+ * the fastest setting.
  *
  * Threading: the per-triangle and per-vertex work runs through vtkSMPTools;
  * the accumulation happens in a fixed triangle order, so the result is

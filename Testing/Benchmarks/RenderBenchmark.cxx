@@ -254,25 +254,73 @@ int main(int argc, char* argv[])
 
   std::printf("Mesh: vtkTexturedSphereSource %dx%d (%lld triangles) with vtkTangentSpaceFilter frames\n\n",
     theta, phi, static_cast<long long>(mesh->GetNumberOfPolys()));
-  std::printf("| variant | size | first frame ms (compile + upload) | median frame ms | frames |\n");
+  std::printf("| variant | size | first frame ms (compile + upload at 800x600; resize at 1920x1080) | median frame ms | frames |\n");
   std::printf("|---|---|---|---|---|\n");
   const int sizes[2][2] = { { 800, 600 }, { 1920, 1080 } };
+  // All variants live in one window, one visible at a time, and the frames
+  // are interleaved round-robin: the machine's noise then hits every variant
+  // alike, which the ratios need.
   double median[5][2];
   Scene scene;
+  std::vector<vtkSmartPointer<vtkActor>> actors;
+  std::vector<vtkSmartPointer<vtkMapper>> mappers;
+  for (const Variant& v : variants)
+  {
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->GetProperty()->SetAmbient(0.0);
+    actor->GetProperty()->SetDiffuse(1.0);
+    actor->GetProperty()->SetSpecular(0.1);
+    auto mapper = v.Setup(actor);
+    mapper->SetInputDataObject(mesh);
+    actor->SetMapper(mapper);
+    actor->VisibilityOff();
+    scene.Renderer->AddActor(actor);
+    actors.push_back(actor);
+    mappers.push_back(mapper);
+  }
+  scene.Renderer->ResetCameraClippingRange();
+  auto show = [&](std::size_t k) {
+    for (std::size_t j = 0; j < actors.size(); ++j)
+    {
+      actors[j]->SetVisibility(j == k);
+    }
+    actors[k]->RotateZ(0.5); // every frame really draws
+  };
   for (int s = 0; s < 2; ++s)
   {
+    scene.Window->SetSize(sizes[s][0], sizes[s][1]);
+    std::vector<double> first(variants.size());
+    std::vector<std::vector<double>> ms(variants.size());
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
-      vtkActor* actor = scene.NewActor(sizes[s][0], sizes[s][1]);
-      auto mapper = variants[v].Setup(actor);
-      mapper->SetInputDataObject(mesh);
-      actor->SetMapper(mapper);
-      const Timing t = Time(scene, frames);
-      median[v][s] = t.MedianMs;
+      show(v);
+      const auto t0 = Clock::now();
+      scene.Frame(); // shader compile (first size only) and uploads
+      first[v] = Ms(t0, Clock::now());
+      scene.Frame();
+    }
+    for (int f = 0; f < frames; ++f)
+    {
+      for (std::size_t v = 0; v < variants.size(); ++v)
+      {
+        show(v);
+        const auto a = Clock::now();
+        scene.Frame();
+        ms[v].push_back(Ms(a, Clock::now()));
+      }
+    }
+    for (std::size_t v = 0; v < variants.size(); ++v)
+    {
+      std::sort(ms[v].begin(), ms[v].end());
+      median[v][s] = ms[v][ms[v].size() / 2];
       std::printf("| %s | %dx%d | %.1f | %.2f | %d |\n", variants[v].Name, sizes[s][0], sizes[s][1],
-        t.FirstMs, t.MedianMs, frames);
+        first[v], median[v][s], frames);
       std::fflush(stdout);
     }
+  }
+  for (auto& a : actors)
+  {
+    scene.Renderer->RemoveActor(a);
   }
   std::printf("\n| ratio (same run) | 800x600 | 1920x1080 | target |\n|---|---|---|---|\n");
   std::printf("| day only / stock | %.2f | %.2f | <= 1.1 |\n", median[1][0] / median[0][0],
