@@ -528,26 +528,28 @@ TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t, bool withTan
   const vtkIdType* c = Tris.Corners + 3 * t;
   const dvec3 p0 = Position(c[0]), p1 = Position(c[1]), p2 = Position(c[2]);
   const dvec2 t0 = TCoord(c[0]), t1 = TCoord(c[1]), t2 = TCoord(c[2]);
-  if (!IsFinite(p0) || !IsFinite(p1) || !IsFinite(p2) || !IsFinite(t0) || !IsFinite(t1) ||
-    !IsFinite(t2))
+  // x - x is 0 for finite x and NaN for NaN or Inf: one test for all inputs.
+  const dvec3 pz = (p0 - p0) + (p1 - p1) + (p2 - p2);
+  const dvec2 tz = (t0 - t0) + (t1 - t1) + (t2 - t2);
+  if (!std::isfinite(pz.x + pz.y + pz.z + tz.x + tz.y))
   {
     return f;
-  }
-  double facing = 1.0;
-  if (InN)
-  {
-    const dvec3 n0 = InputNormal(c[0]), n1 = InputNormal(c[1]), n2 = InputNormal(c[2]);
-    if (!IsFinite(n0) || !IsFinite(n1) || !IsFinite(n2))
-    {
-      return f;
-    }
-    facing = glm::dot(n0 + n1 + n2, glm::cross(p1 - p0, p2 - p0));
   }
   const dvec3 e1 = p1 - p0, e2 = p2 - p0;
   const dvec3 n = glm::cross(e1, e2);
   if (!IsFinite(n))
   {
     return f; // finite coordinates near DBL_MAX can still overflow
+  }
+  double facing = 1.0;
+  if (InN)
+  {
+    const dvec3 normalSum = InputNormal(c[0]) + InputNormal(c[1]) + InputNormal(c[2]);
+    if (!IsFinite(normalSum))
+    {
+      return f;
+    }
+    facing = glm::dot(normalSum, n);
   }
   f.State = TriangleFrame::DEGENERATE;
   const double area2 = std::sqrt(glm::dot(n, n));
@@ -762,19 +764,33 @@ void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
   ZeroedArray<Slot> slots(small ? size : 0);
   std::vector<vtkIdType> wide(small ? 0 : size, -1); // more than 4G points
   std::vector<std::pair<vtkIdType, vtkIdType>> pairs; // (first point there, other point)
+  // The cells' hashes in parallel (0 marks a point that is not finite); the
+  // insertion below is sequential, in point order, so the groups are the same
+  // whatever the number of threads.
+  ZeroedArray<std::uint64_t> hashes(n);
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType v = begin; v < end; ++v)
+    {
+      std::int64_t q[3];
+      if (IsFinite(CellOrigin(v, q)))
+      {
+        std::uint64_t h = static_cast<std::uint64_t>(q[0]) * 0x9E3779B97F4A7C15ull ^
+          static_cast<std::uint64_t>(q[1]) * 0xC2B2AE3D27D4EB4Full ^
+          static_cast<std::uint64_t>(q[2]) * 0x165667B19E3779F9ull;
+        h ^= h >> 29;
+        hashes[v] = h | 1; // never 0
+      }
+    }
+  });
   for (vtkIdType v = 0; v < n; ++v)
   {
-    std::int64_t q[3];
-    if (!IsFinite(CellOrigin(v, q)))
+    const std::uint64_t h = hashes[v];
+    if (h == 0)
     {
       continue;
     }
-    std::uint64_t h = static_cast<std::uint64_t>(q[0]) * 0x9E3779B97F4A7C15ull ^
-      static_cast<std::uint64_t>(q[1]) * 0xC2B2AE3D27D4EB4Full ^
-      static_cast<std::uint64_t>(q[2]) * 0x165667B19E3779F9ull;
-    h ^= h >> 29;
     const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
-    for (std::size_t i = h & (size - 1);; i = (i + 1) & (size - 1))
+    for (std::size_t i = (h >> 1) & (size - 1);; i = (i + 1) & (size - 1))
     {
       vtkIdType other;
       if (small)
@@ -799,7 +815,8 @@ void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
         }
         other = wide[i];
       }
-      std::int64_t o[3];
+      std::int64_t q[3], o[3];
+      CellOrigin(v, q);
       CellOrigin(other, o);
       if (o[0] == q[0] && o[1] == q[1] && o[2] == q[2])
       {
