@@ -470,9 +470,22 @@ public:
       return;
     }
     Enabled[layer] = !Enabled[layer];
-    vtkPlanetMapper::SetLayerTexture(
-      Actor->GetProperty(), layer, Enabled[layer] ? Layers[layer].Get() : nullptr);
+    ApplyLayer(layer);
+    if (layer == vtkPlanetMapper::CLOUDS)
+    {
+      ApplyLayer(vtkPlanetMapper::CLOUD_MASK); // a mask means nothing without clouds
+    }
     UpdateLegend();
+  }
+
+  void ApplyLayer(int layer)
+  {
+    bool on = Enabled[layer];
+    if (layer == vtkPlanetMapper::CLOUD_MASK)
+    {
+      on = on && Enabled[vtkPlanetMapper::CLOUDS];
+    }
+    vtkPlanetMapper::SetLayerTexture(Actor->GetProperty(), layer, on ? Layers[layer].Get() : nullptr);
   }
 
   void Rotate(double deg)
