@@ -24,7 +24,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DPLANETSHADING_WRAP_PYTHON=OFF -DPLANETSHADING_FUZZ=ON > "${TMPDIR:-/tmp}/planetshading-asan-configure.log"
+  -DPLANETSHADING_WRAP_PYTHON=OFF -DPLANETSHADING_FUZZ=ON > "${TMPDIR:-/tmp}/planetshading-asan-configure.log" ||
+  { cat "${TMPDIR:-/tmp}/planetshading-asan-configure.log"; exit 1; }
 cmake --build build-asan -j "${PLANETSHADING_JOBS:-2}" --target PlanetShadingCxxTests FuzzTangentSpace
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
