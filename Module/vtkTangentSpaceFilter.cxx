@@ -27,7 +27,6 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
-#include <tuple>
 #include <vector>
 
 vtkStandardNewMacro(vtkTangentSpaceFilter);
