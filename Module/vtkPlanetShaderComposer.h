@@ -6,7 +6,7 @@
  * given which layers a scene has (day colour, night lights, clouds with or
  * without a density mask, normal map) and VTK's lighting complexity and light
  * count, it returns the GLSL that vtkPlanetMapper inserts into VTK's polydata
- * shader templates. The code comes from the snippets in shaders/*.glsl,
+ * shader templates. The code comes from the snippets in the shaders/ folder,
  * embedded at build time; a layer that is off contributes no code at all.
  *
  * The vertex code goes at `//VTK::Light::Dec` and `//VTK::Light::Impl` of the
