@@ -359,7 +359,9 @@ public:
     Sphere->SetThetaResolution(2 * o.Resolution);
     Sphere->SetPhiResolution(o.Resolution);
     Frames->SetInputConnection(Sphere->GetOutputPort());
-    Frames->GlobalWarningDisplayOff(); // the uv sphere's two pole points are repaired
+    // The uv sphere's two pole points are repaired: expected, so that warning
+    // is taken by an observer (GlobalWarningDisplayOff would hide all others).
+    Frames->AddObserver(vtkCommand::WarningEvent, IgnoreWarnings);
     Mapper->SetInputConnection(Frames->GetOutputPort());
     Mapper->SetNightLightGain(o.NightGain);
     Actor->SetMapper(Mapper);
@@ -551,6 +553,7 @@ public:
   Options Opt;
   vtkNew<vtkTexturedSphereSource> Sphere;
   vtkNew<vtkTangentSpaceFilter> Frames;
+  vtkNew<vtkCallbackCommand> IgnoreWarnings;
   vtkNew<vtkPlanetMapper> Mapper;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkLight> Sun;

@@ -24,7 +24,10 @@
  * one with the layer's colour space and sampling; the mapper also sets the
  * colour space on the textures it finds (UseSRGBColorSpace on for colour
  * layers, off for the mask and the normal map), because the shading is done in
- * linear light and encoded to sRGB once at the end.
+ * linear light and encoded to sRGB once at the end. On textures whose images
+ * are not 8-bit it also sets ColorModeToDirectScalars: VTK 9.1 would otherwise
+ * map them through a false-colour lookup table (16-bit values are read as
+ * value / 65535, float ones as they are).
  *
  * A layer that is absent puts no code in the shader and no data on the GPU.
  * Without a mask the cloud density is the cloud texture's alpha when it has 4
