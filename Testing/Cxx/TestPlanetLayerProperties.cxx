@@ -86,6 +86,28 @@ void CloudDensity()
     "density 1 = the clouds alone (no surface, no city lights)");
   Expect(MaxDifference(densityOne, noClouds, 0) > 50, "density 1 differs from no clouds");
 
+  // Without a mask the density is the cloud texture's luminance (grey image)
+  // or its alpha (4 components): both as a mask of the same value.
+  s.SetLayer(vtkPlanetMapper::DAY, day);
+  s.SetLayer(vtkPlanetMapper::NIGHT, night);
+  s.SetLayer(vtkPlanetMapper::CLOUDS, Constant(128, 128, 128));
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, ConstantGrey(128));
+  auto masked = s.Capture();
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, nullptr);
+  auto luminance = s.Capture();
+  Expect(s.Mapper->GetLayerKey().find("clouds(luminance)") != std::string::npos &&
+      MaxDifference(masked, luminance, 0) <= 2,
+    "no mask, grey clouds: density = the cloud image's value");
+  s.SetLayer(vtkPlanetMapper::CLOUDS, MakeImage(8, 4, 4, [](double, double, unsigned char* p) {
+    p[0] = p[1] = p[2] = 128;
+    p[3] = 128;
+  }));
+  auto alpha = s.Capture();
+  Expect(s.Mapper->GetLayerKey().find("clouds(alpha)") != std::string::npos &&
+      MaxDifference(masked, alpha, 0) <= 2,
+    "no mask, RGBA clouds: density = alpha");
+  s.SetLayer(vtkPlanetMapper::CLOUDS, clouds);
+
   // Monotonic in between, on a lit pixel (blue surface to white cloud) and on
   // a night pixel (city lights to black clouds).
   s.SetLayer(vtkPlanetMapper::DAY, day);
