@@ -6,16 +6,8 @@
 //@section FSPerLight
   planetCloudLight += max(dot(planetNg, planetLightVC@N@), 0.0) * planetLightColor@N@;
 //@section FSDensityMask
-  // The mask first: clear sky (density 0) reads no cloud colour. Derivatives
-  // are taken outside the branch (implicit ones are undefined inside it).
   float planetCloudDensity = texture(planetCloudMask, tcoordVCVSOutput).r;
-  vec2 planetCloudDx = dFdx(tcoordVCVSOutput);
-  vec2 planetCloudDy = dFdy(tcoordVCVSOutput);
-  vec4 planetCloud = vec4(0.0);
-  if (planetCloudDensity > 0.0)
-  {
-    planetCloud = textureGrad(planetClouds, tcoordVCVSOutput, planetCloudDx, planetCloudDy);
-  }
+  vec4 planetCloud = texture(planetClouds, tcoordVCVSOutput);
 //@section FSDensityAlpha
   vec4 planetCloud = texture(planetClouds, tcoordVCVSOutput);
   float planetCloudDensity = planetCloud.a;
