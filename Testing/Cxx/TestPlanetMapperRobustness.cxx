@@ -14,6 +14,9 @@
 #include "vtkTextureObject.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <cstdio>
+#include <cstring>
+
 using namespace planet_test;
 
 namespace
@@ -182,7 +185,13 @@ void CompileFailure()
     "... and carries the compiler's message with the line");
   Expect(ours != std::string::npos && t.find("The fragment shader", ours + 1) == std::string::npos,
     "reported once, not every frame");
-  Expect(t.find("line 103: ") != std::string::npos && t.find("planetColor = undefinedThing") != std::string::npos,
+  // The compiler names the line ("0:N(col): error ..."); the message quotes it.
+  unsigned long line = 0;
+  const std::size_t log = t.find("does not compile: ");
+  const bool numbered = log != std::string::npos &&
+    std::sscanf(t.c_str() + log + std::strlen("does not compile: "), "%*d:%lu(", &line) == 1;
+  Expect(numbered &&
+      t.find("  line " + std::to_string(line) + ":   planetColor = undefinedThing;") != std::string::npos,
     "... quoting the failing line");
   Expect(Pixel(image, 32, 32)[0] > 0, "no crash: drawn with VTK's own shading instead");
 }
