@@ -226,6 +226,21 @@ int main(int argc, char* argv[])
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
         return m;
       } },
+    { "vtkPlanetMapper day + night",
+      [&](vtkActor* a) {
+        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
+        return m;
+      } },
+    { "vtkPlanetMapper day + night + clouds (no mask)",
+      [&](vtkActor* a) {
+        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::CLOUDS, clouds);
+        return m;
+      } },
     { "vtkPlanetMapper full Earth (4 layers)",
       [&](vtkActor* a) {
         auto m = vtkSmartPointer<vtkPlanetMapper>::New();
@@ -260,7 +275,7 @@ int main(int argc, char* argv[])
   // All variants live in one window, one visible at a time, and the frames
   // are interleaved round-robin: the machine's noise then hits every variant
   // alike, which the ratios need.
-  double median[5][2];
+  double median[7][2];
   Scene scene;
   std::vector<vtkSmartPointer<vtkActor>> actors;
   std::vector<vtkSmartPointer<vtkMapper>> mappers;
@@ -325,10 +340,14 @@ int main(int argc, char* argv[])
   std::printf("\n| ratio (same run) | 800x600 | 1920x1080 | target |\n|---|---|---|---|\n");
   std::printf("| day only / stock | %.2f | %.2f | <= 1.1 |\n", median[1][0] / median[0][0],
     median[1][1] / median[0][1]);
-  std::printf("| full Earth / stock | %.2f | %.2f | <= 1.5 |\n", median[2][0] / median[0][0],
+  std::printf("| day + night / stock | %.2f | %.2f | |\n", median[2][0] / median[0][0],
     median[2][1] / median[0][1]);
+  std::printf("| day + night + clouds / stock | %.2f | %.2f | |\n", median[3][0] / median[0][0],
+    median[3][1] / median[0][1]);
+  std::printf("| full Earth / stock | %.2f | %.2f | <= 1.5 |\n", median[4][0] / median[0][0],
+    median[4][1] / median[0][1]);
   std::printf("| Moon / VTK built-in normal mapping | %.2f | %.2f | <= 1.2 |\n",
-    median[3][0] / median[4][0], median[3][1] / median[4][1]);
+    median[5][0] / median[6][0], median[5][1] / median[6][1]);
 
   // Error against run time: the normal map carries the detail, so how coarse
   // can the sphere be? Reference: 2048x1024.
