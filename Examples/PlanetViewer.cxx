@@ -25,6 +25,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCornerAnnotation.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkImageReader2.h"
 #include "vtkImageReader2Factory.h"
@@ -32,9 +33,8 @@
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
-#include "vtkExecutive.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -46,9 +46,9 @@
 #include "vtkWindowToImageFilter.h"
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -102,7 +102,7 @@ std::vector<double> Numbers(const std::string& text, char sep, const std::string
     if (item.empty() || *end != '\0' || !std::isfinite(v))
     {
       throw std::runtime_error(option + " expects numbers separated by '" + std::string(1, sep) +
-        "', got '" + text + "'");
+                               "', got '" + text + "'");
     }
     values.push_back(v);
   }
@@ -116,8 +116,8 @@ std::string DefaultTextureDir(const char* argv0)
   {
     return env;
   }
-  const std::string exeDir = vtksys::SystemTools::GetFilenamePath(
-    vtksys::SystemTools::CollapseFullPath(argv0));
+  const std::string exeDir =
+    vtksys::SystemTools::GetFilenamePath(vtksys::SystemTools::CollapseFullPath(argv0));
   const std::string installed = exeDir + "/../share/PlanetShading/textures";
   if (vtksys::SystemTools::FileIsDirectory(installed))
   {
@@ -133,7 +133,8 @@ Options Parse(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
-    auto value = [&]() -> std::string {
+    auto value = [&]() -> std::string
+    {
       if (i + 1 >= argc)
       {
         throw std::runtime_error(a + " needs a value");
@@ -166,7 +167,7 @@ Options Parse(int argc, char* argv[])
     {
       const auto v = Numbers(value(), 'x', "--size");
       if (v.size() != 2 || v[0] < 16 || v[1] < 16 || v[0] > 8192 || v[1] > 8192 ||
-        v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
+          v[0] != std::floor(v[0]) || v[1] != std::floor(v[1]))
       {
         throw std::runtime_error("--size expects WxH with whole numbers from 16 to 8192");
       }
@@ -236,8 +237,9 @@ Options Parse(int argc, char* argv[])
   {
     throw std::runtime_error("--offscreen needs --output FILE.png");
   }
-  if (!o.Output.empty() && vtksys::SystemTools::LowerCase(
-                             vtksys::SystemTools::GetFilenameLastExtension(o.Output)) != ".png")
+  if (!o.Output.empty() &&
+      vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(o.Output)) !=
+        ".png")
   {
     throw std::runtime_error("--output must name a .png file");
   }
@@ -295,23 +297,24 @@ bool JPEGLooksComplete(const std::string& file)
 
 /// Reads an image or throws with the file name and what was expected.
 vtkSmartPointer<vtkImageData> ReadTexture(const std::string& dir, const std::string& name,
-  const std::string& what)
+                                          const std::string& what)
 {
   const std::string file = dir + "/" + name;
   if (!vtksys::SystemTools::FileExists(file, true))
   {
     throw std::runtime_error("missing texture " + file + " (" + what + ")");
   }
-  vtkSmartPointer<vtkImageReader2> reader =
-    vtkSmartPointer<vtkImageReader2>::Take(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
+  vtkSmartPointer<vtkImageReader2> reader = vtkSmartPointer<vtkImageReader2>::Take(
+    vtkImageReader2Factory::CreateImageReader2(file.c_str()));
   if (!reader)
   {
-    throw std::runtime_error("cannot read texture " + file + ": not a PNG or JPEG image (" + what + ")");
+    throw std::runtime_error("cannot read texture " + file + ": not a PNG or JPEG image (" + what +
+                             ")");
   }
   if (!JPEGLooksComplete(file))
   {
     throw std::runtime_error("cannot read texture " + file + " (" + what +
-      "): truncated JPEG, no end-of-image marker");
+                             "): truncated JPEG, no end-of-image marker");
   }
   vtkNew<ErrorCatcher> errors;
   reader->AddObserver(vtkCommand::ErrorEvent, errors);
@@ -322,10 +325,12 @@ vtkSmartPointer<vtkImageData> ReadTexture(const std::string& dir, const std::str
   vtkImageData* image = reader->GetOutput();
   int dims[3];
   image->GetDimensions(dims);
-  if (!errors->Message.empty() || dims[0] < 2 || dims[1] < 2 || !image->GetPointData()->GetScalars())
+  if (!errors->Message.empty() || dims[0] < 2 || dims[1] < 2 ||
+      !image->GetPointData()->GetScalars())
   {
-    throw std::runtime_error("cannot read texture " + file + " (" + what + "): " +
-      (errors->Message.empty() ? std::string("no image data") : errors->Message));
+    throw std::runtime_error(
+      "cannot read texture " + file + " (" + what +
+      "): " + (errors->Message.empty() ? std::string("no image data") : errors->Message));
   }
   auto copy = vtkSmartPointer<vtkImageData>::New();
   copy->ShallowCopy(image);
@@ -395,7 +400,8 @@ public:
     if (Opt.Body == 0)
     {
       auto clouds = ReadTexture(d, "earth_clouds.jpg", "Earth cloud colour and density, grey");
-      Layers[vtkPlanetMapper::DAY] = MakeTexture(ReadTexture(d, "earth_day.jpg", "Earth day colour"));
+      Layers[vtkPlanetMapper::DAY] =
+        MakeTexture(ReadTexture(d, "earth_day.jpg", "Earth day colour"));
       Layers[vtkPlanetMapper::NIGHT] =
         MakeTexture(ReadTexture(d, "earth_night.jpg", "Earth city lights"));
       Layers[vtkPlanetMapper::CLOUDS] = MakeTexture(clouds);
@@ -448,7 +454,8 @@ public:
     GeoDirection(Opt.CameraLon, Opt.CameraLat, Rotation, d);
     vtkCamera* cam = Renderer->GetActiveCamera();
     cam->SetFocalPoint(0, 0, 0);
-    cam->SetPosition(Opt.CameraDistance * d[0], Opt.CameraDistance * d[1], Opt.CameraDistance * d[2]);
+    cam->SetPosition(Opt.CameraDistance * d[0], Opt.CameraDistance * d[1],
+                     Opt.CameraDistance * d[2]);
     cam->SetViewUp(0, 0, 1);
     cam->SetViewAngle(30);
     PlaceSun();
@@ -487,7 +494,8 @@ public:
     {
       on = on && Enabled[vtkPlanetMapper::CLOUDS];
     }
-    vtkPlanetMapper::SetLayerTexture(Actor->GetProperty(), layer, on ? Layers[layer].Get() : nullptr);
+    vtkPlanetMapper::SetLayerTexture(Actor->GetProperty(), layer,
+                                     on ? Layers[layer].Get() : nullptr);
   }
 
   void Rotate(double deg)
@@ -540,7 +548,7 @@ public:
     writer->SetFileName(partial.c_str());
     writer->Write();
     if (!errors->Message.empty() || writer->GetErrorCode() != 0 ||
-      std::rename(partial.c_str(), file.c_str()) != 0)
+        std::rename(partial.c_str(), file.c_str()) != 0)
     {
       vtksys::SystemTools::RemoveFile(partial);
       std::cerr << "PlanetViewer: could not write " << file << "\n";

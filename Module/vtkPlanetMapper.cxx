@@ -22,8 +22,9 @@ vtkStandardNewMacro(vtkPlanetMapper);
 
 namespace
 {
-const char* const kTextureNames[vtkPlanetMapper::NUMBER_OF_LAYERS] = { "planetDay", "planetNight",
-  "planetClouds", "planetCloudMask", "planetNormal" };
+const char* const kTextureNames[vtkPlanetMapper::NUMBER_OF_LAYERS] = {
+  "planetDay", "planetNight", "planetClouds", "planetCloudMask", "planetNormal"
+};
 
 bool IsColourLayer(int layer)
 {
@@ -33,15 +34,17 @@ bool IsColourLayer(int layer)
 
 /// Substitutes a tag and reports the failure instead of dropping the code.
 bool Insert(vtkShader* shader, const char* tag, const std::string& code, bool keepTag,
-  const std::string& layers, vtkObject* reporter)
+            const std::string& layers, vtkObject* reporter)
 {
   std::string source = shader->GetSource();
   const std::string replacement = keepTag ? code + "\n" + tag : code;
   if (!vtkShaderProgram::Substitute(source, tag, replacement, false))
   {
-    vtkErrorWithObjectMacro(reporter, "The " << (shader->GetType() == vtkShader::Vertex ? "vertex" : "fragment")
-                                             << " shader has no " << tag << " tag: cannot add the code of layers "
-                                             << layers << ".");
+    vtkErrorWithObjectMacro(reporter,
+                            "The "
+                              << (shader->GetType() == vtkShader::Vertex ? "vertex" : "fragment")
+                              << " shader has no " << tag << " tag: cannot add the code of layers "
+                              << layers << ".");
     return false;
   }
   shader->SetSource(source);
@@ -161,7 +164,8 @@ bool vtkPlanetMapper::HasTangentFrames(std::string& why, bool& withHandedness)
     why = "the mesh has no point normals";
     return false;
   }
-  if (!tangents || (tangents->GetNumberOfComponents() != 3 && tangents->GetNumberOfComponents() != 4))
+  if (!tangents ||
+      (tangents->GetNumberOfComponents() != 3 && tangents->GetNumberOfComponents() != 4))
   {
     why = std::string("the mesh has no 3- or 4-component point array \"") +
       (this->TangentArrayName ? this->TangentArrayName : "") + "\"";
@@ -192,13 +196,13 @@ void vtkPlanetMapper::UpdateTangentAttributes(bool wanted, bool withHandedness)
   this->RemoveVertexAttributeMapping("planetBinormalMC");
   if (mapped > 0)
   {
-    this->MapDataArrayToVertexAttribute(
-      "planetTangentMC", this->TangentArrayName, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    this->MapDataArrayToVertexAttribute("planetTangentMC", this->TangentArrayName,
+                                        vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   }
   if (mapped == 3)
   {
-    this->MapDataArrayToVertexAttribute(
-      "planetBinormalMC", this->BinormalArrayName, vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+    this->MapDataArrayToVertexAttribute("planetBinormalMC", this->BinormalArrayName,
+                                        vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
   }
   this->MappedTangents = mapped;
 }
@@ -297,8 +301,8 @@ void vtkPlanetMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPlanetMapper::GetNeedToRebuildShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+bool vtkPlanetMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                              vtkActor* act)
 {
   // The superclass also records this primitive's light complexity and count.
   bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
@@ -316,8 +320,8 @@ bool vtkPlanetMapper::GetNeedToRebuildShaders(
 }
 
 //------------------------------------------------------------------------------
-void vtkPlanetMapper::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+void vtkPlanetMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
+                                          vtkRenderer* ren, vtkActor* act)
 {
   const primitiveInfo& info = this->PrimitiveInfo[this->LastBoundBO];
   vtkPlanetShaderComposer* c = this->Composer;
@@ -374,10 +378,10 @@ bool vtkPlanetMapper::LayerCodeCompiles(const std::string& key)
   const bool ok = check->Compile();
   if (!ok)
   {
-    vtkErrorMacro("The fragment shader for the layers " << key << " does not compile: "
-                                                        << check->GetError()
-                                                        << QuoteErrorLines(check->GetSource(), check->GetError())
-                                                        << "Drawing with VTK's own shading instead.");
+    vtkErrorMacro("The fragment shader for the layers "
+                  << key << " does not compile: " << check->GetError()
+                  << QuoteErrorLines(check->GetSource(), check->GetError())
+                  << "Drawing with VTK's own shading instead.");
   }
   check->Cleanup();
   this->CompiledKeys[key] = ok;
@@ -385,8 +389,8 @@ bool vtkPlanetMapper::LayerCodeCompiles(const std::string& key)
 }
 
 //------------------------------------------------------------------------------
-void vtkPlanetMapper::SetMapperShaderParameters(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+void vtkPlanetMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                                vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   vtkShaderProgram* program = cellBO.Program;
@@ -410,9 +414,11 @@ void vtkPlanetMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TwilightWidth: " << this->TwilightWidth << "\n";
   os << indent << "NormalMapStrength: " << this->NormalMapStrength << "\n";
   os << indent << "NormalMapGreenUp: " << (this->NormalMapGreenUp ? "On" : "Off") << "\n";
-  os << indent << "TangentArrayName: " << (this->TangentArrayName ? this->TangentArrayName : "(none)")
+  os << indent
+     << "TangentArrayName: " << (this->TangentArrayName ? this->TangentArrayName : "(none)")
      << "\n";
-  os << indent << "BinormalArrayName: "
-     << (this->BinormalArrayName ? this->BinormalArrayName : "(none)") << "\n";
+  os << indent
+     << "BinormalArrayName: " << (this->BinormalArrayName ? this->BinormalArrayName : "(none)")
+     << "\n";
   os << indent << "LayerKey: " << this->GetLayerKey() << "\n";
 }

@@ -89,8 +89,10 @@ std::string vtkPlanetShaderComposer::GetVertexImplementation() const
     return std::string();
   }
   return Section(planet_normal_map, "VSImpl") +
-    Section(planet_normal_map, this->TangentsWithHandedness ? "VSImplHandedness" : "VSImplBinormal") +
-    Section(planet_normal_map, "VSImplTransform") + this->PerLight(this->LightSnippet(), "VSPerLight") +
+    Section(planet_normal_map,
+            this->TangentsWithHandedness ? "VSImplHandedness" : "VSImplBinormal") +
+    Section(planet_normal_map, "VSImplTransform") +
+    this->PerLight(this->LightSnippet(), "VSPerLight") +
     this->PerLight(planet_normal_map, "VSPerLightTransform");
 }
 
@@ -105,7 +107,8 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   }
   if (this->UsesNormalMap())
   {
-    code += Section(planet_normal_map, "FSDec") + this->PerLight(planet_normal_map, "FSPerLightDec");
+    code +=
+      Section(planet_normal_map, "FSDec") + this->PerLight(planet_normal_map, "FSPerLightDec");
   }
   return code;
 }
@@ -137,7 +140,8 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
       code += Section(planet_clouds, "FSPerLight", i);
     }
   }
-  code += this->DayLayer ? Section(planet_day, "FSImpl") : Section(planet_lighting, "FSDefaultAlbedo");
+  code +=
+    this->DayLayer ? Section(planet_day, "FSImpl") : Section(planet_lighting, "FSDefaultAlbedo");
   code += Section(planet_lighting, "FSSurface");
   if (this->NightLayer)
   {
@@ -145,7 +149,7 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   }
   if (this->CloudLayer)
   {
-    const char* density = this->CloudMaskLayer ? "FSDensityMask"
+    const char* density = this->CloudMaskLayer         ? "FSDensityMask"
       : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "FSDensityAlpha"
                                                        : "FSDensityLuminance";
     code += Section(planet_clouds, density) + Section(planet_clouds, "FSComposite");
@@ -164,9 +168,9 @@ std::string vtkPlanetShaderComposer::GetSelfCheckFragmentShader() const
      << "uniform int cameraParallel;\nuniform vec3 ambientColorUniform;\n"
      << "out vec4 fragOutput0;\n";
   const char* samplers[] = { "planetDay", "planetNight", "planetClouds", "planetCloudMask",
-    "planetNormal" };
+                             "planetNormal" };
   const bool used[] = { this->DayLayer, this->NightLayer, this->CloudLayer,
-    this->CloudLayer && this->CloudMaskLayer, this->UsesNormalMap() };
+                        this->CloudLayer && this->CloudMaskLayer, this->UsesNormalMap() };
   for (int i = 0; i < 5; ++i)
   {
     if (used[i])
@@ -188,9 +192,11 @@ std::string vtkPlanetShaderComposer::GetSelfCheckFragmentShader() const
          << ";\nuniform int lightPositional" << i << ";\n";
     }
   }
-  fs << "// the layers' declarations\n" << this->GetFragmentDeclarations() << "void main()\n{\n"
+  fs << "// the layers' declarations\n"
+     << this->GetFragmentDeclarations() << "void main()\n{\n"
      << "  vec4 vertexVC = vertexVCVSOutput;\n"
-     << "  vec3 ambientColor = ambientColorUniform, diffuseColor = vec3(1.0), specularColor = vec3(0.0);\n"
+     << "  vec3 ambientColor = ambientColorUniform, diffuseColor = vec3(1.0), specularColor = "
+        "vec3(0.0);\n"
      << "  float specularPower = 1.0, opacity = 1.0;\n"
      << "// the layers' code\n"
      << this->GetFragmentImplementation() << "}\n";
@@ -202,7 +208,8 @@ std::string vtkPlanetShaderComposer::GetKey() const
 {
   std::ostringstream key;
   const char* sep = "";
-  auto add = [&](bool on, const char* name) {
+  auto add = [&](bool on, const char* name)
+  {
     if (on)
     {
       key << sep << name;
@@ -212,9 +219,9 @@ std::string vtkPlanetShaderComposer::GetKey() const
   add(this->DayLayer, "day");
   add(this->NightLayer, "night");
   add(this->CloudLayer,
-    this->CloudMaskLayer ? "clouds(mask)"
-      : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "clouds(alpha)"
-                                                       : "clouds(luminance)");
+      this->CloudMaskLayer                               ? "clouds(mask)"
+        : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "clouds(alpha)"
+                                                         : "clouds(luminance)");
   add(this->UsesNormalMap(), this->TangentsWithHandedness ? "normalmap(T4)" : "normalmap(T3+B)");
   if (*sep == '\0')
   {

@@ -221,8 +221,13 @@ PLANET_INLINE double AngleFromSinCos(double y, double x)
   const double t2 = t * t;
   double a = t *
     (0.99999932 +
-      t2 * (-0.33329856 + t2 * (0.19946536 + t2 * (-0.13908534 + t2 * (0.09642004 +
-                                                  t2 * (-0.05590988 + t2 * (0.02186123 - t2 * 0.00405404)))))));
+     t2 *
+       (-0.33329856 +
+        t2 *
+          (0.19946536 +
+           t2 *
+             (-0.13908534 +
+              t2 * (0.09642004 + t2 * (-0.05590988 + t2 * (0.02186123 - t2 * 0.00405404)))))));
   if (steep)
   {
     a = 0.5 * M_PI - a;
@@ -297,7 +302,7 @@ struct TriangleList
 
 private:
   void AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,
-    vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris);
+                  vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris);
   void Add(vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType face)
   {
     Own.insert(Own.end(), { a, b, c });
@@ -310,9 +315,8 @@ void TriangleList::Build(vtkPolyData* input)
   vtkCellArray* polys = input->GetPolys();
   NumberOfFaces = input->GetNumberOfPolys() + input->GetNumberOfStrips();
   // All triangles, 64-bit storage: use the connectivity as it is.
-  if (input->GetNumberOfStrips() == 0 && polys->GetNumberOfCells() > 0 &&
-    polys->IsStorage64Bit() && polys->IsHomogeneous() == 3 &&
-    sizeof(vtkIdType) == sizeof(vtkTypeInt64))
+  if (input->GetNumberOfStrips() == 0 && polys->GetNumberOfCells() > 0 && polys->IsStorage64Bit() &&
+      polys->IsHomogeneous() == 3 && sizeof(vtkIdType) == sizeof(vtkTypeInt64))
   {
     Corners = reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
     Count = polys->GetNumberOfCells();
@@ -320,7 +324,8 @@ void TriangleList::Build(vtkPolyData* input)
   }
   vtkNew<vtkPolygon> polygon;
   vtkNew<vtkIdList> localTris;
-  Own.reserve(3 * (polys->GetNumberOfConnectivityIds() + input->GetStrips()->GetNumberOfConnectivityIds()));
+  Own.reserve(
+    3 * (polys->GetNumberOfConnectivityIds() + input->GetStrips()->GetNumberOfConnectivityIds()));
   vtkIdType face = 0;
   vtkIdType npts;
   const vtkIdType* pts;
@@ -341,7 +346,7 @@ void TriangleList::Build(vtkPolyData* input)
 /// Polygons are ear-cut (concave ones too); when ear cutting fails on a
 /// degenerate polygon a fan is used, whose degenerate triangles the maths skips.
 void TriangleList::AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,
-  vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris)
+                              vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris)
 {
   if (npts < 3)
   {
@@ -381,7 +386,7 @@ void TriangleList::AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType fa
     for (vtkIdType i = 0; i < localTris->GetNumberOfIds(); i += 3)
     {
       Add(pts[localTris->GetId(i)], pts[localTris->GetId(i + 1)], pts[localTris->GetId(i + 2)],
-        face);
+          face);
     }
     return;
   }
@@ -420,7 +425,7 @@ class TangentSpaceBuilder
 {
 public:
   TangentSpaceBuilder(const PT* p, const UT* uv, int uvStride, const NT* normals,
-    vtkIdType numPoints, const TriangleList& tris, int weighting)
+                      vtkIdType numPoints, const TriangleList& tris, int weighting)
     : P(p)
     , UV(uv)
     , UVStride(uvStride)
@@ -477,10 +482,7 @@ public:
 private:
   dvec3 Position(vtkIdType i) const { return dvec3(P[3 * i], P[3 * i + 1], P[3 * i + 2]); }
   dvec2 TCoord(vtkIdType i) const { return dvec2(UV[UVStride * i], UV[UVStride * i + 1]); }
-  dvec3 InputNormal(vtkIdType i) const
-  {
-    return dvec3(InN[3 * i], InN[3 * i + 1], InN[3 * i + 2]);
-  }
+  dvec3 InputNormal(vtkIdType i) const { return dvec3(InN[3 * i], InN[3 * i + 1], InN[3 * i + 2]); }
   vtkIdType Corner(vtkIdType t, int k) const
   {
     const vtkIdType v = Tris.Corners[3 * t + k];
@@ -501,9 +503,9 @@ private:
   const TriangleList& Tris;
   int Weighting;
 
-  std::vector<std::int8_t> FaceSide;   // per face: -1 mirrored, +1 (only when splitting)
-  std::vector<vtkIdType> SplitCopy;    // per input point: its mirrored copy, or -1
-  std::vector<vtkIdType> SplitSource;  // per copy: the input point it copies
+  std::vector<std::int8_t> FaceSide;  // per face: -1 mirrored, +1 (only when splitting)
+  std::vector<vtkIdType> SplitCopy;   // per input point: its mirrored copy, or -1
+  std::vector<vtkIdType> SplitSource; // per copy: the input point it copies
   // Per output point. T and N hold the sums first, the unit vectors later.
   struct Frame
   {
@@ -522,8 +524,8 @@ private:
 template <typename PT, typename UT, typename NT>
 TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t, bool withTangents) const
 {
-  TriangleFrame f{ dvec3(0.0), dvec3(0.0), dvec3(0.0), { 1.0, 1.0, 1.0 }, 0,
-    TriangleFrame::NON_FINITE };
+  TriangleFrame f{ dvec3(0.0),        dvec3(0.0), dvec3(0.0),
+                   { 1.0, 1.0, 1.0 }, 0,          TriangleFrame::NON_FINITE };
   const vtkIdType* c = Tris.Corners + 3 * t;
   const dvec3 p0 = Position(c[0]), p1 = Position(c[1]), p2 = Position(c[2]);
   const dvec2 t0 = TCoord(c[0]), t1 = TCoord(c[1]), t2 = TCoord(c[2]);
@@ -612,12 +614,14 @@ void TangentSpaceBuilder<PT, UT, NT>::SplitMirroredPoints()
 {
   // Handedness of each face: the sign most of its triangles have.
   std::vector<std::int8_t> triSign(Tris.Count);
-  vtkSMPTools::For(0, Tris.Count, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType t = begin; t < end; ++t)
-    {
-      triSign[t] = static_cast<std::int8_t>(FrameOf(t, false).Sign);
-    }
-  });
+  vtkSMPTools::For(0, Tris.Count,
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType t = begin; t < end; ++t)
+                     {
+                       triSign[t] = static_cast<std::int8_t>(FrameOf(t, false).Sign);
+                     }
+                   });
   std::vector<vtkIdType> balance(Tris.NumberOfFaces, 0);
   for (vtkIdType t = 0; t < Tris.Count; ++t)
   {
@@ -667,49 +671,51 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
   Flags = ZeroedArray<std::uint8_t>(n);
   const int chunks = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   std::vector<Counts> chunkCounts(chunks);
-  vtkSMPTools::For(0, chunks, 1, [&](vtkIdType chunkBegin, vtkIdType chunkEnd) {
-    for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
-    {
-      const vtkIdType lo = n * chunk / chunks, hi = n * (chunk + 1) / chunks;
-      Counts& counts = chunkCounts[chunk];
-      for (vtkIdType t = 0; t < Tris.Count; ++t)
-      {
-        const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
-        const bool in[3] = { c[0] >= lo && c[0] < hi, c[1] >= lo && c[1] < hi,
-          c[2] >= lo && c[2] < hi };
-        if (!(in[0] || in[1] || in[2]))
-        {
-          continue;
-        }
-        const TriangleFrame f = FrameOf(t, true);
-        const double tanLength = std::sqrt(glm::dot(f.T, f.T));
-        for (int k = 0; k < 3; ++k)
-        {
-          if (!in[k])
-          {
-            continue;
-          }
-          Frame& fr = F[c[k]];
-          fr.N += f.FaceNormal;
-          if (f.State == TriangleFrame::USED)
-          {
-            const double w = f.CornerWeight[k];
-            fr.T += w * f.T;
-            fr.B += w * f.B;
-            fr.TanLength += w * tanLength;
-            fr.SignSum += w * f.Sign;
-            Flags[c[k]] |= f.Sign > 0 ? SEEN_POSITIVE : SEEN_NEGATIVE;
-          }
-        }
-        // Each triangle is counted by the chunk that owns its corner 0.
-        if (in[0])
-        {
-          counts.Skipped += f.State != TriangleFrame::USED;
-          counts.NonFinite += f.State == TriangleFrame::NON_FINITE;
-        }
-      }
-    }
-  });
+  vtkSMPTools::For(0, chunks, 1,
+                   [&](vtkIdType chunkBegin, vtkIdType chunkEnd)
+                   {
+                     for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
+                     {
+                       const vtkIdType lo = n * chunk / chunks, hi = n * (chunk + 1) / chunks;
+                       Counts& counts = chunkCounts[chunk];
+                       for (vtkIdType t = 0; t < Tris.Count; ++t)
+                       {
+                         const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
+                         const bool in[3] = { c[0] >= lo && c[0] < hi, c[1] >= lo && c[1] < hi,
+                                              c[2] >= lo && c[2] < hi };
+                         if (!(in[0] || in[1] || in[2]))
+                         {
+                           continue;
+                         }
+                         const TriangleFrame f = FrameOf(t, true);
+                         const double tanLength = std::sqrt(glm::dot(f.T, f.T));
+                         for (int k = 0; k < 3; ++k)
+                         {
+                           if (!in[k])
+                           {
+                             continue;
+                           }
+                           Frame& fr = F[c[k]];
+                           fr.N += f.FaceNormal;
+                           if (f.State == TriangleFrame::USED)
+                           {
+                             const double w = f.CornerWeight[k];
+                             fr.T += w * f.T;
+                             fr.B += w * f.B;
+                             fr.TanLength += w * tanLength;
+                             fr.SignSum += w * f.Sign;
+                             Flags[c[k]] |= f.Sign > 0 ? SEEN_POSITIVE : SEEN_NEGATIVE;
+                           }
+                         }
+                         // Each triangle is counted by the chunk that owns its corner 0.
+                         if (in[0])
+                         {
+                           counts.Skipped += f.State != TriangleFrame::USED;
+                           counts.NonFinite += f.State == TriangleFrame::NON_FINITE;
+                         }
+                       }
+                     }
+                   });
   C.Skipped = C.NonFinite = 0;
   for (const Counts& counts : chunkCounts)
   {
@@ -761,26 +767,29 @@ void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
   };
   const bool small = n < (vtkIdType(1) << 32) - 1;
   ZeroedArray<Slot> slots(small ? size : 0);
-  std::vector<vtkIdType> wide(small ? 0 : size, -1); // more than 4G points
+  std::vector<vtkIdType> wide(small ? 0 : size, -1);  // more than 4G points
   std::vector<std::pair<vtkIdType, vtkIdType>> pairs; // (first point there, other point)
   // The cells' hashes in parallel (0 marks a point that is not finite); the
   // insertion below is sequential, in point order, so the groups are the same
   // whatever the number of threads.
   ZeroedArray<std::uint64_t> hashes(n);
-  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
-    {
-      std::int64_t q[3];
-      if (IsFinite(CellOrigin(v, q)))
-      {
-        std::uint64_t h = static_cast<std::uint64_t>(q[0]) * 0x9E3779B97F4A7C15ull ^
-          static_cast<std::uint64_t>(q[1]) * 0xC2B2AE3D27D4EB4Full ^
-          static_cast<std::uint64_t>(q[2]) * 0x165667B19E3779F9ull;
-        h ^= h >> 29;
-        hashes[v] = h | 1; // never 0
-      }
-    }
-  });
+  vtkSMPTools::For(0, n,
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType v = begin; v < end; ++v)
+                     {
+                       std::int64_t q[3];
+                       if (IsFinite(CellOrigin(v, q)))
+                       {
+                         std::uint64_t h =
+                           static_cast<std::uint64_t>(q[0]) * 0x9E3779B97F4A7C15ull ^
+                           static_cast<std::uint64_t>(q[1]) * 0xC2B2AE3D27D4EB4Full ^
+                           static_cast<std::uint64_t>(q[2]) * 0x165667B19E3779F9ull;
+                         h ^= h >> 29;
+                         hashes[v] = h | 1; // never 0
+                       }
+                     }
+                   });
   for (vtkIdType v = 0; v < n; ++v)
   {
     const std::uint64_t h = hashes[v];
@@ -897,32 +906,35 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldNormals()
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
 {
-  vtkSMPTools::For(0, NumberOfOutputPoints(), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
-    {
-      dvec3 nv = InN ? SafeNormalize(InputNormal(SourceOf(v))) : dvec3(0.0);
-      if (nv != dvec3(0.0))
-      {
-        F[v].N = nv;
-        continue;
-      }
-      nv = SafeNormalize(F[v].N); // from the faces
-      if (nv == dvec3(0.0))
-      {
-        // No face to take a normal from: one from the tangent frame if any.
-        nv = SafeNormalize(glm::cross(F[v].T, F[v].B) * (F[v].SignSum < 0 ? -1.0 : 1.0));
-      }
-      if (nv == dvec3(0.0))
-      {
-        nv = dvec3(0, 0, 1);
-      }
-      if (InN || F[v].N == dvec3(0.0))
-      {
-        Flags[v] |= NORMAL_REPAIRED;
-      }
-      F[v].N = nv;
-    }
-  });
+  vtkSMPTools::For(0, NumberOfOutputPoints(),
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType v = begin; v < end; ++v)
+                     {
+                       dvec3 nv = InN ? SafeNormalize(InputNormal(SourceOf(v))) : dvec3(0.0);
+                       if (nv != dvec3(0.0))
+                       {
+                         F[v].N = nv;
+                         continue;
+                       }
+                       nv = SafeNormalize(F[v].N); // from the faces
+                       if (nv == dvec3(0.0))
+                       {
+                         // No face to take a normal from: one from the tangent frame if any.
+                         nv = SafeNormalize(glm::cross(F[v].T, F[v].B) *
+                                            (F[v].SignSum < 0 ? -1.0 : 1.0));
+                       }
+                       if (nv == dvec3(0.0))
+                       {
+                         nv = dvec3(0, 0, 1);
+                       }
+                       if (InN || F[v].N == dvec3(0.0))
+                       {
+                         Flags[v] |= NORMAL_REPAIRED;
+                       }
+                       F[v].N = nv;
+                     }
+                   });
 }
 
 template <typename PT, typename UT, typename NT>
@@ -953,7 +965,7 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
       {
         const Frame& fb = F[group[b]];
         if (!taken[b] && (fb.SignSum >= 0) == sideA && glm::dot(fa.N, fb.N) >= kWeldNormalCos &&
-          glm::dot(unit[a], unit[b]) >= kWeldTangentCos)
+            glm::dot(unit[a], unit[b]) >= kWeldTangentCos)
         {
           taken[b] = true;
           members.push_back(group[b]);
@@ -984,15 +996,18 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents()
 {
-  vtkSMPTools::For(0, NumberOfOutputPoints(), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
-    {
-      // Contributions that (nearly) cancel, as on a mirror line, leave no
-      // direction: such points are repaired below.
-      const bool cancelled = !(std::sqrt(glm::dot(F[v].T, F[v].T)) > kParallelRelative * F[v].TanLength);
-      F[v].T = cancelled ? dvec3(0.0) : OrthogonalTangent(F[v].T, F[v].N);
-    }
-  });
+  vtkSMPTools::For(0, NumberOfOutputPoints(),
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType v = begin; v < end; ++v)
+                     {
+                       // Contributions that (nearly) cancel, as on a mirror line, leave no
+                       // direction: such points are repaired below.
+                       const bool cancelled = !(std::sqrt(glm::dot(F[v].T, F[v].T)) >
+                                                kParallelRelative * F[v].TanLength);
+                       F[v].T = cancelled ? dvec3(0.0) : OrthogonalTangent(F[v].T, F[v].N);
+                     }
+                   });
 }
 
 template <typename PT, typename UT, typename NT>
@@ -1048,42 +1063,45 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
 }
 
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::Write(
-  float* tangents, int tangentComponents, float* binormals, float* normals) const
+void TangentSpaceBuilder<PT, UT, NT>::Write(float* tangents, int tangentComponents,
+                                            float* binormals, float* normals) const
 {
-  vtkSMPTools::For(0, NumberOfOutputPoints(), [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType v = begin; v < end; ++v)
-    {
-      const dvec3& t = F[v].T;
-      const dvec3& nv = F[v].N;
-      // Handedness: which side of N x T the summed binormals lie on; the
-      // triangles' signs decide when the binormals give no answer.
-      const double side = glm::dot(glm::cross(nv, t), SafeNormalize(F[v].B));
-      const double w = std::abs(side) > kParallelRelative ? (side < 0 ? -1.0 : 1.0)
-                                                          : (F[v].SignSum < 0 ? -1.0 : 1.0);
-      float* out = tangents + v * tangentComponents;
-      out[0] = static_cast<float>(t.x);
-      out[1] = static_cast<float>(t.y);
-      out[2] = static_cast<float>(t.z);
-      if (tangentComponents == 4)
-      {
-        out[3] = static_cast<float>(w);
-      }
-      if (binormals)
-      {
-        const dvec3 b = w * glm::cross(nv, t);
-        binormals[3 * v] = static_cast<float>(b.x);
-        binormals[3 * v + 1] = static_cast<float>(b.y);
-        binormals[3 * v + 2] = static_cast<float>(b.z);
-      }
-      if (normals)
-      {
-        normals[3 * v] = static_cast<float>(nv.x);
-        normals[3 * v + 1] = static_cast<float>(nv.y);
-        normals[3 * v + 2] = static_cast<float>(nv.z);
-      }
-    }
-  });
+  vtkSMPTools::For(0, NumberOfOutputPoints(),
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType v = begin; v < end; ++v)
+                     {
+                       const dvec3& t = F[v].T;
+                       const dvec3& nv = F[v].N;
+                       // Handedness: which side of N x T the summed binormals lie on; the
+                       // triangles' signs decide when the binormals give no answer.
+                       const double side = glm::dot(glm::cross(nv, t), SafeNormalize(F[v].B));
+                       const double w = std::abs(side) > kParallelRelative
+                         ? (side < 0 ? -1.0 : 1.0)
+                         : (F[v].SignSum < 0 ? -1.0 : 1.0);
+                       float* out = tangents + v * tangentComponents;
+                       out[0] = static_cast<float>(t.x);
+                       out[1] = static_cast<float>(t.y);
+                       out[2] = static_cast<float>(t.z);
+                       if (tangentComponents == 4)
+                       {
+                         out[3] = static_cast<float>(w);
+                       }
+                       if (binormals)
+                       {
+                         const dvec3 b = w * glm::cross(nv, t);
+                         binormals[3 * v] = static_cast<float>(b.x);
+                         binormals[3 * v + 1] = static_cast<float>(b.y);
+                         binormals[3 * v + 2] = static_cast<float>(b.z);
+                       }
+                       if (normals)
+                       {
+                         normals[3 * v] = static_cast<float>(nv.x);
+                         normals[3 * v + 1] = static_cast<float>(nv.y);
+                         normals[3 * v + 2] = static_cast<float>(nv.z);
+                       }
+                     }
+                   });
 }
 
 /// Copies each cell, replacing the points of mirrored faces by their copies.
@@ -1120,7 +1138,7 @@ vtkSmartPointer<vtkFloatArray> MakeFloatArray(const char* name, int nc, vtkIdTyp
   a->SetNumberOfComponents(nc);
   const vtkIdType values = nc * n;
   a->SetArray(static_cast<float*>(AllocateZeroed(std::max<vtkIdType>(values, 1) * sizeof(float))),
-    values, /*save=*/0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+              values, /*save=*/0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
   a->SetArrayFreeFunction(FreeZeroed);
   return a;
 }
@@ -1135,8 +1153,8 @@ struct Options
 /// success, and the counts.
 template <typename PT, typename UT, typename NT>
 std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* output,
-  const TriangleList& tris, const PT* points, const UT* uv, int uvStride, const NT* normals,
-  Counts& counts)
+                          const TriangleList& tris, const PT* points, const UT* uv, int uvStride,
+                          const NT* normals, Counts& counts)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
   TangentSpaceBuilder<PT, UT, NT> b(points, uv, uvStride, normals, numPoints, tris, opt.Weighting);
@@ -1205,8 +1223,8 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
   auto binormals = MakeFloatArray("Binormals", 3, opt.Binormals ? numOut : 0);
   auto outNormals = MakeFloatArray("Normals", 3, normals ? 0 : numOut);
   b.Write(tangents->GetPointer(0), tangentComponents,
-    opt.Binormals ? binormals->GetPointer(0) : nullptr,
-    normals ? nullptr : outNormals->GetPointer(0));
+          opt.Binormals ? binormals->GetPointer(0) : nullptr,
+          normals ? nullptr : outNormals->GetPointer(0));
   if (tangentComponents == 3)
   {
     output->GetPointData()->SetTangents(tangents);
@@ -1234,8 +1252,8 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
 vtkTangentSpaceFilter::vtkTangentSpaceFilter() = default;
 
 //------------------------------------------------------------------------------
-int vtkTangentSpaceFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkTangentSpaceFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
+                                       vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -1255,8 +1273,8 @@ int vtkTangentSpaceFilter::RequestData(
   if (!tcoords || tcoords->GetNumberOfComponents() < 2)
   {
     vtkErrorMacro("Input has no point texture coordinates with 2 or 3 components ("
-      << (tcoords ? tcoords->GetNumberOfComponents() : 0)
-      << " found): tangents follow the uv mapping, so there is nothing to compute.");
+                  << (tcoords ? tcoords->GetNumberOfComponents() : 0)
+                  << " found): tangents follow the uv mapping, so there is nothing to compute.");
     return 0;
   }
   vtkDataArray* inNormals = input->GetPointData()->GetNormals();
@@ -1272,8 +1290,8 @@ int vtkTangentSpaceFilter::RequestData(
   if (tris.Count == 0)
   {
     vtkErrorMacro("Input has no polygons or triangle strips ("
-      << input->GetNumberOfVerts() << " verts, " << input->GetNumberOfLines()
-      << " lines): no surface to compute tangents on.");
+                  << input->GetNumberOfVerts() << " verts, " << input->GetNumberOfLines()
+                  << " lines): no surface to compute tangents on.");
     return 0;
   }
   this->UpdateProgress(0.1);
@@ -1282,17 +1300,23 @@ int vtkTangentSpaceFilter::RequestData(
   const auto uv = AsReal(tcoords);
   const auto normals = AsReal(inNormals);
   const Options opt{ this->Weighting, this->SplitMirroredVertices, this->WeldSeams,
-    this->TangentsWithHandedness, this->ComputeBinormals };
+                     this->TangentsWithHandedness, this->ComputeBinormals };
   Counts counts;
   std::string error;
-  WithRealPointer(points, [&](auto* p) {
-    WithRealPointer(uv, [&](auto* t) {
-      WithRealPointer(normals, [&](auto* n) {
-        error = ComputeFrames(
-          opt, input, output, tris, p, t, uv->GetNumberOfComponents(), n, counts);
-      });
-    });
-  });
+  WithRealPointer(points,
+                  [&](auto* p)
+                  {
+                    WithRealPointer(uv,
+                                    [&](auto* t)
+                                    {
+                                      WithRealPointer(normals,
+                                                      [&](auto* n) {
+                                                        error = ComputeFrames(
+                                                          opt, input, output, tris, p, t,
+                                                          uv->GetNumberOfComponents(), n, counts);
+                                                      });
+                                    });
+                  });
   this->NumberOfSkippedTriangles = counts.Skipped;
   this->NumberOfNonFiniteTriangles = counts.NonFinite;
   if (!error.empty())
@@ -1340,16 +1364,16 @@ void vtkTangentSpaceFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   const char* weightings[] = { "Uniform", "Area", "Angle" };
   os << indent << "Weighting: " << weightings[this->Weighting] << "\n";
-  os << indent << "SplitMirroredVertices: " << (this->SplitMirroredVertices ? "On" : "Off")
-     << "\n";
+  os << indent << "SplitMirroredVertices: " << (this->SplitMirroredVertices ? "On" : "Off") << "\n";
   os << indent << "WeldSeams: " << (this->WeldSeams ? "On" : "Off") << "\n";
   os << indent << "TangentsWithHandedness: " << (this->TangentsWithHandedness ? "On" : "Off")
      << "\n";
   os << indent << "ComputeBinormals: " << (this->ComputeBinormals ? "On" : "Off") << "\n";
   os << indent << "NumberOfSkippedTriangles: " << this->NumberOfSkippedTriangles << "\n";
   os << indent << "NumberOfNonFiniteTriangles: " << this->NumberOfNonFiniteTriangles << "\n";
-  os << indent << "NumberOfPointsRepairedFromNeighbors: "
-     << this->NumberOfPointsRepairedFromNeighbors << "\n";
+  os << indent
+     << "NumberOfPointsRepairedFromNeighbors: " << this->NumberOfPointsRepairedFromNeighbors
+     << "\n";
   os << indent << "NumberOfPointsWithDefaultTangent: " << this->NumberOfPointsWithDefaultTangent
      << "\n";
   os << indent << "NumberOfRepairedNormals: " << this->NumberOfRepairedNormals << "\n";

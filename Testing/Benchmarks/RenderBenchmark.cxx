@@ -47,8 +47,8 @@ double Ms(Clock::time_point a, Clock::time_point b)
 vtkSmartPointer<vtkTexture> Texture(const std::string& dir, const char* name, bool srgb)
 {
   const std::string file = dir + "/" + name;
-  vtkSmartPointer<vtkImageReader2> reader =
-    vtkSmartPointer<vtkImageReader2>::Take(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
+  vtkSmartPointer<vtkImageReader2> reader = vtkSmartPointer<vtkImageReader2>::Take(
+    vtkImageReader2Factory::CreateImageReader2(file.c_str()));
   if (!reader)
   {
     std::fprintf(stderr, "cannot read %s\n", file.c_str());
@@ -215,26 +215,30 @@ int main(int argc, char* argv[])
   };
   const std::vector<Variant> variants = {
     { "stock vtkOpenGLPolyDataMapper, 1 texture",
-      [&](vtkActor* a) {
+      [&](vtkActor* a)
+      {
         auto m = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
         a->SetTexture(day);
         return m;
       } },
     { "vtkPlanetMapper day only",
-      [&](vtkActor* a) {
+      [&](vtkActor* a)
+      {
         auto m = vtkSmartPointer<vtkPlanetMapper>::New();
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
         return m;
       } },
     { "vtkPlanetMapper day + night",
-      [&](vtkActor* a) {
+      [&](vtkActor* a)
+      {
         auto m = vtkSmartPointer<vtkPlanetMapper>::New();
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
         return m;
       } },
     { "vtkPlanetMapper day + night + clouds (no mask)",
-      [&](vtkActor* a) {
+      [&](vtkActor* a)
+      {
         auto m = vtkSmartPointer<vtkPlanetMapper>::New();
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
@@ -242,7 +246,8 @@ int main(int argc, char* argv[])
         return m;
       } },
     { "vtkPlanetMapper full Earth (4 layers)",
-      [&](vtkActor* a) {
+      [&](vtkActor* a)
+      {
         auto m = vtkSmartPointer<vtkPlanetMapper>::New();
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
@@ -251,7 +256,8 @@ int main(int argc, char* argv[])
         return m;
       } },
     { "vtkPlanetMapper Moon, normal-mapped",
-      [&](vtkActor* a) {
+      [&](vtkActor* a)
+      {
         auto m = vtkSmartPointer<vtkPlanetMapper>::New();
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, moon);
         vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NORMAL_MAP, moonNormal);
@@ -259,7 +265,8 @@ int main(int argc, char* argv[])
         return m;
       } },
     { "VTK 9.1 built-in normal mapping (normalTex + our tangents)",
-      [&](vtkActor* a) {
+      [&](vtkActor* a)
+      {
         auto m = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
         a->SetTexture(moon);
         a->GetProperty()->SetNormalTexture(moonNormal);
@@ -267,9 +274,11 @@ int main(int argc, char* argv[])
       } },
   };
 
-  std::printf("Mesh: vtkTexturedSphereSource %dx%d (%lld triangles) with vtkTangentSpaceFilter frames\n\n",
+  std::printf(
+    "Mesh: vtkTexturedSphereSource %dx%d (%lld triangles) with vtkTangentSpaceFilter frames\n\n",
     theta, phi, static_cast<long long>(mesh->GetNumberOfPolys()));
-  std::printf("| variant | size | first frame ms (compile + upload at 800x600; resize at 1920x1080) | median frame ms | frames |\n");
+  std::printf("| variant | size | first frame ms (compile + upload at 800x600; resize at "
+              "1920x1080) | median frame ms | frames |\n");
   std::printf("|---|---|---|---|---|\n");
   const int sizes[2][2] = { { 800, 600 }, { 1920, 1080 } };
   // All variants live in one window, one visible at a time, and the frames
@@ -294,7 +303,8 @@ int main(int argc, char* argv[])
     mappers.push_back(mapper);
   }
   scene.Renderer->ResetCameraClippingRange();
-  auto show = [&](std::size_t k) {
+  auto show = [&](std::size_t k)
+  {
     for (std::size_t j = 0; j < actors.size(); ++j)
     {
       actors[j]->SetVisibility(j == k);
@@ -329,7 +339,7 @@ int main(int argc, char* argv[])
       std::sort(ms[v].begin(), ms[v].end());
       median[v][s] = ms[v][ms[v].size() / 2];
       std::printf("| %s | %dx%d | %.1f | %.2f | %d |\n", variants[v].Name, sizes[s][0], sizes[s][1],
-        first[v], median[v][s], frames);
+                  first[v], median[v][s], frames);
       std::fflush(stdout);
     }
   }
@@ -339,22 +349,24 @@ int main(int argc, char* argv[])
   }
   std::printf("\n| ratio (same run) | 800x600 | 1920x1080 | target |\n|---|---|---|---|\n");
   std::printf("| day only / stock | %.2f | %.2f | <= 1.1 |\n", median[1][0] / median[0][0],
-    median[1][1] / median[0][1]);
+              median[1][1] / median[0][1]);
   std::printf("| day + night / stock | %.2f | %.2f | |\n", median[2][0] / median[0][0],
-    median[2][1] / median[0][1]);
+              median[2][1] / median[0][1]);
   std::printf("| day + night + clouds / stock | %.2f | %.2f | |\n", median[3][0] / median[0][0],
-    median[3][1] / median[0][1]);
+              median[3][1] / median[0][1]);
   std::printf("| full Earth / stock | %.2f | %.2f | <= 1.5 |\n", median[4][0] / median[0][0],
-    median[4][1] / median[0][1]);
+              median[4][1] / median[0][1]);
   std::printf("| Moon / VTK built-in normal mapping | %.2f | %.2f | <= 1.2 |\n",
-    median[5][0] / median[6][0], median[5][1] / median[6][1]);
+              median[5][0] / median[6][0], median[5][1] / median[6][1]);
 
   // Error against run time: the normal map carries the detail, so how coarse
   // can the sphere be? Reference: 2048x1024.
   std::printf("\nMoon, normal-mapped, 800x600: image difference against a 2048x1024 sphere\n\n");
-  std::printf("| sphere | triangles | median frame ms | mean abs diff (levels) | RMS | %% values off by > 8 |\n");
+  std::printf("| sphere | triangles | median frame ms | mean abs diff (levels) | RMS | %% values "
+              "off by > 8 |\n");
   std::printf("|---|---|---|---|---|---|\n");
-  auto render = [&](int th, int ph, double& ms, long long& tris) {
+  auto render = [&](int th, int ph, double& ms, long long& tris)
+  {
     auto sphere = Sphere(th, ph);
     tris = sphere->GetNumberOfPolys();
     vtkNew<vtkPlanetMapper> m;
@@ -372,14 +384,16 @@ int main(int argc, char* argv[])
   double refMs = 0;
   long long refTris = 0;
   auto reference = render(2048, 1024, refMs, refTris);
-  const int levels[][2] = { { 32, 16 }, { 64, 32 }, { 128, 64 }, { 256, 128 }, { 512, 256 }, { 1024, 512 } };
+  const int levels[][2] = { { 32, 16 },   { 64, 32 },   { 128, 64 },
+                            { 256, 128 }, { 512, 256 }, { 1024, 512 } };
   for (const auto& l : levels)
   {
     double ms = 0, mean = 0, rms = 0, over = 0;
     long long tris = 0;
     auto image = render(l[0], l[1], ms, tris);
     Difference(image, reference, mean, rms, over);
-    std::printf("| %dx%d | %lld | %.2f | %.3f | %.3f | %.3f |\n", l[0], l[1], tris, ms, mean, rms, over);
+    std::printf("| %dx%d | %lld | %.2f | %.3f | %.3f | %.3f |\n", l[0], l[1], tris, ms, mean, rms,
+                over);
     std::fflush(stdout);
   }
   std::printf("| 2048x1024 (reference) | %lld | %.2f | 0 | 0 | 0 |\n", refTris, refMs);

@@ -145,8 +145,8 @@ void Measure(vtkPolyData* out, bool analytic, Stats& s)
     const double a[3] = { -std::sin(th), std::cos(th), 0.0 };
     const double cx = v[1] * a[2] - v[2] * a[1], cy = v[2] * a[0] - v[0] * a[2],
                  cz = v[0] * a[1] - v[1] * a[0];
-    const double err = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz),
-                         v[0] * a[0] + v[1] * a[1] + v[2] * a[2]) *
+    const double err =
+      std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), v[0] * a[0] + v[1] * a[1] + v[2] * a[2]) *
       180.0 / M_PI;
     sum += err;
     s.MaxErr = std::max(s.MaxErr, err);
@@ -257,23 +257,25 @@ int main(int argc, char* argv[])
         {
           const auto t0 = std::chrono::steady_clock::now();
           out = m.Run(c.Mesh);
-          ms.push_back(std::chrono::duration<double, std::milli>(
-            std::chrono::steady_clock::now() - t0).count());
+          ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+              .count());
         }
         std::sort(ms.begin(), ms.end());
         s.MedianMs = ms[ms.size() / 2];
         s.Mtris = ntri / (s.MedianMs * 1e3);
         Measure(out, c.Analytic, s);
         std::printf("| %s | %s | %d | %.1f | %.1f | %s | %s | %lld | %lld | %.0f | %.0f |\n",
-          c.Name.c_str(), m.Name.c_str(), threads, s.MedianMs, s.Mtris,
-          c.Analytic ? std::to_string(s.MeanErr).c_str() : "-",
-          c.Analytic ? std::to_string(s.MaxErr).c_str() : "-", static_cast<long long>(s.NaNs),
-          static_cast<long long>(s.Zeros), s.PeakMiB, s.PeakMiB * 1048576.0 / ntri);
+                    c.Name.c_str(), m.Name.c_str(), threads, s.MedianMs, s.Mtris,
+                    c.Analytic ? std::to_string(s.MeanErr).c_str() : "-",
+                    c.Analytic ? std::to_string(s.MaxErr).c_str() : "-",
+                    static_cast<long long>(s.NaNs), static_cast<long long>(s.Zeros), s.PeakMiB,
+                    s.PeakMiB * 1048576.0 / ntri);
         std::fflush(stdout);
       }
     }
   }
   std::printf("\n%s triangles: sphere 2048x1024 = %.0f\n", "number of",
-    quick ? 0.0 : static_cast<double>(cases[2].Mesh->GetNumberOfPolys()));
+              quick ? 0.0 : static_cast<double>(cases[2].Mesh->GetNumberOfPolys()));
   return 0;
 }

@@ -28,7 +28,8 @@ inline bool HasBaselineArgument(int argc, char* argv[])
 
 /// EXIT_SUCCESS when the window matches its baseline (9.1's summed-pixel
 /// error below `threshold`), EXIT_FAILURE otherwise or when no baseline is given.
-inline int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* win, double threshold = 0.15)
+inline int CompareWithBaseline(int argc, char* argv[], vtkRenderWindow* win,
+                               double threshold = 0.15)
 {
   if (!HasBaselineArgument(argc, argv))
   {

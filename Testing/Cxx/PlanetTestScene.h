@@ -54,8 +54,8 @@ inline vtkSmartPointer<vtkImageData> ReadImage(int argc, char* argv[], const cha
   char* path = vtkTestUtilities::ExpandDataFileName(argc, argv, relative);
   const std::string file(path);
   delete[] path;
-  vtkSmartPointer<vtkImageReader2> reader =
-    vtkSmartPointer<vtkImageReader2>::Take(vtkImageReader2Factory::CreateImageReader2(file.c_str()));
+  vtkSmartPointer<vtkImageReader2> reader = vtkSmartPointer<vtkImageReader2>::Take(
+    vtkImageReader2Factory::CreateImageReader2(file.c_str()));
   if (!reader)
   {
     std::cerr << "FAILED: cannot read texture " << file << "\n";

@@ -41,8 +41,14 @@ struct Vec
   double x, y, z;
 };
 
-inline double Dot(const Vec& a, const Vec& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-inline double Norm(const Vec& a) { return std::sqrt(Dot(a, a)); }
+inline double Dot(const Vec& a, const Vec& b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+inline double Norm(const Vec& a)
+{
+  return std::sqrt(Dot(a, a));
+}
 
 inline Vec Tuple(vtkDataArray* a, vtkIdType i)
 {
@@ -69,10 +75,10 @@ inline bool AllFiniteUnit(vtkDataArray* a, double tol = 1e-5)
   {
     const Vec v = Tuple(a, i);
     if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z) ||
-      std::abs(Norm(v) - 1.0) > tol)
+        std::abs(Norm(v) - 1.0) > tol)
     {
-      std::cerr << "  tuple " << i << " of " << (a->GetName() ? a->GetName() : "?") << " = ("
-                << v.x << ", " << v.y << ", " << v.z << ")\n";
+      std::cerr << "  tuple " << i << " of " << (a->GetName() ? a->GetName() : "?") << " = (" << v.x
+                << ", " << v.y << ", " << v.z << ")\n";
       return false;
     }
   }
@@ -82,7 +88,7 @@ inline bool AllFiniteUnit(vtkDataArray* a, double tol = 1e-5)
 /// A grid of nx x ny points on the plane z = 0 over [0,1]^2, in triangles,
 /// u = x (or 1 - x when mirrored), v = y, scaled by `scale`.
 inline vtkSmartPointer<vtkPolyData> MakeGrid(int nx, int ny, bool mirroredU = false,
-  double scale = 1.0, int pointType = VTK_DOUBLE)
+                                             double scale = 1.0, int pointType = VTK_DOUBLE)
 {
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> pts;

@@ -33,7 +33,7 @@ vtkSmartPointer<vtkImageData> Field(int w, int h, const std::function<double(dou
 }
 
 double WorstError(vtkImageData* out, int w, int h,
-  const std::function<void(double, double, double[3])>& expected)
+                  const std::function<void(double, double, double[3])>& expected)
 {
   double worst = 0;
   for (int j = 0; j < h; ++j)
@@ -67,20 +67,25 @@ int TestHeightMapToNormalMap(int, char*[])
   vtkNew<vtkHeightMapToNormalMap> filter;
   filter->SetHeightScale(scale);
   filter->OutputFloatOn();
-  filter->SetInputData(Field(w, h, [&](double u, double) { return A * std::sin(2 * M_PI * k * u); }));
+  filter->SetInputData(
+    Field(w, h, [&](double u, double) { return A * std::sin(2 * M_PI * k * u); }));
   filter->Update();
-  const double eastWest = WorstError(filter->GetOutput(), w, h, [&](double u, double lat, double n[3]) {
-    n[0] = -A * k * std::cos(2 * M_PI * k * u) / std::cos(lat);
-    n[1] = 0;
-    n[2] = 1;
-  });
+  const double eastWest = WorstError(filter->GetOutput(), w, h,
+                                     [&](double u, double lat, double n[3])
+                                     {
+                                       n[0] = -A * k * std::cos(2 * M_PI * k * u) / std::cos(lat);
+                                       n[1] = 0;
+                                       n[2] = 1;
+                                     });
   filter->SetInputData(Field(w, h, [&](double, double lat) { return C * std::sin(lat); }));
   filter->Update();
-  const double northSouth = WorstError(filter->GetOutput(), w, h, [&](double, double lat, double n[3]) {
-    n[0] = 0;
-    n[1] = -C * std::cos(lat);
-    n[2] = 1;
-  });
+  const double northSouth = WorstError(filter->GetOutput(), w, h,
+                                       [&](double, double lat, double n[3])
+                                       {
+                                         n[0] = 0;
+                                         n[1] = -C * std::cos(lat);
+                                         n[2] = 1;
+                                       });
   std::cout << "worst component error: east-west " << eastWest << ", north-south " << northSouth
             << "\n";
   // Central differences: relative error ~ (2 pi k / w)^2 / 6 = 4e-4 of the slope.
@@ -95,8 +100,8 @@ int TestHeightMapToNormalMap(int, char*[])
   bytes->SetInputData(Field(8, 4, [](double, double) { return 0.3; }));
   bytes->Update();
   auto* rgb = vtkUnsignedCharArray::SafeDownCast(bytes->GetOutput()->GetPointData()->GetScalars());
-  if (!rgb || rgb->GetNumberOfComponents() != 3 || rgb->GetValue(0) != 128 || rgb->GetValue(1) != 128 ||
-    rgb->GetValue(2) != 255)
+  if (!rgb || rgb->GetNumberOfComponents() != 3 || rgb->GetValue(0) != 128 ||
+      rgb->GetValue(1) != 128 || rgb->GetValue(2) != 255)
   {
     std::cerr << "FAILED: a flat height field gives (128, 128, 255)\n";
     ++failures;

@@ -21,16 +21,19 @@ namespace
 {
 vtkSmartPointer<vtkImageData> Constant(int r, int g, int b)
 {
-  return MakeImage(8, 4, 3, [=](double, double, unsigned char* p) {
-    p[0] = static_cast<unsigned char>(r);
-    p[1] = static_cast<unsigned char>(g);
-    p[2] = static_cast<unsigned char>(b);
-  });
+  return MakeImage(8, 4, 3,
+                   [=](double, double, unsigned char* p)
+                   {
+                     p[0] = static_cast<unsigned char>(r);
+                     p[1] = static_cast<unsigned char>(g);
+                     p[2] = static_cast<unsigned char>(b);
+                   });
 }
 
 vtkSmartPointer<vtkImageData> ConstantGrey(int v)
 {
-  return MakeImage(8, 4, 1, [=](double, double, unsigned char* p) { p[0] = static_cast<unsigned char>(v); });
+  return MakeImage(8, 4, 1,
+                   [=](double, double, unsigned char* p) { p[0] = static_cast<unsigned char>(v); });
 }
 
 double SRGBToLinear(double c)
@@ -54,8 +57,8 @@ public:
   int Builds = 0;
 
 protected:
-  void BuildShaders(
-    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override
+  void BuildShaders(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
+                    vtkActor* act) override
   {
     ++this->Builds;
     this->Superclass::BuildShaders(shaders, ren, act);
@@ -68,7 +71,8 @@ void CloudDensity()
   Scene s(200, 200, 64);
   s.LookFrom(0, 0);
   s.SunFrom(40, 0);
-  auto day = Constant(60, 120, 200), night = Constant(255, 220, 120), clouds = Constant(230, 230, 230);
+  auto day = Constant(60, 120, 200), night = Constant(255, 220, 120),
+       clouds = Constant(230, 230, 230);
   s.SetLayer(vtkPlanetMapper::DAY, day);
   s.SetLayer(vtkPlanetMapper::NIGHT, night);
   auto noClouds = s.Capture();
@@ -83,7 +87,7 @@ void CloudDensity()
   s.SetLayer(vtkPlanetMapper::NIGHT, nullptr);
   auto cloudsAlone = s.Capture();
   Expect(MaxDifference(densityOne, cloudsAlone, 0) <= 1,
-    "density 1 = the clouds alone (no surface, no city lights)");
+         "density 1 = the clouds alone (no surface, no city lights)");
   Expect(MaxDifference(densityOne, noClouds, 0) > 50, "density 1 differs from no clouds");
 
   // Without a mask the density is the cloud texture's luminance (grey image)
@@ -96,16 +100,19 @@ void CloudDensity()
   s.SetLayer(vtkPlanetMapper::CLOUD_MASK, nullptr);
   auto luminance = s.Capture();
   Expect(s.Mapper->GetLayerKey().find("clouds(luminance)") != std::string::npos &&
-      MaxDifference(masked, luminance, 0) <= 2,
-    "no mask, grey clouds: density = the cloud image's value");
-  s.SetLayer(vtkPlanetMapper::CLOUDS, MakeImage(8, 4, 4, [](double, double, unsigned char* p) {
-    p[0] = p[1] = p[2] = 128;
-    p[3] = 128;
-  }));
+           MaxDifference(masked, luminance, 0) <= 2,
+         "no mask, grey clouds: density = the cloud image's value");
+  s.SetLayer(vtkPlanetMapper::CLOUDS,
+             MakeImage(8, 4, 4,
+                       [](double, double, unsigned char* p)
+                       {
+                         p[0] = p[1] = p[2] = 128;
+                         p[3] = 128;
+                       }));
   auto alpha = s.Capture();
   Expect(s.Mapper->GetLayerKey().find("clouds(alpha)") != std::string::npos &&
-      MaxDifference(masked, alpha, 0) <= 2,
-    "no mask, RGBA clouds: density = alpha");
+           MaxDifference(masked, alpha, 0) <= 2,
+         "no mask, RGBA clouds: density = alpha");
   s.SetLayer(vtkPlanetMapper::CLOUDS, clouds);
 
   // Monotonic in between, on a lit pixel (blue surface to white cloud) and on
@@ -118,8 +125,8 @@ void CloudDensity()
   {
     s.SetLayer(vtkPlanetMapper::CLOUD_MASK, ConstantGrey(d));
     auto image = s.Capture();
-    const int lit = Pixel(image, 130, 100)[0];   // sunward of the centre
-    const int dark = Pixel(image, 25, 100)[0];   // far on the night side
+    const int lit = Pixel(image, 130, 100)[0]; // sunward of the centre
+    const int dark = Pixel(image, 25, 100)[0]; // far on the night side
     monotonic = monotonic && lit >= lastLit && dark <= lastNight;
     lastLit = lit;
     lastNight = dark;
@@ -185,7 +192,7 @@ void Colour()
   s.SetLayer(vtkPlanetMapper::DAY, Constant(200, 120, 60));
   auto image = s.Capture();
   Expect(PixelNear(image, 100, 100, 200, 120, 60, 2),
-    "a fully lit texel (diffuse 1) reproduces the day colour within 2 levels");
+         "a fully lit texel (diffuse 1) reproduces the day colour within 2 levels");
 }
 
 void NormalMaps()
@@ -209,8 +216,8 @@ void NormalMaps()
   // Tilted 30 degrees towards +v (north) in the OpenGL convention.
   const double a = 30.0 * M_PI / 180.0;
   s.SetLayer(vtkPlanetMapper::NORMAL_MAP,
-    Constant(128, static_cast<int>(std::round(128 + 127 * std::sin(a))),
-      static_cast<int>(std::round(128 + 127 * std::cos(a)))));
+             Constant(128, static_cast<int>(std::round(128 + 127 * std::sin(a))),
+                      static_cast<int>(std::round(128 + 127 * std::cos(a)))));
   s.SunFrom(0, 50);
   s.Mapper->SetNormalMapGreenUp(true);
   auto up = s.Capture();
@@ -258,28 +265,28 @@ void LayerChanges()
             << mapper->GetVBOs()->GetNumberOfComponents("planetBinormalMC") << ", tangentMC "
             << mapper->GetVBOs()->GetNumberOfComponents("tangentMC") << "\n";
   Expect(mapper->GetVBOs()->GetNumberOfComponents("planetTangentMC") == 0 &&
-      mapper->GetVBOs()->GetNumberOfComponents("planetBinormalMC") == 0 &&
-      mapper->GetVBOs()->GetNumberOfComponents("tangentMC") == 0,
-    "no tangent data on the GPU without a normal map");
+           mapper->GetVBOs()->GetNumberOfComponents("planetBinormalMC") == 0 &&
+           mapper->GetVBOs()->GetNumberOfComponents("tangentMC") == 0,
+         "no tangent data on the GPU without a normal map");
   auto dayOnly = s.Capture();
 
   s.SetLayer(vtkPlanetMapper::NIGHT, Constant(255, 255, 255));
   s.Render();
   Expect(mapper->Builds > first && mapper->GetLayerKey().find("night") != std::string::npos,
-    "adding a layer rebuilds the shader with its code");
+         "adding a layer rebuilds the shader with its code");
   s.SetLayer(vtkPlanetMapper::NIGHT, nullptr);
   s.SetLayer(vtkPlanetMapper::NORMAL_MAP, Constant(128, 128, 255));
   s.Render();
   Expect(mapper->GetVBOs()->GetNumberOfComponents("planetTangentMC") == 3 &&
-      mapper->GetVBOs()->GetNumberOfComponents("planetBinormalMC") == 3,
-    "tangents and binormals are uploaded with a normal map");
+           mapper->GetVBOs()->GetNumberOfComponents("planetBinormalMC") == 3,
+         "tangents and binormals are uploaded with a normal map");
   const int withNormal = mapper->Builds;
   s.SetLayer(vtkPlanetMapper::NORMAL_MAP, nullptr);
   auto again = s.Capture();
   Expect(mapper->Builds > withNormal && mapper->GetLayerKey().find("normal") == std::string::npos,
-    "removing the normal map rebuilds without it");
+         "removing the normal map rebuilds without it");
   Expect(mapper->GetVBOs()->GetNumberOfComponents("planetTangentMC") == 0,
-    "tangents leave the GPU with the normal map");
+         "tangents leave the GPU with the normal map");
   Expect(MaxDifference(dayOnly, again, 0) == 0, "back to the same layers, the same image");
 
   // A normal map on a mesh without tangents: a warning, and the vertex normal.
@@ -292,11 +299,11 @@ void LayerChanges()
   s.SetLayer(vtkPlanetMapper::NORMAL_MAP, Constant(200, 60, 230));
   auto bareWithMap = s.Capture();
   Expect(warnings->GetWarning() &&
-      warnings->GetWarningMessage().find("Run vtkTangentSpaceFilter") != std::string::npos,
-    "a normal map without tangents warns");
+           warnings->GetWarningMessage().find("Run vtkTangentSpaceFilter") != std::string::npos,
+         "a normal map without tangents warns");
   Expect(!bare->GetLayerUsed(vtkPlanetMapper::NORMAL_MAP) &&
-      MaxDifference(bareNoMap, bareWithMap, 0) == 0,
-    "... and draws with the vertex normal, as without the map");
+           MaxDifference(bareNoMap, bareWithMap, 0) == 0,
+         "... and draws with the vertex normal, as without the map");
 }
 } // namespace
 

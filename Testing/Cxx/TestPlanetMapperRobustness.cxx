@@ -23,12 +23,14 @@ namespace
 {
 vtkSmartPointer<vtkImageData> Constant(int nc, int value)
 {
-  return MakeImage(8, 4, nc, [=](double, double, unsigned char* p) {
-    for (int k = 0; k < nc; ++k)
-    {
-      p[k] = static_cast<unsigned char>(k == 3 ? 255 : value);
-    }
-  });
+  return MakeImage(8, 4, nc,
+                   [=](double, double, unsigned char* p)
+                   {
+                     for (int k = 0; k < nc; ++k)
+                     {
+                       p[k] = static_cast<unsigned char>(k == 3 ? 255 : value);
+                     }
+                   });
 }
 
 /// A mapper whose layer code has an error, as a broken snippet would.
@@ -56,14 +58,17 @@ void HugeTexture()
   const int maxSize =
     vtkTextureObject::GetMaximumTextureSize(vtkOpenGLRenderWindow::SafeDownCast(s.Window));
   std::cout << "  GL_MAX_TEXTURE_SIZE " << maxSize << "\n";
-  s.SetLayer(vtkPlanetMapper::DAY, MakeImage(maxSize + 64, 4, 3, [](double, double, unsigned char* p) {
-    p[0] = 200;
-    p[1] = 100;
-    p[2] = 50;
-  }));
+  s.SetLayer(vtkPlanetMapper::DAY,
+             MakeImage(maxSize + 64, 4, 3,
+                       [](double, double, unsigned char* p)
+                       {
+                         p[0] = 200;
+                         p[1] = 100;
+                         p[2] = 50;
+                       }));
   auto image = s.Capture();
   Expect(PixelNear(image, 80, 80, 200, 100, 50, 3),
-    "a texture wider than GL_MAX_TEXTURE_SIZE is drawn (resampled), not black");
+         "a texture wider than GL_MAX_TEXTURE_SIZE is drawn (resampled), not black");
 }
 
 void MaskChannels()
@@ -84,7 +89,7 @@ void MaskChannels()
       continue;
     }
     Expect(MaxDifference(image, reference, 0) <= 1,
-      "a " + std::to_string(nc) + "-channel mask gives the 1-channel mask's image");
+           "a " + std::to_string(nc) + "-channel mask gives the 1-channel mask's image");
   }
   // 16 bits: 32896 / 65535 = 128 / 255.
   auto wide = vtkSmartPointer<vtkImageData>::New();
@@ -126,7 +131,8 @@ void NoNormals()
   auto without = s.Capture();
   const int c = Pixel(without, 80, 80)[0];
   std::cout << "  centre with normals " << int(Pixel(with, 80, 80)[0]) << ", without " << c << "\n";
-  Expect(std::abs(c - Pixel(with, 80, 80)[0]) <= 3, "a mesh without normals is lit (facet normals)");
+  Expect(std::abs(c - Pixel(with, 80, 80)[0]) <= 3,
+         "a mesh without normals is lit (facet normals)");
 }
 
 void MaskWithoutClouds()
@@ -139,8 +145,9 @@ void MaskWithoutClouds()
   s.SetLayer(vtkPlanetMapper::CLOUD_MASK, Constant(1, 255));
   auto masked = s.Capture();
   Expect(warnings->GetWarningMessage().find("without a cloud texture") != std::string::npos &&
-      !s.Mapper->GetLayerUsed(vtkPlanetMapper::CLOUD_MASK) && MaxDifference(plain, masked, 0) == 0,
-    "a cloud mask without clouds: a warning, and ignored");
+           !s.Mapper->GetLayerUsed(vtkPlanetMapper::CLOUD_MASK) &&
+           MaxDifference(plain, masked, 0) == 0,
+         "a cloud mask without clouds: a warning, and ignored");
 }
 
 void CloseAndReopen()
@@ -178,21 +185,23 @@ void CompileFailure()
     s.Render(); // the failed layer set is not compiled again
   }
   t += errors->GetErrorMessage();
-  const std::size_t ours = t.find("The fragment shader for the layers day+night|lights 3x1 does not compile");
+  const std::size_t ours =
+    t.find("The fragment shader for the layers day+night|lights 3x1 does not compile");
   Expect(ours != std::string::npos, "the error names the layer set");
   Expect(ours != std::string::npos && t.find("undefinedThing", ours) != std::string::npos &&
-      t.find("(", ours) != std::string::npos,
-    "... and carries the compiler's message with the line");
+           t.find("(", ours) != std::string::npos,
+         "... and carries the compiler's message with the line");
   Expect(ours != std::string::npos && t.find("The fragment shader", ours + 1) == std::string::npos,
-    "reported once, not every frame");
+         "reported once, not every frame");
   // The compiler names the line ("0:N(col): error ..."); the message quotes it.
   unsigned long line = 0;
   const std::size_t log = t.find("does not compile: ");
   const bool numbered = log != std::string::npos &&
     std::sscanf(t.c_str() + log + std::strlen("does not compile: "), "%*d:%lu(", &line) == 1;
   Expect(numbered &&
-      t.find("  line " + std::to_string(line) + ":   planetColor = undefinedThing;") != std::string::npos,
-    "... quoting the failing line");
+           t.find("  line " + std::to_string(line) + ":   planetColor = undefinedThing;") !=
+             std::string::npos,
+         "... quoting the failing line");
   Expect(Pixel(image, 32, 32)[0] > 0, "no crash: drawn with VTK's own shading instead");
 }
 } // namespace

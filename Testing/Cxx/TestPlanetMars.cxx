@@ -19,8 +19,9 @@ int TestPlanetMars(int argc, char* argv[])
   relief->Update();
   scene.SetLayer(vtkPlanetMapper::DAY, color);
   scene.SetLayer(vtkPlanetMapper::NORMAL_MAP, relief->GetOutput());
-  const planet_test::Scene::View views[4] = { { -60, 0, 15, 0 }, { -60, 0, -135, 0 },
-    { 70, 20, 145, 10 }, { 70, 20, -5, 10 } };
+  const planet_test::Scene::View views[4] = {
+    { -60, 0, 15, 0 }, { -60, 0, -135, 0 }, { 70, 20, 145, 10 }, { 70, 20, -5, 10 }
+  };
   scene.UseFourViews(views);
   scene.Render();
   return planet_test::CompareWithBaseline(argc, argv, scene.Window);

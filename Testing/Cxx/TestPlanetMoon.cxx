@@ -20,8 +20,9 @@ int TestPlanetMoon(int argc, char* argv[])
   scene.SetLayer(vtkPlanetMapper::DAY, color);
   scene.SetLayer(vtkPlanetMapper::NORMAL_MAP, normals);
   scene.Mapper->SetNormalMapGreenUp(false);
-  const planet_test::Scene::View views[4] = { { 0, 0, 75, 0 }, { 0, 0, -75, 0 },
-    { 10, -35, 10, 55 }, { 10, -35, 10, -125 } };
+  const planet_test::Scene::View views[4] = {
+    { 0, 0, 75, 0 }, { 0, 0, -75, 0 }, { 10, -35, 10, 55 }, { 10, -35, 10, -125 }
+  };
   scene.UseFourViews(views);
   scene.Render();
   if (!scene.Mapper->GetLayerUsed(vtkPlanetMapper::NORMAL_MAP))

@@ -60,29 +60,30 @@ int TestPlanetShaderComposer(int, char*[])
         Expect(Has(all, "planetNight") == night, what + ": night code iff night layer");
         Expect(Has(all, "planetCloud") == clouds, what + ": cloud code iff cloud layer");
         Expect(Has(all, "planetCloudMask") == (clouds && cloudMask),
-          what + ": mask sampling iff mask and clouds");
+               what + ": mask sampling iff mask and clouds");
         Expect(Has(all, "planetNormal") == relief && Has(all, "Tangent") == relief &&
-            Has(all, "TS") == relief,
-          what + ": normal-map and tangent code iff normal map (and lighting)");
+                 Has(all, "TS") == relief,
+               what + ": normal-map and tangent code iff normal map (and lighting)");
         Expect(vs.empty() == !relief, what + ": vertex code only for the normal map");
         if (relief)
         {
           Expect(Has(vs, handed ? "in vec4 planetTangentMC;" : "in vec3 planetTangentMC;"),
-            what + ": declares the tangent attribute");
+                 what + ": declares the tangent attribute");
           Expect(Has(vs, "in vec3 planetBinormalMC;") == !handed,
-            what + ": binormal attribute only without handedness");
+                 what + ": binormal attribute only without handedness");
         }
         Expect(Has(fs, "fragOutput0 = vec4(planetLinearToSRGB(planetColor), opacity);"),
-          what + ": encodes the linear result once");
+               what + ": encodes the linear result once");
         Expect(!Has(all, "@N@") && !Has(all, "//@section"), what + ": placeholders resolved");
         // per-light code for every light, none for a missing one
         for (int i = 0; i < 3; ++i)
         {
           const std::string name = "planetLightColor" + std::to_string(i);
-          Expect(Has(fs, name.c_str()) == (i < lights), what + ": code for light " + std::to_string(i));
+          Expect(Has(fs, name.c_str()) == (i < lights),
+                 what + ": code for light " + std::to_string(i));
         }
         Expect(Has(fs, "lightPositional") == (complexity == 3),
-          what + ": positional code only for positional lights");
+               what + ": positional code only for positional lights");
         keys.insert(c->GetKey());
       }
     }

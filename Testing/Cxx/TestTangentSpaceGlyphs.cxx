@@ -3,6 +3,7 @@
 // the baseline sees that the frames follow the texture directions.
 #include "vtkTangentSpaceFilter.h"
 
+#include "PlanetRegressionTest.h"
 #include "vtkActor.h"
 #include "vtkArrowSource.h"
 #include "vtkCamera.h"
@@ -11,7 +12,6 @@
 #include "vtkNew.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "PlanetRegressionTest.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -19,8 +19,8 @@
 
 namespace
 {
-void AddGlyphs(vtkRenderer* ren, vtkAlgorithmOutput* frames, const char* array, double r,
-  double g, double b)
+void AddGlyphs(vtkRenderer* ren, vtkAlgorithmOutput* frames, const char* array, double r, double g,
+               double b)
 {
   vtkNew<vtkArrowSource> arrow;
   arrow->SetTipResolution(8);

@@ -7,8 +7,8 @@
 #include "vtkCellData.h"
 #include "vtkIntArray.h"
 #include "vtkPlaneSource.h"
-#include "vtkTriangleFilter.h"
 #include "vtkStripper.h"
+#include "vtkTriangleFilter.h"
 
 using namespace tangent_test;
 
@@ -20,7 +20,7 @@ bool AllEqual(vtkDataArray* a, const Vec& want, double tol)
   {
     const Vec v = Tuple(a, i);
     if (std::abs(v.x - want.x) > tol || std::abs(v.y - want.y) > tol ||
-      std::abs(v.z - want.z) > tol)
+        std::abs(v.z - want.z) > tol)
     {
       std::cerr << "  tuple " << i << " = (" << v.x << ", " << v.y << ", " << v.z << ")\n";
       return false;
@@ -58,7 +58,7 @@ int TestTangentSpacePlane(int, char*[])
     vtkPolyData* out = f->GetOutput();
     CheckPlaneFrames(out, 1.0, "plane");
     Check(AllEqual(out->GetPointData()->GetNormals(), { 0, 0, 1 }, 0.0),
-      "plane: computed normals are +z");
+          "plane: computed normals are +z");
     Check(out->GetNumberOfPoints() == grid->GetNumberOfPoints(), "plane: no points added");
     Check(f->GetNumberOfSkippedTriangles() == 0, "plane: nothing skipped");
   }
@@ -99,8 +99,8 @@ int TestTangentSpacePlane(int, char*[])
     f->Update();
     CheckPlaneFrames(f->GetOutput(), 1.0, "vtkPlaneSource quads");
     Check(f->GetOutput()->GetNumberOfPolys() == 18 &&
-        f->GetOutput()->GetPolys()->GetMaxCellSize() == 4,
-      "quads stay quads in the output");
+            f->GetOutput()->GetPolys()->GetMaxCellSize() == 4,
+          "quads stay quads in the output");
 
     vtkNew<vtkTriangleFilter> tri;
     tri->SetInputConnection(plane->GetOutputPort());
@@ -114,7 +114,7 @@ int TestTangentSpacePlane(int, char*[])
     fs->Update();
     CheckPlaneFrames(fs->GetOutput(), 1.0, "triangle strips");
     Check(fs->GetOutput()->GetNumberOfStrips() == stripper->GetOutput()->GetNumberOfStrips(),
-      "strips stay strips");
+          "strips stay strips");
   }
   // ComputeBinormals off: no Binormals array.
   {
@@ -123,7 +123,7 @@ int TestTangentSpacePlane(int, char*[])
     f->SetInputData(MakeGrid(3, 3));
     f->Update();
     Check(f->GetOutput()->GetPointData()->GetArray("Binormals") == nullptr,
-      "ComputeBinormalsOff leaves the binormals out");
+          "ComputeBinormalsOff leaves the binormals out");
   }
   // Split mirrored vertices: left half u = x, right half mirrored (u = 1 - x
   // around x = 0.5). The middle column is shared by both handedness.
@@ -166,8 +166,8 @@ int TestTangentSpacePlane(int, char*[])
         for (vtkIdType i = grid->GetNumberOfPoints(); copied && i < out->GetNumberOfPoints(); ++i)
         {
           const double* p = out->GetPoint(i);
-          copied = std::abs(p[0] - 0.5) < 1e-12 && m->GetValue(i) % 7 == 0 &&
-            m->GetValue(i) / 7 % 5 == 2;
+          copied =
+            std::abs(p[0] - 0.5) < 1e-12 && m->GetValue(i) % 7 == 0 && m->GetValue(i) / 7 % 5 == 2;
         }
         Check(copied, "split points are copies of the middle column with their point data");
         Check(out->GetCellData()->GetArray("CellMarker") != nullptr, "cell data passed on");
@@ -196,8 +196,10 @@ int TestTangentSpacePlane(int, char*[])
       {
         Check(out->GetNumberOfPoints() == grid->GetNumberOfPoints(), "no split: same points");
         // The middle column's mirrored halves cancel; it is repaired, not NaN.
-        Check(f->GetNumberOfPointsRepairedFromNeighbors() + f->GetNumberOfPointsWithDefaultTangent() == 3,
-          "without splitting the middle column's tangents cancel and are repaired");
+        Check(f->GetNumberOfPointsRepairedFromNeighbors() +
+                  f->GetNumberOfPointsWithDefaultTangent() ==
+                3,
+              "without splitting the middle column's tangents cancel and are repaired");
       }
     }
   }

@@ -67,8 +67,7 @@ bool SameBits(vtkDataArray* a, vtkDataArray* b)
   auto* fa = vtkFloatArray::SafeDownCast(a);
   auto* fb = vtkFloatArray::SafeDownCast(b);
   return fa && fb && fa->GetNumberOfValues() == fb->GetNumberOfValues() &&
-    std::memcmp(fa->GetPointer(0), fb->GetPointer(0), sizeof(float) * fa->GetNumberOfValues()) ==
-    0;
+    std::memcmp(fa->GetPointer(0), fb->GetPointer(0), sizeof(float) * fa->GetNumberOfValues()) == 0;
 }
 } // namespace
 
@@ -87,12 +86,12 @@ int TestTangentSpaceSphere(int, char*[])
     auto unwelded = Run(in, w, false);
     const SphereError ew = Measure(welded), eu = Measure(unwelded);
     std::cout << names[w] << ": welded mean " << ew.Mean << " max " << ew.Max << " seam "
-              << ew.SeamMax << " deg; unwelded mean " << eu.Mean << " max " << eu.Max
-              << " seam " << eu.SeamMax << " deg\n";
+              << ew.SeamMax << " deg; unwelded mean " << eu.Mean << " max " << eu.Max << " seam "
+              << eu.SeamMax << " deg\n";
     const std::string m = names[w];
     Check(AllFiniteUnit(welded->GetPointData()->GetTangents()), m + ": finite unit tangents");
     Check(AllFiniteUnit(welded->GetPointData()->GetArray("Binormals")),
-      m + ": finite unit binormals (poles included)");
+          m + ": finite unit binormals (poles included)");
     // Bounds from measured values (see the printed numbers), with margin:
     // the interior error is second order in the ring spacing.
     // Measured on 256x128: Uniform and Area mean 0.0068, max 0.038 deg; Angle
@@ -102,7 +101,7 @@ int TestTangentSpaceSphere(int, char*[])
     Check(ew.Mean < (angle ? 5e-5 : 0.01), m + ": mean error within its measured bound");
     Check(ew.Max < (angle ? 3e-4 : 0.05), m + ": max error within its measured bound");
     Check(ew.SeamMax <= ew.Max && ew.SeamMax < (angle ? 1e-4 : 0.05),
-      m + ": welded seam no worse than the interior");
+          m + ": welded seam no worse than the interior");
     // Without welding the seam column sees one side only: ~180/256 deg.
     Check(eu.SeamMax > 0.3 && eu.SeamMax < 0.8, m + ": unwelded seam error is ~180/res deg");
   }
@@ -118,8 +117,8 @@ int TestTangentSpaceSphere(int, char*[])
               << f->GetNumberOfWeldedPoints() << ", skipped triangles "
               << f->GetNumberOfSkippedTriangles() << "\n";
     Check(f->GetNumberOfPointsRepairedFromNeighbors() == 2 &&
-        f->GetNumberOfPointsWithDefaultTangent() == 0,
-      "sphere: exactly the 2 pole points without a usable triangle are repaired");
+            f->GetNumberOfPointsWithDefaultTangent() == 0,
+          "sphere: exactly the 2 pole points without a usable triangle are repaired");
     Check(f->GetNumberOfSkippedTriangles() == 2 * 256, "sphere: the 512 pole slivers skipped");
   }
 
@@ -131,9 +130,9 @@ int TestTangentSpaceSphere(int, char*[])
   std::cout << "SMP backend " << vtkSMPTools::GetBackend() << ", threads "
             << vtkSMPTools::GetEstimatedNumberOfThreads() << "\n";
   Check(SameBits(one->GetPointData()->GetTangents(), two->GetPointData()->GetTangents()),
-    "tangents bit-identical with 1 and 2 threads");
+        "tangents bit-identical with 1 and 2 threads");
   Check(SameBits(one->GetPointData()->GetArray("Binormals"),
-          two->GetPointData()->GetArray("Binormals")),
-    "binormals bit-identical with 1 and 2 threads");
+                 two->GetPointData()->GetArray("Binormals")),
+        "binormals bit-identical with 1 and 2 threads");
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -76,9 +76,10 @@ void ExpectError(vtkPolyData* in, const std::string& fragment, const std::string
   Run r(in);
   Check(r.Observer->GetError(), what + ": an error is reported");
   Check(r.Observer->GetErrorMessage().find(fragment) != std::string::npos,
-    what + ": message mentions '" + fragment + "' (got: " + r.Observer->GetErrorMessage() + ")");
+        what + ": message mentions '" + fragment + "' (got: " + r.Observer->GetErrorMessage() +
+          ")");
   Check(r.Output->GetNumberOfPoints() == 0 && r.Output->GetNumberOfCells() == 0,
-    what + ": output is empty, not partial");
+        what + ": output is empty, not partial");
 }
 } // namespace
 
@@ -107,11 +108,11 @@ int TestTangentSpaceStiff(int, char*[])
     Run r(grid);
     Check(r.Frames(), "isolated by det=0: finite unit frames");
     Check(r.Filter->GetNumberOfPointsRepairedFromNeighbors() >= 1,
-      "isolated by det=0: repaired from neighbours");
+          "isolated by det=0: repaired from neighbours");
     Check(AngleDeg(Tuple(r.Output->GetPointData()->GetTangents(), 8), { 1, 0, 0 }) < 1e-6,
-      "isolated by det=0: neighbours' tangent is +x");
+          "isolated by det=0: neighbours' tangent is +x");
     Check(r.Messages().find("neighbours' tangent") != std::string::npos,
-      "one warning says how many points were repaired");
+          "one warning says how many points were repaired");
   }
   // Zero-area triangles (all three points on a line, distinct uv) contribute nothing.
   {
@@ -125,7 +126,7 @@ int TestTangentSpaceStiff(int, char*[])
     Check(r.Frames(), "zero-area sliver: finite unit frames");
     Check(r.Filter->GetNumberOfSkippedTriangles() == 1, "zero-area sliver skipped");
     Check(AngleDeg(Tuple(r.Output->GetPointData()->GetTangents(), 1), { 1, 0, 0 }) < 1e-9,
-      "zero-area sliver does not tilt the frame");
+          "zero-area sliver does not tilt the frame");
   }
   // T parallel to N: input normals along +x (the u direction) everywhere.
   {
@@ -168,7 +169,9 @@ int TestTangentSpaceStiff(int, char*[])
       {
         grid->GetPointData()->GetTCoords()->SetComponent(5, 1, bad);
       }
-      const std::string what = std::string(where == 0 ? "points" : where == 1 ? "normals" : "tcoords") +
+      const std::string what = std::string(where == 0     ? "points"
+                                             : where == 1 ? "normals"
+                                                          : "tcoords") +
         (std::isnan(bad) ? " with NaN" : " with Inf");
       Run r(grid);
       Check(r.Frames(), what + ": finite unit frames everywhere");
@@ -176,7 +179,7 @@ int TestTangentSpaceStiff(int, char*[])
       Check(r.Messages().find("NaN/Inf") != std::string::npos, what + ": warning names NaN/Inf");
       Check(r.Output->GetPointData()->GetNormals() == normals.Get(), what + ": normals passed on");
       Check(AngleDeg(Tuple(r.Output->GetPointData()->GetTangents(), 10), { 1, 0, 0 }) < 1e-6,
-        what + ": untouched vertices keep the exact frame");
+            what + ": untouched vertices keep the exact frame");
     }
   }
   // All-zero normals: computed from faces for the frame; input array unchanged.
@@ -193,7 +196,7 @@ int TestTangentSpaceStiff(int, char*[])
     Check(r.Frames(), "zero normals: finite unit frames");
     Check(r.Filter->GetNumberOfRepairedNormals() == 9, "zero normals: 9 repaired");
     Check(Tuple(r.Output->GetPointData()->GetArray("Binormals"), 4).y == 1.0,
-      "zero normals: frame from face normals");
+          "zero normals: frame from face normals");
   }
   // Scale: 1e-30 and 1e+30 give the scale-1 frames within 1e-6 degrees.
   {
@@ -204,16 +207,16 @@ int TestTangentSpaceStiff(int, char*[])
       auto scaled = DoubleSphere(scale);
       Run rs(scaled);
       const double dt = MaxAngleBetween(r1.Output->GetPointData()->GetTangents(),
-        rs.Output->GetPointData()->GetTangents());
+                                        rs.Output->GetPointData()->GetTangents());
       const double db = MaxAngleBetween(r1.Output->GetPointData()->GetArray("Binormals"),
-        rs.Output->GetPointData()->GetArray("Binormals"));
+                                        rs.Output->GetPointData()->GetArray("Binormals"));
       std::cout << "scale " << scale << ": max tangent change " << dt << " deg, binormal " << db
                 << " deg\n";
       Check(rs.Frames(), "scaled sphere: finite unit frames");
       Check(dt < 1e-6 && db < 1e-6, "scaled sphere: same frames as at scale 1 within 1e-6 deg");
       Check(rs.Filter->GetNumberOfPointsWithDefaultTangent() ==
-          r1.Filter->GetNumberOfPointsWithDefaultTangent(),
-        "scaled sphere: same repairs as at scale 1");
+              r1.Filter->GetNumberOfPointsWithDefaultTangent(),
+            "scaled sphere: same repairs as at scale 1");
     }
   }
   // Concave polygon (an L) and a polygon with a repeated point: exact frames.
@@ -241,7 +244,8 @@ int TestTangentSpaceStiff(int, char*[])
     bool exact = true;
     for (vtkIdType i = 0; i < 6; ++i)
     {
-      exact = exact && AngleDeg(Tuple(r.Output->GetPointData()->GetTangents(), i), { 1, 0, 0 }) < 1e-9;
+      exact =
+        exact && AngleDeg(Tuple(r.Output->GetPointData()->GetTangents(), i), { 1, 0, 0 }) < 1e-9;
     }
     Check(exact, "concave and repeated-point polygons: T = +x at every vertex");
     Check(r.Output->GetNumberOfPolys() == 2, "polygons kept as they were");
@@ -258,9 +262,8 @@ int TestTangentSpaceStiff(int, char*[])
     grid->SetLines(lines);
     Run r(grid);
     Check(r.Frames(), "mixed cells: finite unit frames");
-    Check(r.Output->GetVerts() == grid->GetVerts() &&
-        r.Output->GetLines() == grid->GetLines(),
-      "verts and lines passed through");
+    Check(r.Output->GetVerts() == grid->GetVerts() && r.Output->GetLines() == grid->GetLines(),
+          "verts and lines passed through");
     Check(r.Output->GetNumberOfCells() == grid->GetNumberOfCells(), "cell count kept");
   }
   // Nothing to compute: errors, empty output.

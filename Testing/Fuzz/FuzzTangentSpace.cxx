@@ -8,8 +8,8 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkFloatArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -80,7 +80,8 @@ bool FiniteUnit(vtkDataArray* a)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-  static bool quiet = [] {
+  static bool quiet = []
+  {
     vtkObject::GlobalWarningDisplayOff();
     return true;
   }();
@@ -141,7 +142,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   if (!tangents)
   {
     Require(out->GetNumberOfPoints() == 0 && out->GetNumberOfCells() == 0,
-      "a failed execution leaves the output empty");
+            "a failed execution leaves the output empty");
     return 0;
   }
   Require(out->GetNumberOfPoints() >= numPoints, "no input point lost");
@@ -151,9 +152,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   Require(out->GetNumberOfLines() == mesh->GetNumberOfLines(), "lines pass through");
   // The input itself is untouched.
   Require(mesh->GetNumberOfPoints() == before->GetNumberOfPoints() &&
-      std::memcmp(mesh->GetPoints()->GetVoidPointer(0), before->GetPoints()->GetVoidPointer(0),
-        before->GetPoints()->GetData()->GetDataSize() *
-          before->GetPoints()->GetData()->GetDataTypeSize()) == 0,
-    "input points unchanged");
+            std::memcmp(mesh->GetPoints()->GetVoidPointer(0),
+                        before->GetPoints()->GetVoidPointer(0),
+                        before->GetPoints()->GetData()->GetDataSize() *
+                          before->GetPoints()->GetData()->GetDataTypeSize()) == 0,
+          "input points unchanged");
   return 0;
 }
