@@ -6,7 +6,7 @@
 # corpus. Installs clang-14 and libclang-rt-14-dev with apt when missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh > /dev/null
+scripts/setup.sh
 missing=()
 for p in clang-14 libclang-rt-14-dev; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
