@@ -213,6 +213,29 @@ int main(int argc, char* argv[])
     const char* Name;
     std::function<vtkSmartPointer<vtkMapper>(vtkActor*)> Setup;
   };
+  // A vtkPlanetMapper variant with these layers.
+  using Layers = std::vector<std::pair<int, vtkTexture*>>;
+  auto planet = [](Layers layers, bool greenUp = true)
+  {
+    return [layers, greenUp](vtkActor* a) -> vtkSmartPointer<vtkMapper>
+    {
+      auto m = vtkSmartPointer<vtkPlanetMapper>::New();
+      for (const auto& l : layers)
+      {
+        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), l.first, l.second);
+      }
+      m->SetNormalMapGreenUp(greenUp);
+      return m;
+    };
+  };
+  const Layers dayLayer{ { vtkPlanetMapper::DAY, day } };
+  const Layers dayNight{ { vtkPlanetMapper::DAY, day }, { vtkPlanetMapper::NIGHT, night } };
+  Layers dayNightClouds = dayNight;
+  dayNightClouds.push_back({ vtkPlanetMapper::CLOUDS, clouds });
+  Layers earth = dayNightClouds;
+  earth.push_back({ vtkPlanetMapper::CLOUD_MASK, mask });
+  const Layers moonLayers{ { vtkPlanetMapper::DAY, moon },
+                           { vtkPlanetMapper::NORMAL_MAP, moonNormal } };
   const std::vector<Variant> variants = {
     { "stock vtkOpenGLPolyDataMapper, 1 texture",
       [&](vtkActor* a)
@@ -221,49 +244,12 @@ int main(int argc, char* argv[])
         a->SetTexture(day);
         return m;
       } },
-    { "vtkPlanetMapper day only",
-      [&](vtkActor* a)
-      {
-        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
-        return m;
-      } },
-    { "vtkPlanetMapper day + night",
-      [&](vtkActor* a)
-      {
-        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
-        return m;
-      } },
-    { "vtkPlanetMapper day + night + clouds (no mask)",
-      [&](vtkActor* a)
-      {
-        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::CLOUDS, clouds);
-        return m;
-      } },
-    { "vtkPlanetMapper full Earth (4 layers)",
-      [&](vtkActor* a)
-      {
-        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, day);
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NIGHT, night);
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::CLOUDS, clouds);
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::CLOUD_MASK, mask);
-        return m;
-      } },
-    { "vtkPlanetMapper Moon, normal-mapped",
-      [&](vtkActor* a)
-      {
-        auto m = vtkSmartPointer<vtkPlanetMapper>::New();
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::DAY, moon);
-        vtkPlanetMapper::SetLayerTexture(a->GetProperty(), vtkPlanetMapper::NORMAL_MAP, moonNormal);
-        m->SetNormalMapGreenUp(false);
-        return m;
-      } },
+    { "vtkPlanetMapper day only", planet(dayLayer) },
+    { "vtkPlanetMapper day + night", planet(dayNight) },
+    { "vtkPlanetMapper day + night + clouds (no mask)", planet(dayNightClouds) },
+    { "vtkPlanetMapper full Earth (4 layers)", planet(earth) },
+    // Stellarium's Moon map stores green pointing down the image.
+    { "vtkPlanetMapper Moon, normal-mapped", planet(moonLayers, false) },
     { "VTK 9.1 built-in normal mapping (normalTex + our tangents)",
       [&](vtkActor* a)
       {
@@ -369,13 +355,10 @@ int main(int argc, char* argv[])
   {
     auto sphere = Sphere(th, ph);
     tris = sphere->GetNumberOfPolys();
-    vtkNew<vtkPlanetMapper> m;
-    m->SetInputDataObject(sphere);
-    m->SetNormalMapGreenUp(false);
     vtkActor* actor = scene.NewActor(800, 600);
+    auto m = planet(moonLayers, false)(actor);
+    m->SetInputDataObject(sphere);
     actor->SetMapper(m);
-    vtkPlanetMapper::SetLayerTexture(actor->GetProperty(), vtkPlanetMapper::DAY, moon);
-    vtkPlanetMapper::SetLayerTexture(actor->GetProperty(), vtkPlanetMapper::NORMAL_MAP, moonNormal);
     ms = Time(scene, quick ? 3 : 15).MedianMs;
     actor->SetOrientation(0, 0, 0);
     scene.Frame();
