@@ -36,7 +36,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # up as leaks from "<unknown module>". Keeping the driver loaded makes them
 # reachable again, so the report stays clean without suppressing anything.
 dri=$(ls /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so 2>/dev/null || true)
-LD_PRELOAD="${dri}" xvfb-run -a -s "-screen 0 1920x1080x24" ctest --test-dir build-asan --output-on-failure -j 2 \
+LD_PRELOAD="${dri}" xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest --test-dir build-asan --output-on-failure -j 2 \
   -R "PlanetShadingCxx-"
 
 corpus="build-asan/fuzz-corpus"
