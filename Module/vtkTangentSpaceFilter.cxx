@@ -21,6 +21,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -166,7 +167,9 @@ enum RepairFlags : std::uint8_t
   TANGENT_DEFAULT = 4,
   // Signs of the used triangles a point has seen: both = mirrored uv there.
   SEEN_POSITIVE = 8,
-  SEEN_NEGATIVE = 16
+  SEEN_NEGATIVE = 16,
+  // No usable tangent after the sums: to be repaired.
+  TANGENT_MISSING = 32
 };
 
 PLANET_INLINE bool IsFinite(const dvec3& v)
@@ -405,9 +408,10 @@ struct TriangleFrame
     DEGENERATE,
     NON_FINITE
   };
-  dvec3 T, B, FaceNormal; // FaceNormal = E1 x E2 (twice the area)
+  dvec3 T, FaceNormal; // FaceNormal = E1 x E2 (twice the area)
   double CornerWeight[3];
-  int Sign; // handedness relative to the vertex normals, 0 when not USED
+  double TanLength; // |T| before the corner weights
+  int Sign;         // handedness relative to the vertex normals, 0 when not USED
   Status State;
 };
 
@@ -440,9 +444,9 @@ public:
   void Accumulate();
   bool HasMirroredPoints() const
   {
-    for (std::size_t v = 0; v < Flags.size(); ++v)
+    for (std::size_t v = 0; v < F.size(); ++v)
     {
-      if ((Flags[v] & (SEEN_POSITIVE | SEEN_NEGATIVE)) == (SEEN_POSITIVE | SEEN_NEGATIVE))
+      if (F[v].Seen == (SEEN_POSITIVE | SEEN_NEGATIVE))
       {
         return true;
       }
@@ -453,9 +457,16 @@ public:
   void WeldNormals();
   void ComputeNormals();
   void WeldTangents();
-  void ComputeTangents();
-  void RepairTangents();
-  void Write(float* tangents, int tangentComponents, float* binormals, float* normals) const;
+  /// Where the frames go: Binormals and Normals may be null (not wanted).
+  struct Output
+  {
+    float* Tangents;
+    int TangentComponents;
+    float* Binormals;
+    float* Normals;
+  };
+  void ComputeTangents(const Output& out);
+  void RepairTangents(const Output& out);
 
   vtkIdType NumberOfOutputPoints() const
   {
@@ -493,6 +504,9 @@ private:
     return v;
   }
   TriangleFrame FrameOf(vtkIdType t, bool withTangents) const;
+  void WeightedTangent(TriangleFrame& f, const dvec3& p0, const dvec3& p1, const dvec3& p2,
+                       const dvec3& e1, const dvec3& e2, const dvec2& d1, const dvec2& d2,
+                       double det, double nn) const;
   dvec3 CellOrigin(vtkIdType v, std::int64_t q[3]) const;
 
   const PT* P;
@@ -506,14 +520,29 @@ private:
   std::vector<std::int8_t> FaceSide;  // per face: -1 mirrored, +1 (only when splitting)
   std::vector<vtkIdType> SplitCopy;   // per input point: its mirrored copy, or -1
   std::vector<vtkIdType> SplitSource; // per copy: the input point it copies
-  // Per output point. T and N hold the sums first, the unit vectors later.
+  /// The unit normal of output point v (the input's, or the repaired one).
+  dvec3 NormalOf(vtkIdType v) const
+  {
+    return N.size() ? N[v] : SafeNormalize(InputNormal(SourceOf(v)));
+  }
+  void SumFaceNormals();
+  void WritePoint(vtkIdType v, const dvec3& nv, const Output& out) const;
+
+  // Per output point: the weighted tangent sum, later the unit tangent. 40
+  // bytes: these arrays are larger than the caches, and on a virtual machine
+  // zeroing fresh pages costs as much as the maths.
   struct Frame
   {
-    dvec3 T, B, N;
-    double SignSum;   // handedness of the triangles, weighted
-    double TanLength; // sum of |contribution|: detects cancellation
+    dvec3 T;
+    double TanLength;   // sum of |contribution|: detects cancellation
+    float SignSum;      // handedness of the triangles, weighted
+    std::uint32_t Seen; // SEEN_POSITIVE | SEEN_NEGATIVE: not in Flags, whose
+                        // byte stores would alias every pointer in the loop
   };
   ZeroedArray<Frame> F;
+  // Per output point: face-normal sums, then unit normals. Empty while the
+  // input's normals are all usable (NormalOf reads them directly).
+  ZeroedArray<dvec3> N;
   ZeroedArray<std::uint8_t> Flags;
   std::vector<std::vector<vtkIdType>> Coincident; // groups of >= 2 points
   double CellSize = 0;
@@ -522,10 +551,10 @@ private:
 };
 
 template <typename PT, typename UT, typename NT>
-TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t, bool withTangents) const
+PLANET_INLINE TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t,
+                                                                     bool withTangents) const
 {
-  TriangleFrame f{ dvec3(0.0),        dvec3(0.0), dvec3(0.0),
-                   { 1.0, 1.0, 1.0 }, 0,          TriangleFrame::NON_FINITE };
+  TriangleFrame f{ dvec3(0.0), dvec3(0.0), { 1.0, 1.0, 1.0 }, 0.0, 0, TriangleFrame::NON_FINITE };
   const vtkIdType* c = Tris.Corners + 3 * t;
   const dvec3 p0 = Position(c[0]), p1 = Position(c[1]), p2 = Position(c[2]);
   const dvec2 t0 = TCoord(c[0]), t1 = TCoord(c[1]), t2 = TCoord(c[2]);
@@ -553,8 +582,9 @@ TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t, bool withTan
     facing = glm::dot(normalSum, n);
   }
   f.State = TriangleFrame::DEGENERATE;
-  const double area2 = std::sqrt(glm::dot(n, n));
-  if (!(area2 > kDegenerateRelative * std::sqrt(glm::dot(e1, e1) * glm::dot(e2, e2))))
+  // |n| > r |e1| |e2|, squared: no square root for the Uniform weights.
+  const double nn = glm::dot(n, n);
+  if (!(nn > kDegenerateRelative * kDegenerateRelative * (glm::dot(e1, e1) * glm::dot(e2, e2))))
   {
     return f; // zero area: collinear or repeated points
   }
@@ -574,27 +604,40 @@ TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t, bool withTan
   {
     return f;
   }
-  const double inv = 1.0 / det;
-  dvec3 tan = (d2.y * e1 - d1.y * e2) * inv;
-  dvec3 bin = (d1.x * e2 - d2.x * e1) * inv;
-  if (!IsFinite(tan) || !IsFinite(bin))
+  WeightedTangent(f, p0, p1, p2, e1, e2, d1, d2, det, nn);
+  return f;
+}
+
+/// The triangle's tangent with its weights (f is USED), or NON_FINITE when
+/// the tangent overflows.
+template <typename PT, typename UT, typename NT>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WeightedTangent(
+  TriangleFrame& f, const dvec3& p0, const dvec3& p1, const dvec3& p2, const dvec3& e1,
+  const dvec3& e2, const dvec2& d1, const dvec2& d2, double det, double nn) const
+{
+  // Only T is summed: the binormal's direction follows from N, T and the
+  // handedness (Sign), so B = (d1.x E2 - d2.x E1) / det is never formed.
+  dvec3 tan = (d2.y * e1 - d1.y * e2) * (1.0 / det);
+  if (!IsFinite(tan))
   {
     f.State = TriangleFrame::NON_FINITE;
     f.Sign = 0;
-    return f;
+    return;
   }
   switch (Weighting)
   {
     case vtkTangentSpaceFilter::UNIFORM:
+      f.TanLength = std::sqrt(glm::dot(tan, tan));
       break;
     case vtkTangentSpaceFilter::AREA:
-      tan = SafeNormalize(tan) * (0.5 * area2);
-      bin = SafeNormalize(bin) * (0.5 * area2);
+      f.TanLength = 0.5 * std::sqrt(nn);
+      tan = SafeNormalize(tan) * f.TanLength;
       break;
     default:
     {
+      const double area2 = std::sqrt(nn);
       tan = SafeNormalize(tan);
-      bin = SafeNormalize(bin);
+      f.TanLength = 1.0;
       // The angle between edges a and b is atan2(|a x b|, a.b), and |a x b| is
       // twice the area for every pair of the triangle's edges.
       const dvec3 e12 = p2 - p1;
@@ -605,8 +648,6 @@ TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t, bool withTan
     }
   }
   f.T = tan;
-  f.B = bin;
-  return f;
 }
 
 template <typename PT, typename UT, typename NT>
@@ -669,6 +710,8 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
   const vtkIdType n = NumberOfOutputPoints();
   F = ZeroedArray<Frame>(n);
   Flags = ZeroedArray<std::uint8_t>(n);
+  N = InN ? ZeroedArray<dvec3>() : ZeroedArray<dvec3>(n);
+  const bool sumNormals = N.size() > 0;
   const int chunks = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   std::vector<Counts> chunkCounts(chunks);
   vtkSMPTools::For(0, chunks, 1,
@@ -688,23 +731,24 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
                            continue;
                          }
                          const TriangleFrame f = FrameOf(t, true);
-                         const double tanLength = std::sqrt(glm::dot(f.T, f.T));
                          for (int k = 0; k < 3; ++k)
                          {
                            if (!in[k])
                            {
                              continue;
                            }
-                           Frame& fr = F[c[k]];
-                           fr.N += f.FaceNormal;
+                           if (sumNormals)
+                           {
+                             N[c[k]] += f.FaceNormal;
+                           }
                            if (f.State == TriangleFrame::USED)
                            {
+                             Frame& fr = F[c[k]];
                              const double w = f.CornerWeight[k];
                              fr.T += w * f.T;
-                             fr.B += w * f.B;
-                             fr.TanLength += w * tanLength;
-                             fr.SignSum += w * f.Sign;
-                             Flags[c[k]] |= f.Sign > 0 ? SEEN_POSITIVE : SEEN_NEGATIVE;
+                             fr.TanLength += w * f.TanLength;
+                             fr.SignSum += static_cast<float>(w * f.Sign);
+                             fr.Seen |= f.Sign > 0 ? SEEN_POSITIVE : SEEN_NEGATIVE;
                            }
                          }
                          // Each triangle is counted by the chunk that owns its corner 0.
@@ -721,6 +765,21 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
   {
     C.Skipped += counts.Skipped;
     C.NonFinite += counts.NonFinite;
+  }
+}
+
+/// Face-normal sums for every point (the rare case of unusable input normals).
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::SumFaceNormals()
+{
+  N = ZeroedArray<dvec3>(NumberOfOutputPoints());
+  for (vtkIdType t = 0; t < Tris.Count; ++t)
+  {
+    const dvec3 faceNormal = FrameOf(t, false).FaceNormal;
+    for (int k = 0; k < 3; ++k)
+    {
+      N[Corner(t, k)] += faceNormal;
+    }
   }
 }
 
@@ -876,7 +935,7 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldNormals()
     cluster.assign(m, -1);
     for (std::size_t i = 0; i < m; ++i)
     {
-      unit[i] = SafeNormalize(F[group[i]].N);
+      unit[i] = SafeNormalize(N[group[i]]);
     }
     std::vector<dvec3> sums;
     for (std::size_t a = 0; a < m; ++a)
@@ -886,19 +945,19 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldNormals()
         continue;
       }
       cluster[a] = static_cast<int>(sums.size());
-      sums.push_back(F[group[a]].N);
+      sums.push_back(N[group[a]]);
       for (std::size_t b = a + 1; b < m; ++b)
       {
         if (cluster[b] < 0 && glm::dot(unit[a], unit[b]) >= kWeldNormalCos)
         {
           cluster[b] = cluster[a];
-          sums.back() += F[group[b]].N;
+          sums.back() += N[group[b]];
         }
       }
     }
     for (std::size_t i = 0; i < m; ++i)
     {
-      F[group[i]].N = sums[cluster[i]];
+      N[group[i]] = sums[cluster[i]];
     }
   }
 }
@@ -906,33 +965,45 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldNormals()
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
 {
-  vtkSMPTools::For(0, NumberOfOutputPoints(),
+  const vtkIdType n = NumberOfOutputPoints();
+  if (InN)
+  {
+    // Usually every input normal is usable and N stays empty.
+    std::atomic<bool> anyUnusable(false);
+    vtkSMPTools::For(0, n,
+                     [&](vtkIdType begin, vtkIdType end)
+                     {
+                       for (vtkIdType v = begin; v < end; ++v)
+                       {
+                         if (SafeNormalize(InputNormal(SourceOf(v))) == dvec3(0.0))
+                         {
+                           anyUnusable = true;
+                           return;
+                         }
+                       }
+                     });
+    if (!anyUnusable)
+    {
+      return;
+    }
+    SumFaceNormals();
+  }
+  vtkSMPTools::For(0, n,
                    [&](vtkIdType begin, vtkIdType end)
                    {
                      for (vtkIdType v = begin; v < end; ++v)
                      {
                        dvec3 nv = InN ? SafeNormalize(InputNormal(SourceOf(v))) : dvec3(0.0);
-                       if (nv != dvec3(0.0))
-                       {
-                         F[v].N = nv;
-                         continue;
-                       }
-                       nv = SafeNormalize(F[v].N); // from the faces
                        if (nv == dvec3(0.0))
                        {
-                         // No face to take a normal from: one from the tangent frame if any.
-                         nv = SafeNormalize(glm::cross(F[v].T, F[v].B) *
-                                            (F[v].SignSum < 0 ? -1.0 : 1.0));
+                         nv = SafeNormalize(N[v]); // from the faces
+                         if (InN || nv == dvec3(0.0))
+                         {
+                           Flags[v] |= NORMAL_REPAIRED;
+                         }
                        }
-                       if (nv == dvec3(0.0))
-                       {
-                         nv = dvec3(0, 0, 1);
-                       }
-                       if (InN || F[v].N == dvec3(0.0))
-                       {
-                         Flags[v] |= NORMAL_REPAIRED;
-                       }
-                       F[v].N = nv;
+                       // No face to take a normal from (all its triangles collapsed).
+                       N[v] = nv == dvec3(0.0) ? dvec3(0, 0, 1) : nv;
                      }
                    });
 }
@@ -940,17 +1011,19 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
 {
-  std::vector<dvec3> unit;
+  std::vector<dvec3> unit, normal;
   std::vector<bool> taken;
   std::vector<vtkIdType> members;
   for (const auto& group : Coincident)
   {
     const std::size_t m = group.size();
     unit.resize(m);
+    normal.resize(m);
     taken.assign(m, false);
     for (std::size_t i = 0; i < m; ++i)
     {
-      unit[i] = OrthogonalTangent(F[group[i]].T, F[group[i]].N);
+      normal[i] = NormalOf(group[i]);
+      unit[i] = OrthogonalTangent(F[group[i]].T, normal[i]);
     }
     for (std::size_t a = 0; a < m; ++a)
     {
@@ -964,7 +1037,8 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
       for (std::size_t b = a + 1; b < m; ++b)
       {
         const Frame& fb = F[group[b]];
-        if (!taken[b] && (fb.SignSum >= 0) == sideA && glm::dot(fa.N, fb.N) >= kWeldNormalCos &&
+        if (!taken[b] && (fb.SignSum >= 0) == sideA &&
+            glm::dot(normal[a], normal[b]) >= kWeldNormalCos &&
             glm::dot(unit[a], unit[b]) >= kWeldTangentCos)
         {
           taken[b] = true;
@@ -975,17 +1049,16 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
       {
         continue;
       }
-      Frame sum{ dvec3(0.0), dvec3(0.0), dvec3(0.0), 0.0, 0.0 };
+      Frame sum{ dvec3(0.0), 0.0, 0.0f, 0 };
       for (vtkIdType v : members)
       {
         sum.T += F[v].T;
-        sum.B += F[v].B;
         sum.SignSum += F[v].SignSum;
         sum.TanLength += F[v].TanLength;
+        sum.Seen |= F[v].Seen;
       }
       for (vtkIdType v : members)
       {
-        sum.N = F[v].N;
         F[v] = sum;
       }
       C.Welded += static_cast<vtkIdType>(members.size());
@@ -994,8 +1067,10 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
 }
 
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents()
+void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 {
+  // One pass per point: the unit tangent, and the output of every point
+  // that has one (the others are written by RepairTangents).
   vtkSMPTools::For(0, NumberOfOutputPoints(),
                    [&](vtkIdType begin, vtkIdType end)
                    {
@@ -1005,19 +1080,28 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents()
                        // direction: such points are repaired below.
                        const bool cancelled = !(std::sqrt(glm::dot(F[v].T, F[v].T)) >
                                                 kParallelRelative * F[v].TanLength);
-                       F[v].T = cancelled ? dvec3(0.0) : OrthogonalTangent(F[v].T, F[v].N);
+                       const dvec3 nv = NormalOf(v);
+                       F[v].T = cancelled ? dvec3(0.0) : OrthogonalTangent(F[v].T, nv);
+                       if (F[v].T == dvec3(0.0))
+                       {
+                         Flags[v] |= TANGENT_MISSING;
+                       }
+                       else
+                       {
+                         WritePoint(v, nv, out);
+                       }
                      }
                    });
 }
 
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
+void TangentSpaceBuilder<PT, UT, NT>::RepairTangents(const Output& out)
 {
   const vtkIdType n = NumberOfOutputPoints();
-  std::vector<vtkIdType> missing;
+  std::vector<vtkIdType> missing; // in point order: binary search finds a slot
   for (vtkIdType v = 0; v < n; ++v)
   {
-    if (F[v].T == dvec3(0.0))
+    if (Flags[v] & TANGENT_MISSING)
     {
       missing.push_back(v);
     }
@@ -1026,28 +1110,31 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
   {
     return;
   }
-  std::vector<vtkIdType> slot(n, -1);
-  for (std::size_t i = 0; i < missing.size(); ++i)
-  {
-    slot[missing[i]] = static_cast<vtkIdType>(i);
-  }
+  auto slotOf = [&](vtkIdType v)
+  { return std::lower_bound(missing.begin(), missing.end(), v) - missing.begin(); };
   // Every triangle, skipped ones included, links its corners as neighbours.
   std::vector<dvec3> fromNeighbors(missing.size(), dvec3(0.0));
   for (vtkIdType t = 0; t < Tris.Count; ++t)
   {
     const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
+    if (!((Flags[c[0]] | Flags[c[1]] | Flags[c[2]]) & TANGENT_MISSING))
+    {
+      continue;
+    }
+    const dvec3 sum = F[c[0]].T + F[c[1]].T + F[c[2]].T; // missing ones are 0
     for (int k = 0; k < 3; ++k)
     {
-      if (slot[c[k]] >= 0)
+      if (Flags[c[k]] & TANGENT_MISSING)
       {
-        fromNeighbors[slot[c[k]]] += F[c[0]].T + F[c[1]].T + F[c[2]].T; // missing ones are 0
+        fromNeighbors[slotOf(c[k])] += sum;
       }
     }
   }
   for (std::size_t i = 0; i < missing.size(); ++i)
   {
     const vtkIdType v = missing[i];
-    F[v].T = OrthogonalTangent(fromNeighbors[i], F[v].N);
+    const dvec3 nv = NormalOf(v);
+    F[v].T = OrthogonalTangent(fromNeighbors[i], nv);
     if (F[v].T != dvec3(0.0))
     {
       Flags[v] |= TANGENT_FROM_NEIGHBORS;
@@ -1055,53 +1142,43 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
     }
     else
     {
-      F[v].T = PerpendicularTo(F[v].N);
+      F[v].T = PerpendicularTo(nv);
       Flags[v] |= TANGENT_DEFAULT;
       ++C.Default;
     }
+    WritePoint(v, nv, out);
   }
 }
 
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::Write(float* tangents, int tangentComponents,
-                                            float* binormals, float* normals) const
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WritePoint(vtkIdType v, const dvec3& nv,
+                                                               const Output& out) const
 {
-  vtkSMPTools::For(0, NumberOfOutputPoints(),
-                   [&](vtkIdType begin, vtkIdType end)
-                   {
-                     for (vtkIdType v = begin; v < end; ++v)
-                     {
-                       const dvec3& t = F[v].T;
-                       const dvec3& nv = F[v].N;
-                       // Handedness: which side of N x T the summed binormals lie on; the
-                       // triangles' signs decide when the binormals give no answer.
-                       const double side = glm::dot(glm::cross(nv, t), SafeNormalize(F[v].B));
-                       const double w = std::abs(side) > kParallelRelative
-                         ? (side < 0 ? -1.0 : 1.0)
-                         : (F[v].SignSum < 0 ? -1.0 : 1.0);
-                       float* out = tangents + v * tangentComponents;
-                       out[0] = static_cast<float>(t.x);
-                       out[1] = static_cast<float>(t.y);
-                       out[2] = static_cast<float>(t.z);
-                       if (tangentComponents == 4)
-                       {
-                         out[3] = static_cast<float>(w);
-                       }
-                       if (binormals)
-                       {
-                         const dvec3 b = w * glm::cross(nv, t);
-                         binormals[3 * v] = static_cast<float>(b.x);
-                         binormals[3 * v + 1] = static_cast<float>(b.y);
-                         binormals[3 * v + 2] = static_cast<float>(b.z);
-                       }
-                       if (normals)
-                       {
-                         normals[3 * v] = static_cast<float>(nv.x);
-                         normals[3 * v + 1] = static_cast<float>(nv.y);
-                         normals[3 * v + 2] = static_cast<float>(nv.z);
-                       }
-                     }
-                   });
+  const dvec3& t = F[v].T;
+  // Handedness: the weighted vote of the triangles' signs (one sign after
+  // splitting mirrored points).
+  const double w = F[v].SignSum < 0 ? -1.0 : 1.0;
+  float* tangent = out.Tangents + v * out.TangentComponents;
+  tangent[0] = static_cast<float>(t.x);
+  tangent[1] = static_cast<float>(t.y);
+  tangent[2] = static_cast<float>(t.z);
+  if (out.TangentComponents == 4)
+  {
+    tangent[3] = static_cast<float>(w);
+  }
+  if (out.Binormals)
+  {
+    const dvec3 b = w * glm::cross(nv, t);
+    out.Binormals[3 * v] = static_cast<float>(b.x);
+    out.Binormals[3 * v + 1] = static_cast<float>(b.y);
+    out.Binormals[3 * v + 2] = static_cast<float>(b.z);
+  }
+  if (out.Normals)
+  {
+    out.Normals[3 * v] = static_cast<float>(nv.x);
+    out.Normals[3 * v + 1] = static_cast<float>(nv.y);
+    out.Normals[3 * v + 2] = static_cast<float>(nv.z);
+  }
 }
 
 /// Copies each cell, replacing the points of mirrored faces by their copies.
@@ -1157,6 +1234,7 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
                           const NT* normals, Counts& counts)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
+
   TangentSpaceBuilder<PT, UT, NT> b(points, uv, uvStride, normals, numPoints, tris, opt.Weighting);
   b.Accumulate();
   if (opt.Split && b.HasMirroredPoints())
@@ -1187,11 +1265,19 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
   {
     b.WeldTangents();
   }
-  b.ComputeTangents();
-  b.RepairTangents();
+  const vtkIdType numOut = b.NumberOfOutputPoints();
+  const int tangentComponents = opt.Handedness ? 4 : 3;
+  auto tangents = MakeFloatArray("Tangents", tangentComponents, numOut);
+  auto binormals = MakeFloatArray("Binormals", 3, opt.Binormals ? numOut : 0);
+  auto outNormals = MakeFloatArray("Normals", 3, normals ? 0 : numOut);
+  const typename TangentSpaceBuilder<PT, UT, NT>::Output out{
+    tangents->GetPointer(0), tangentComponents, opt.Binormals ? binormals->GetPointer(0) : nullptr,
+    normals ? nullptr : outNormals->GetPointer(0)
+  };
+  b.ComputeTangents(out);
+  b.RepairTangents(out);
 
   // Output: the input as it is, plus split copies, plus the frame arrays.
-  const vtkIdType numOut = b.NumberOfOutputPoints();
   if (numOut == numPoints)
   {
     output->ShallowCopy(input);
@@ -1218,13 +1304,6 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
     output->GetFieldData()->PassData(input->GetFieldData());
   }
 
-  const int tangentComponents = opt.Handedness ? 4 : 3;
-  auto tangents = MakeFloatArray("Tangents", tangentComponents, numOut);
-  auto binormals = MakeFloatArray("Binormals", 3, opt.Binormals ? numOut : 0);
-  auto outNormals = MakeFloatArray("Normals", 3, normals ? 0 : numOut);
-  b.Write(tangents->GetPointer(0), tangentComponents,
-          opt.Binormals ? binormals->GetPointer(0) : nullptr,
-          normals ? nullptr : outNormals->GetPointer(0));
   if (tangentComponents == 3)
   {
     output->GetPointData()->SetTangents(tangents);

@@ -10,10 +10,13 @@
  * Per triangle the 2x2 system of uv differences is solved for T and B
  * (E1 = V1-V0, E2 = V2-V0, det = dU1*dV2 - dV1*dU2,
  * T = (dV2*E1 - dV1*E2)/det, B = (dU1*E2 - dU2*E1)/det), in double precision
- * whatever the input type. The per-triangle vectors are accumulated on the
+ * whatever the input type. The per-triangle T are accumulated on the
  * triangle's vertices (see Weighting), then per vertex
  * T' = normalize(T - (N.T)N) (Gram-Schmidt) and B' = w (N x T'), where the
  * handedness w = sign((N x T').B) is -1 on mirrored texture coordinates.
+ * Since sign((N x T).B) = sign(N.(T x B)) = sign(N.(E1 x E2) / det), each
+ * triangle's handedness is known without forming B; w is the weighted vote
+ * of a vertex's triangles, so B is never summed (and never stored twice).
  *
  * Binormal direction: the seed formula B' = T' x N points along -v when T is
  * along +u and N points outward. This filter stores B' = w (N x T') =
@@ -71,14 +74,14 @@ public:
   vtkTypeMacro(vtkTangentSpaceFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// How the per-triangle T and B are summed on a vertex.
+  /// How the per-triangle tangents are summed on a vertex.
   enum WeightingModes
   {
-    /// The seed's plain sum of the unnormalised per-triangle T and B.
+    /// The seed's plain sum of the unnormalised per-triangle T.
     UNIFORM = 0,
-    /// Unit T and B weighted by the triangle's area.
+    /// Unit T weighted by the triangle's area.
     AREA = 1,
-    /// Unit T and B weighted by the triangle's angle at the vertex.
+    /// Unit T weighted by the triangle's angle at the vertex.
     ANGLE = 2
   };
 
