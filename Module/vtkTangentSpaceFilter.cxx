@@ -504,9 +504,8 @@ private:
     return v;
   }
   TriangleFrame FrameOf(vtkIdType t, bool withTangents) const;
-  void WeightedTangent(TriangleFrame& f, const dvec3& p0, const dvec3& p1, const dvec3& p2,
-                       const dvec3& e1, const dvec3& e2, const dvec2& d1, const dvec2& d2,
-                       double det, double nn) const;
+  void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
+                       const dvec2& d2, double det, double nn) const;
   dvec3 CellOrigin(vtkIdType v, std::int64_t q[3]) const;
 
   const PT* P;
@@ -604,7 +603,7 @@ PLANET_INLINE TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t
   {
     return f;
   }
-  WeightedTangent(f, p0, p1, p2, e1, e2, d1, d2, det, nn);
+  WeightedTangent(f, e1, e2, d1, d2, det, nn);
   return f;
 }
 
@@ -612,8 +611,8 @@ PLANET_INLINE TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t
 /// the tangent overflows.
 template <typename PT, typename UT, typename NT>
 PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WeightedTangent(
-  TriangleFrame& f, const dvec3& p0, const dvec3& p1, const dvec3& p2, const dvec3& e1,
-  const dvec3& e2, const dvec2& d1, const dvec2& d2, double det, double nn) const
+  TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1, const dvec2& d2, double det,
+  double nn) const
 {
   // Only T is summed: the binormal's direction follows from N, T and the
   // handedness (Sign), so B = (d1.x E2 - d2.x E1) / det is never formed.
@@ -640,10 +639,11 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WeightedTangent(
       f.TanLength = 1.0;
       // The angle between edges a and b is atan2(|a x b|, a.b), and |a x b| is
       // twice the area for every pair of the triangle's edges.
-      const dvec3 e12 = p2 - p1;
+      // The third angle is what the other two leave of pi.
+      const dvec3 e12 = e2 - e1;
       f.CornerWeight[0] = AngleFromSinCos(area2, glm::dot(e1, e2));
       f.CornerWeight[1] = AngleFromSinCos(area2, -glm::dot(e1, e12));
-      f.CornerWeight[2] = AngleFromSinCos(area2, glm::dot(e2, e12));
+      f.CornerWeight[2] = std::max(0.0, M_PI - f.CornerWeight[0] - f.CornerWeight[1]);
       break;
     }
   }
@@ -849,8 +849,16 @@ void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
                        }
                      }
                    });
+  // The table is larger than the caches: fetch the slot a few points ahead.
+  constexpr vtkIdType kPrefetchDistance = 16;
   for (vtkIdType v = 0; v < n; ++v)
   {
+#if defined(__GNUC__) || defined(__clang__)
+    if (small && v + kPrefetchDistance < n)
+    {
+      __builtin_prefetch(&slots[(hashes[v + kPrefetchDistance] >> 1) & (size - 1)], 1);
+    }
+#endif
     const std::uint64_t h = hashes[v];
     if (h == 0)
     {
