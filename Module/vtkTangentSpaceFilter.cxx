@@ -535,8 +535,8 @@ private:
     dvec3 T;
     double TanLength;   // sum of |contribution|: detects cancellation
     float SignSum;      // handedness of the triangles, weighted
-    std::uint32_t Seen; // SEEN_POSITIVE | SEEN_NEGATIVE: not in Flags, whose
-                        // byte stores would alias every pointer in the loop
+    std::uint32_t Seen; // SEEN_POSITIVE | SEEN_NEGATIVE, next to the sums: the
+                        // triangle loop writes one cache line per corner
   };
   ZeroedArray<Frame> F;
   // Per output point: face-normal sums, then unit normals. Empty while the

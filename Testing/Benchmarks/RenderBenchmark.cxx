@@ -64,6 +64,22 @@ vtkSmartPointer<vtkTexture> Texture(const std::string& dir, const char* name, bo
   return t;
 }
 
+/// A 4x2 texture of one grey level: the same shader as a real layer, but
+/// every texel read hits the cache.
+vtkSmartPointer<vtkTexture> TinyTexture(bool srgb)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 2, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::memset(image->GetScalarPointer(), 100, 4 * 2 * 3);
+  auto t = vtkSmartPointer<vtkTexture>::New();
+  t->SetInputData(image);
+  t->InterpolateOn();
+  t->MipmapOn();
+  t->SetUseSRGBColorSpace(srgb);
+  return t;
+}
+
 vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
 {
   vtkNew<vtkTexturedSphereSource> s;
@@ -234,6 +250,14 @@ int main(int argc, char* argv[])
   dayNightClouds.push_back({ vtkPlanetMapper::CLOUDS, clouds });
   Layers earth = dayNightClouds;
   earth.push_back({ vtkPlanetMapper::CLOUD_MASK, mask });
+  // Reference: the full Earth's shader with 4x2 textures, i.e. what four
+  // texture reads cost on this renderer when texture memory costs nothing.
+  const auto tinyDay = TinyTexture(true), tinyNight = TinyTexture(true),
+             tinyClouds = TinyTexture(true), tinyMask = TinyTexture(false);
+  const Layers tinyEarth{ { vtkPlanetMapper::DAY, tinyDay },
+                          { vtkPlanetMapper::NIGHT, tinyNight },
+                          { vtkPlanetMapper::CLOUDS, tinyClouds },
+                          { vtkPlanetMapper::CLOUD_MASK, tinyMask } };
   const Layers moonLayers{ { vtkPlanetMapper::DAY, moon },
                            { vtkPlanetMapper::NORMAL_MAP, moonNormal } };
   const std::vector<Variant> variants = {
@@ -258,6 +282,7 @@ int main(int argc, char* argv[])
         a->GetProperty()->SetNormalTexture(moonNormal);
         return m;
       } },
+    { "reference: full Earth shader, 4x2-texel textures", planet(tinyEarth) },
   };
 
   std::printf(
@@ -270,7 +295,7 @@ int main(int argc, char* argv[])
   // All variants live in one window, one visible at a time, and the frames
   // are interleaved round-robin: the machine's noise then hits every variant
   // alike, which the ratios need.
-  double median[7][2];
+  double median[8][2];
   Scene scene;
   std::vector<vtkSmartPointer<vtkActor>> actors;
   std::vector<vtkSmartPointer<vtkMapper>> mappers;
@@ -342,6 +367,8 @@ int main(int argc, char* argv[])
               median[3][1] / median[0][1]);
   std::printf("| full Earth / stock | %.2f | %.2f | <= 1.5 |\n", median[4][0] / median[0][0],
               median[4][1] / median[0][1]);
+  std::printf("| reference: full Earth shader with 4x2 textures / stock | %.2f | %.2f | |\n",
+              median[7][0] / median[0][0], median[7][1] / median[0][1]);
   std::printf("| Moon / VTK built-in normal mapping | %.2f | %.2f | <= 1.2 |\n",
               median[5][0] / median[6][0], median[5][1] / median[6][1]);
 

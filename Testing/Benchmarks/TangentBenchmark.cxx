@@ -7,9 +7,12 @@
 // Usage: TangentBenchmark [--quick]   (--quick: small spheres, few repeats)
 #include "vtkTangentSpaceFilter.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -175,6 +178,131 @@ vtkSmartPointer<vtkPolyData> RunOurs(vtkPolyData* in, int weighting, bool weld, 
   return out;
 }
 
+/// The seed's formula done plainly, as a same-run reference for what the
+/// machine allows: per triangle the 2x2 solve in double, summed on the
+/// corners, then per point Gram-Schmidt against the input normal. No checks
+/// (NaN on degenerate uv), no weights, no welding, one thread, triangles only.
+vtkSmartPointer<vtkPolyData> RunPlainSeed(vtkPolyData* in)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(in);
+  const vtkIdType np = in->GetNumberOfPoints();
+  vtkDataArray* points = in->GetPoints()->GetData();
+  vtkDataArray* uv = in->GetPointData()->GetTCoords();
+  vtkDataArray* normals = in->GetPointData()->GetNormals();
+  std::vector<double> sum(3 * np, 0.0);
+  vtkNew<vtkIdList> ids;
+  auto it = vtk::TakeSmartPointer(in->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType n;
+    const vtkIdType* c;
+    it->GetCurrentCell(n, c);
+    double p[3][3], t[3][2];
+    for (int k = 0; k < 3; ++k)
+    {
+      points->GetTuple(c[k], p[k]);
+      t[k][0] = uv->GetComponent(c[k], 0);
+      t[k][1] = uv->GetComponent(c[k], 1);
+    }
+    const double du1 = t[1][0] - t[0][0], dv1 = t[1][1] - t[0][1];
+    const double du2 = t[2][0] - t[0][0], dv2 = t[2][1] - t[0][1];
+    const double inv = 1.0 / (du1 * dv2 - dv1 * du2);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double tk = (dv2 * (p[1][k] - p[0][k]) - dv1 * (p[2][k] - p[0][k])) * inv;
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        sum[3 * c[corner] + k] += tk;
+      }
+    }
+  }
+  vtkNew<vtkFloatArray> tangents;
+  tangents->SetName("Tangents");
+  tangents->SetNumberOfComponents(3);
+  tangents->SetNumberOfTuples(np);
+  for (vtkIdType v = 0; v < np; ++v)
+  {
+    double nv[3];
+    normals->GetTuple(v, nv);
+    const double* s = &sum[3 * v];
+    const double d = s[0] * nv[0] + s[1] * nv[1] + s[2] * nv[2];
+    double g[3] = { s[0] - d * nv[0], s[1] - d * nv[1], s[2] - d * nv[2] };
+    const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    tangents->SetTuple3(v, g[0] / l, g[1] / l, g[2] / l);
+  }
+  out->GetPointData()->SetTangents(tangents);
+  return out;
+}
+
+/// The compute bound: the same formula as RunPlainSeed over raw float and
+/// 64-bit id pointers, into buffers allocated once outside the timing (on
+/// this virtual machine first-touch page faults otherwise dominate). Float
+/// points, uv and normals and single-type triangles only; other inputs
+/// return their input unchanged (no Tangents: counted as zero vectors).
+vtkSmartPointer<vtkPolyData> RunBareSeed(vtkPolyData* in)
+{
+  static std::vector<double> sum;
+  static vtkSmartPointer<vtkFloatArray> tangents;
+  auto* points = vtkFloatArray::SafeDownCast(in->GetPoints()->GetData());
+  auto* uv = vtkFloatArray::SafeDownCast(in->GetPointData()->GetTCoords());
+  auto* normals = vtkFloatArray::SafeDownCast(in->GetPointData()->GetNormals());
+  vtkCellArray* polys = in->GetPolys();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(in);
+  if (!points || !uv || !normals || !polys->IsStorage64Bit() || polys->IsHomogeneous() != 3)
+  {
+    return out;
+  }
+  const vtkIdType np = in->GetNumberOfPoints();
+  if (!tangents || tangents->GetNumberOfTuples() != np)
+  {
+    sum.assign(3 * np, 0.0);
+    tangents = vtkSmartPointer<vtkFloatArray>::New();
+    tangents->SetName("Tangents");
+    tangents->SetNumberOfComponents(3);
+    tangents->SetNumberOfTuples(np);
+    tangents->FillValue(0.0f);
+  }
+  std::fill(sum.begin(), sum.end(), 0.0);
+  const float* p = points->GetPointer(0);
+  const float* t = uv->GetPointer(0);
+  const float* n = normals->GetPointer(0);
+  const vtkTypeInt64* c = polys->GetConnectivityArray64()->GetPointer(0);
+  const vtkIdType nt = polys->GetNumberOfCells();
+  for (vtkIdType tri = 0; tri < nt; ++tri, c += 3)
+  {
+    const double du1 = double(t[2 * c[1]]) - t[2 * c[0]];
+    const double dv1 = double(t[2 * c[1] + 1]) - t[2 * c[0] + 1];
+    const double du2 = double(t[2 * c[2]]) - t[2 * c[0]];
+    const double dv2 = double(t[2 * c[2] + 1]) - t[2 * c[0] + 1];
+    const double inv = 1.0 / (du1 * dv2 - dv1 * du2);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double e1 = double(p[3 * c[1] + k]) - p[3 * c[0] + k];
+      const double e2 = double(p[3 * c[2] + k]) - p[3 * c[0] + k];
+      const double tk = (dv2 * e1 - dv1 * e2) * inv;
+      sum[3 * c[0] + k] += tk;
+      sum[3 * c[1] + k] += tk;
+      sum[3 * c[2] + k] += tk;
+    }
+  }
+  float* o = tangents->GetPointer(0);
+  for (vtkIdType v = 0; v < np; ++v)
+  {
+    const double* s = &sum[3 * v];
+    const float* nv = n + 3 * v;
+    const double d = s[0] * nv[0] + s[1] * nv[1] + s[2] * nv[2];
+    const double g[3] = { s[0] - d * nv[0], s[1] - d * nv[1], s[2] - d * nv[2] };
+    const double inv = 1.0 / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    o[3 * v] = static_cast<float>(g[0] * inv);
+    o[3 * v + 1] = static_cast<float>(g[1] * inv);
+    o[3 * v + 2] = static_cast<float>(g[2] * inv);
+  }
+  out->GetPointData()->SetTangents(tangents);
+  return out;
+}
+
 vtkSmartPointer<vtkPolyData> RunVTK(vtkPolyData* in)
 {
   vtkNew<vtkPolyDataTangents> f;
@@ -200,6 +328,9 @@ int main(int argc, char* argv[])
     { "ours Angle (default)", [](vtkPolyData* p) { return RunOurs(p, 2, true, true); } },
     { "ours Angle, no weld", [](vtkPolyData* p) { return RunOurs(p, 2, false, true); } },
     { "vtkPolyDataTangents", [](vtkPolyData* p) { return RunVTK(p); } },
+    { "reference: plain seed formula, no checks", [](vtkPolyData* p) { return RunPlainSeed(p); } },
+    { "reference: bare seed loop, raw pointers, buffers reused",
+      [](vtkPolyData* p) { return RunBareSeed(p); } },
   };
 
   struct Case
@@ -244,7 +375,13 @@ int main(int argc, char* argv[])
       }
       for (int threads : { 1, 2 })
       {
-        if (c.Large && threads == 1)
+        const bool serialOnly = m.Name.rfind("reference", 0) == 0;
+        // The bare loop takes only float arrays: not the double-point cases.
+        if (m.Name.rfind("reference: bare", 0) == 0 && c.Name.rfind("sphere", 0) != 0)
+        {
+          continue;
+        }
+        if ((c.Large && threads == 1) || (serialOnly && threads == 2))
         {
           continue;
         }
