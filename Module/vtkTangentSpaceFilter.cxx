@@ -258,6 +258,29 @@ dvec3 OrthogonalTangent(const dvec3& t, const dvec3& n)
   return SafeNormalize(p);
 }
 
+/// The unit tangent from a vertex's sum t of contributions whose lengths add
+/// up to tanLength, made perpendicular to the unit normal n; zero when the
+/// contributions (nearly) cancel, as on a mirror line, or t is parallel to n.
+/// Squared tests and one square root for ordinary magnitudes; the scaled
+/// functions above for extreme ones.
+PLANET_INLINE dvec3 FinalTangent(const dvec3& t, double tanLength, const dvec3& n)
+{
+  const double tt = glm::dot(t, t);
+  constexpr double r2 = kParallelRelative * kParallelRelative;
+  if (tt > 1e-280 && tanLength < 1e140) // tt <= tanLength^2: no overflow below
+  {
+    if (!(tt > r2 * (tanLength * tanLength)))
+    {
+      return dvec3(0.0);
+    }
+    const dvec3 p = t - glm::dot(n, t) * n;
+    const double pp = glm::dot(p, p);
+    return pp > r2 * tt ? p * (1.0 / std::sqrt(pp)) : dvec3(0.0);
+  }
+  const bool cancelled = !(std::sqrt(tt) > kParallelRelative * tanLength);
+  return cancelled ? dvec3(0.0) : OrthogonalTangent(t, n);
+}
+
 /// Float or double AOS array, or a double copy of any other array.
 vtkSmartPointer<vtkDataArray> AsReal(vtkDataArray* a)
 {
@@ -1084,12 +1107,8 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
                    {
                      for (vtkIdType v = begin; v < end; ++v)
                      {
-                       // Contributions that (nearly) cancel, as on a mirror line, leave no
-                       // direction: such points are repaired below.
-                       const bool cancelled = !(std::sqrt(glm::dot(F[v].T, F[v].T)) >
-                                                kParallelRelative * F[v].TanLength);
                        const dvec3 nv = NormalOf(v);
-                       F[v].T = cancelled ? dvec3(0.0) : OrthogonalTangent(F[v].T, nv);
+                       F[v].T = FinalTangent(F[v].T, F[v].TanLength, nv);
                        if (F[v].T == dvec3(0.0))
                        {
                          Flags[v] |= TANGENT_MISSING;
