@@ -262,7 +262,18 @@ void vtkPlanetMapper::UpdateLayers(vtkActor* act)
       cloudDensity = vtkPlanetShaderComposer::DENSITY_FROM_ALPHA;
     }
   }
+  // OpenGL's sRGB formats are 8-bit only: other colour images reach the
+  // shader undecoded, and the shader decodes them.
+  auto undecoded = [&](int layer)
+  {
+    vtkImageData* image = this->LayerUsed[layer] ? textures[layer]->GetInput() : nullptr;
+    vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+    return scalars && scalars->GetDataType() != VTK_UNSIGNED_CHAR;
+  };
   vtkPlanetShaderComposer* c = this->Composer;
+  c->SetDecodeDayInShader(undecoded(DAY));
+  c->SetDecodeNightInShader(undecoded(NIGHT));
+  c->SetDecodeCloudsInShader(undecoded(CLOUDS));
   c->SetDayLayer(this->LayerUsed[DAY]);
   c->SetNightLayer(this->LayerUsed[NIGHT]);
   c->SetCloudLayer(this->LayerUsed[CLOUDS]);

@@ -27,7 +27,10 @@
  * linear light and encoded to sRGB once at the end. On textures whose images
  * are not 8-bit it also sets ColorModeToDirectScalars: VTK 9.1 would otherwise
  * map them through a false-colour lookup table (16-bit values are read as
- * value / 65535, float ones as they are).
+ * value / 65535, float ones as they are). Colour layers hold sRGB values
+ * whatever their type; OpenGL's sRGB formats are 8-bit only, so for a 16-bit
+ * or float colour image the shader decodes the sampled values itself (after
+ * filtering, which for such images then happens on the encoded values).
  *
  * A layer that is absent puts no code in the shader and no data on the GPU.
  * Without a mask the cloud density is the cloud texture's alpha when it has 4

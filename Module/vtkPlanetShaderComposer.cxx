@@ -101,6 +101,10 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
 {
   std::string code = "// PlanetShading layers: " + this->GetKey() + "\n";
   code += Section(planet_lighting, "FSDec");
+  if (this->DecodesDay() || this->DecodesNight() || this->DecodesClouds())
+  {
+    code += Section(planet_lighting, "FSDecSRGBToLinear");
+  }
   if (this->NightLayer)
   {
     code += Section(planet_night, "FSDec");
@@ -142,13 +146,27 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   }
   code +=
     this->DayLayer ? Section(planet_day, "FSImpl") : Section(planet_lighting, "FSDefaultAlbedo");
+  if (this->DecodesDay())
+  {
+    code += Section(planet_day, "FSDecode");
+  }
   code += Section(planet_lighting, "FSSurface");
   if (this->NightLayer)
   {
     code += Section(planet_night, "FSImpl");
+    if (this->DecodesNight())
+    {
+      code += Section(planet_night, "FSDecode");
+    }
+    code += Section(planet_night, "FSComposite");
   }
   if (this->CloudLayer)
   {
+    code += Section(planet_clouds, "FSRead");
+    if (this->DecodesClouds())
+    {
+      code += Section(planet_clouds, "FSDecode");
+    }
     const char* density = this->CloudMaskLayer         ? "FSDensityMask"
       : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "FSDensityAlpha"
                                                        : "FSDensityLuminance";
@@ -216,12 +234,17 @@ std::string vtkPlanetShaderComposer::GetKey() const
       sep = "+";
     }
   };
-  add(this->DayLayer, "day");
-  add(this->NightLayer, "night");
+  // "~" marks a layer whose sRGB values the shader decodes.
+  add(this->DayLayer, this->DecodesDay() ? "day~" : "day");
+  add(this->NightLayer, this->DecodesNight() ? "night~" : "night");
   add(this->CloudLayer,
       this->CloudMaskLayer                               ? "clouds(mask)"
         : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "clouds(alpha)"
                                                          : "clouds(luminance)");
+  if (this->DecodesClouds())
+  {
+    key << "~";
+  }
   add(this->UsesNormalMap(), this->TangentsWithHandedness ? "normalmap(T4)" : "normalmap(T3+B)");
   if (*sep == '\0')
   {

@@ -61,6 +61,23 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The colour layer's texture holds sRGB values that the GPU does not decode
+   * (an image that is not 8-bit: OpenGL's sRGB formats are 8-bit only), so the
+   * shader decodes them after sampling (default off: the GPU decodes).
+   */
+  vtkSetMacro(DecodeDayInShader, bool);
+  vtkGetMacro(DecodeDayInShader, bool);
+  vtkBooleanMacro(DecodeDayInShader, bool);
+  vtkSetMacro(DecodeNightInShader, bool);
+  vtkGetMacro(DecodeNightInShader, bool);
+  vtkBooleanMacro(DecodeNightInShader, bool);
+  vtkSetMacro(DecodeCloudsInShader, bool);
+  vtkGetMacro(DecodeCloudsInShader, bool);
+  vtkBooleanMacro(DecodeCloudsInShader, bool);
+  ///@}
+
+  ///@{
   /// Cloud density without a mask (default DENSITY_FROM_LUMINANCE).
   vtkSetClampMacro(CloudDensitySource, int, DENSITY_FROM_LUMINANCE, DENSITY_FROM_ALPHA);
   vtkGetMacro(CloudDensitySource, int);
@@ -103,7 +120,8 @@ public:
    */
   std::string GetSelfCheckFragmentShader() const;
 
-  /// Names the layer set and lights ("day+night+clouds(mask)|lights 3x1"):
+  /// Names the layer set and lights ("day+night+clouds(mask)|lights 3x1"; a
+  /// "~" after a layer: the shader decodes its sRGB values):
   /// equal keys give equal code.
   std::string GetKey() const;
 
@@ -123,6 +141,9 @@ protected:
   bool CloudLayer = false;
   bool CloudMaskLayer = false;
   bool NormalMapLayer = false;
+  bool DecodeDayInShader = false;
+  bool DecodeNightInShader = false;
+  bool DecodeCloudsInShader = false;
   int CloudDensitySource = DENSITY_FROM_LUMINANCE;
   bool TangentsWithHandedness = false;
   int LightComplexity = 1;
@@ -136,6 +157,10 @@ private:
   // Relief needs light: without lighting VTK passes no normals to the shaders.
   bool UsesNormalMap() const { return this->NormalMapLayer && this->LightsInCode() > 0; }
   const char* LightSnippet() const;
+  // Per layer: is it on, and does the shader decode its sRGB values?
+  bool DecodesDay() const { return this->DayLayer && this->DecodeDayInShader; }
+  bool DecodesNight() const { return this->NightLayer && this->DecodeNightInShader; }
+  bool DecodesClouds() const { return this->CloudLayer && this->DecodeCloudsInShader; }
   std::string PerLight(const char* snippet, const char* section) const;
 };
 

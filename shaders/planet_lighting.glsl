@@ -25,6 +25,14 @@ void planetBlinnPhong(vec3 n, vec3 l, vec3 v, vec3 lightColor, float power,
     specular += pow(max(dot(n, normalize(l + v)), 0.0), power) * lightColor;
   }
 }
+//@section FSDecSRGBToLinear
+// sRGB to linear (the exact curve), for colour textures that the GPU does not
+// decode: OpenGL's sRGB texture formats are 8-bit only.
+vec3 planetSRGBToLinear(vec3 c)
+{
+  c = clamp(c, 0.0, 1.0);
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
 //@section FSNormal
   // PlanetShading: geometric normal and eye direction, view coordinates.
   vec3 planetNg = normalVCVSOutput;

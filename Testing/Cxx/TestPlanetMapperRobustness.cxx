@@ -1,6 +1,7 @@
 // vtkPlanetMapper on awkward input, measured on pixels and messages:
 // - a texture larger than GL_MAX_TEXTURE_SIZE (VTK resamples it);
 // - cloud masks with 1, 3 and 4 channels, and 16-bit and float images;
+// - 16-bit and float colour layers (sRGB values the GPU does not decode);
 // - a mesh without normals (day only: VTK's derivative normals);
 // - the render window closed and opened again (resources released, same image);
 // - a shader that fails to compile: one error naming the layer set and quoting
@@ -31,6 +32,17 @@ vtkSmartPointer<vtkImageData> Constant(int nc, int value)
                        p[k] = static_cast<unsigned char>(k == 3 ? 255 : value);
                      }
                    });
+}
+
+/// Constant(nc, value) as a 16-bit (value * 257) or float (value / 255) image.
+vtkSmartPointer<vtkImageData> ConstantWide(int nc, int value, int type)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(8, 4, 1);
+  image->AllocateScalars(type, nc);
+  const double v = type == VTK_UNSIGNED_SHORT ? value * 257.0 : value / 255.0;
+  image->GetPointData()->GetScalars()->Fill(v);
+  return image;
 }
 
 /// A mapper whose layer code has an error, as a broken snippet would.
@@ -112,6 +124,37 @@ void MaskChannels()
   s.SetLayer(vtkPlanetMapper::CLOUD_MASK, real);
   auto floating = s.Capture();
   Expect(MaxDifference(floating, reference, 0) <= 2, "a float mask in [0, 1] reads as its value");
+}
+
+// Colour layers hold sRGB values whatever their type: 16-bit and float
+// images must give the 8-bit image's colours on the lit and the night side.
+void WideColourLayers()
+{
+  Scene s(120, 120, 32);
+  s.LookFrom(0, 0);
+  s.SunFrom(60, 0); // the terminator crosses the view
+  const int values[] = { 150, 200, 220 };
+  const int layers[] = { vtkPlanetMapper::DAY, vtkPlanetMapper::NIGHT, vtkPlanetMapper::CLOUDS };
+  const char* names[] = { "day", "night", "cloud" };
+  for (int i = 0; i < 3; ++i)
+  {
+    s.SetLayer(layers[i], Constant(3, values[i]));
+  }
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, Constant(1, 100));
+  auto reference = s.Capture();
+  for (int type : { VTK_UNSIGNED_SHORT, VTK_FLOAT })
+  {
+    const std::string typeName = type == VTK_FLOAT ? "float" : "16-bit";
+    for (int i = 0; i < 3; ++i)
+    {
+      s.SetLayer(layers[i], ConstantWide(3, values[i], type));
+      auto image = s.Capture();
+      const int d = MaxDifference(image, reference, 0);
+      std::cout << "  " << typeName << " " << names[i] << ": max difference " << d << "\n";
+      Expect(d <= 2, "a " + typeName + " " + names[i] + " texture gives the 8-bit one's colours");
+      s.SetLayer(layers[i], Constant(3, values[i]));
+    }
+  }
 }
 
 void NoNormals()
@@ -210,6 +253,7 @@ int TestPlanetMapperRobustness(int, char*[])
 {
   HugeTexture();
   MaskChannels();
+  WideColourLayers();
   NoNormals();
   MaskWithoutClouds();
   CloseAndReopen();

@@ -75,6 +75,7 @@ int TestPlanetShaderComposer(int, char*[])
         Expect(Has(fs, "fragOutput0 = vec4(planetLinearToSRGB(planetColor), opacity);"),
                what + ": encodes the linear result once");
         Expect(!Has(all, "@N@") && !Has(all, "//@section"), what + ": placeholders resolved");
+        Expect(!Has(all, "planetSRGBToLinear"), what + ": no sRGB decoding (the GPU decodes)");
         // per-light code for every light, none for a missing one
         for (int i = 0; i < 3; ++i)
         {
@@ -93,6 +94,48 @@ int TestPlanetShaderComposer(int, char*[])
   // and without the normal map unlit (it needs light): 12 * 3 * 3 + 12 = 120.
   std::cout << keys.size() << " distinct keys\n";
   Expect(keys.size() == 120, "keys tell the layer sets apart");
+
+  // Colour layers from images that are not 8-bit: the shader decodes exactly
+  // the flagged layers, and a flag on an absent layer adds nothing.
+  struct Decode
+  {
+    const char* Name;
+    void (vtkPlanetShaderComposer::*Set)(bool);
+    void (vtkPlanetShaderComposer::*SetLayer)(bool);
+    const char* Call;
+  };
+  const Decode decodes[] = {
+    { "day", &vtkPlanetShaderComposer::SetDecodeDayInShader, &vtkPlanetShaderComposer::SetDayLayer,
+      "planetAlbedo = planetSRGBToLinear(planetAlbedo)" },
+    { "night", &vtkPlanetShaderComposer::SetDecodeNightInShader,
+      &vtkPlanetShaderComposer::SetNightLayer,
+      "planetNightLights = planetSRGBToLinear(planetNightLights)" },
+    { "clouds", &vtkPlanetShaderComposer::SetDecodeCloudsInShader,
+      &vtkPlanetShaderComposer::SetCloudLayer,
+      "planetCloud.rgb = planetSRGBToLinear(planetCloud.rgb)" },
+  };
+  for (const Decode& d : decodes)
+  {
+    vtkNew<vtkPlanetShaderComposer> c;
+    c->SetDayLayer(true);
+    c->SetNightLayer(true);
+    c->SetCloudLayer(true);
+    const std::string plainKey = c->GetKey();
+    (c->*d.Set)(true);
+    std::string fs = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+    int calls = 0;
+    for (const Decode& e : decodes)
+    {
+      calls += Has(fs, e.Call);
+    }
+    Expect(Has(fs, "vec3 planetSRGBToLinear(vec3 c)") && Has(fs, d.Call) && calls == 1,
+           std::string("decoding ") + d.Name + ": the function and its one call");
+    Expect(c->GetKey() != plainKey, std::string("decoding ") + d.Name + ": a key of its own");
+    (c->*d.SetLayer)(false);
+    fs = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+    Expect(!Has(fs, "planetSRGBToLinear"),
+           std::string("decoding an absent ") + d.Name + " layer: no code");
+  }
 
   // Section(): extraction and light index substitution.
   const char* snippet = "//@section A\nx@N@ = 1;\n//@section B\ny = 2;\n";
