@@ -13,7 +13,6 @@
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtkUnsignedShortArray.h"
 
 #include <cstdio>
 #include <cstring>
@@ -103,25 +102,11 @@ void MaskChannels()
     Expect(MaxDifference(image, reference, 0) <= 1,
            "a " + std::to_string(nc) + "-channel mask gives the 1-channel mask's image");
   }
-  // 16 bits: 32896 / 65535 = 128 / 255.
-  auto wide = vtkSmartPointer<vtkImageData>::New();
-  wide->SetDimensions(8, 4, 1);
-  wide->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
-  for (vtkIdType i = 0; i < 32; ++i)
-  {
-    wide->GetPointData()->GetScalars()->SetTuple1(i, 32896);
-  }
-  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, wide);
+  // 16 bits: 128 * 257 / 65535 = 128 / 255.
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, ConstantWide(1, 128, VTK_UNSIGNED_SHORT));
   auto sixteen = s.Capture();
   Expect(MaxDifference(sixteen, reference, 0) <= 2, "a 16-bit mask reads as its value / 65535");
-  auto real = vtkSmartPointer<vtkImageData>::New();
-  real->SetDimensions(8, 4, 1);
-  real->AllocateScalars(VTK_FLOAT, 1);
-  for (vtkIdType i = 0; i < 32; ++i)
-  {
-    real->GetPointData()->GetScalars()->SetTuple1(i, 128.0 / 255.0);
-  }
-  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, real);
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, ConstantWide(1, 128, VTK_FLOAT));
   auto floating = s.Capture();
   Expect(MaxDifference(floating, reference, 0) <= 2, "a float mask in [0, 1] reads as its value");
 }
