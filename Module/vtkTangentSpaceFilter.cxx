@@ -159,17 +159,22 @@ private:
   std::size_t Size = 0;
 };
 
-// Per output point flags of what had to be repaired.
+// Per output point flags (Flags): what had to be repaired.
 enum RepairFlags : std::uint8_t
 {
   NORMAL_REPAIRED = 1,
   TANGENT_FROM_NEIGHBORS = 2,
   TANGENT_DEFAULT = 4,
-  // Signs of the used triangles a point has seen: both = mirrored uv there.
-  SEEN_POSITIVE = 8,
-  SEEN_NEGATIVE = 16,
   // No usable tangent after the sums: to be repaired.
   TANGENT_MISSING = 32
+};
+
+// Signs of the used triangles a point has seen (Frame::Seen): both = mirrored
+// uv there.
+enum SeenSigns : std::uint32_t
+{
+  SEEN_POSITIVE = 1,
+  SEEN_NEGATIVE = 2
 };
 
 PLANET_INLINE bool IsFinite(const dvec3& v)
@@ -558,8 +563,8 @@ private:
     dvec3 T;
     double TanLength;   // sum of |contribution|: detects cancellation
     float SignSum;      // handedness of the triangles, weighted
-    std::uint32_t Seen; // SEEN_POSITIVE | SEEN_NEGATIVE, next to the sums: the
-                        // triangle loop writes one cache line per corner
+    std::uint32_t Seen; // SeenSigns, next to the sums: the triangle loop
+                        // writes one cache line per corner
   };
   ZeroedArray<Frame> F;
   // Per output point: face-normal sums, then unit normals. Empty while the
