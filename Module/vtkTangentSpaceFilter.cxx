@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -1256,6 +1257,7 @@ struct Options
 {
   int Weighting;
   bool Split, Weld, Handedness, Binormals;
+  std::function<void(double)> Progress; // the filter's UpdateProgress
 };
 
 /// Runs the builder and fills the output; returns the error message, empty on
@@ -1275,6 +1277,7 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
     b.SplitMirroredPoints();
     b.Accumulate();
   }
+  opt.Progress(0.6); // the triangle pass is most of the work
   counts = b.GetCounts();
   if (b.UsedTriangles() == 0)
   {
@@ -1293,6 +1296,7 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
     }
   }
   b.ComputeNormals();
+  opt.Progress(0.75);
   if (opt.Weld)
   {
     b.WeldTangents();
@@ -1308,6 +1312,7 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
   };
   b.ComputeTangents(out);
   b.RepairTangents(out);
+  opt.Progress(0.95);
 
   // Output: the input as it is, plus split copies, plus the frame arrays.
   if (numOut == numPoints)
@@ -1410,8 +1415,11 @@ int vtkTangentSpaceFilter::RequestData(vtkInformation*, vtkInformationVector** i
   const auto points = AsReal(inPoints->GetData());
   const auto uv = AsReal(tcoords);
   const auto normals = AsReal(inNormals);
-  const Options opt{ this->Weighting, this->SplitMirroredVertices, this->WeldSeams,
-                     this->TangentsWithHandedness, this->ComputeBinormals };
+  const Options opt{
+    this->Weighting,        this->SplitMirroredVertices,
+    this->WeldSeams,        this->TangentsWithHandedness,
+    this->ComputeBinormals, [this](double progress) { this->UpdateProgress(progress); }
+  };
   Counts counts;
   std::string error;
   WithRealPointer(points,

@@ -1,13 +1,17 @@
 // A uv sphere against its analytic tangent dP/du = (-sin theta, cos theta, 0):
 // every weighting mode within measured bounds, the seam fixed by WeldSeams,
-// the poles finite, and the result bit-identical with 1 and 2 threads.
+// the poles finite, the result bit-identical with 1 and 2 threads, and
+// progress reported along the way.
 #include "TangentTestUtilities.h"
 #include "vtkTangentSpaceFilter.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkSMPTools.h"
 #include "vtkTexturedSphereSource.h"
 
 #include <cstring>
+#include <vector>
 
 using namespace tangent_test;
 
@@ -134,5 +138,31 @@ int TestTangentSpaceSphere(int, char*[])
   Check(SameBits(one->GetPointData()->GetArray("Binormals"),
                  two->GetPointData()->GetArray("Binormals")),
         "binormals bit-identical with 1 and 2 threads");
+
+  // Progress: increasing values between the start and 1, not just the end.
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&progress);
+  onProgress->SetCallback(
+    [](vtkObject* caller, unsigned long, void* data, void*)
+    {
+      static_cast<std::vector<double>*>(data)->push_back(
+        static_cast<vtkAlgorithm*>(caller)->GetProgress());
+    });
+  vtkNew<vtkTangentSpaceFilter> f;
+  f->SetInputData(in);
+  f->GlobalWarningDisplayOff();
+  f->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  f->Update();
+  int between = 0;
+  bool increasing = true;
+  for (std::size_t i = 0; i < progress.size(); ++i)
+  {
+    between += progress[i] > 0.0 && progress[i] < 1.0;
+    increasing = increasing && (i == 0 || progress[i] >= progress[i - 1]);
+  }
+  std::cout << progress.size() << " progress events\n";
+  Check(between >= 3 && increasing && !progress.empty() && progress.back() == 1.0,
+        "progress events: at least 3 steps between 0 and 1, increasing, ending at 1");
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
