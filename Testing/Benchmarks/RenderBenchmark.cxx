@@ -354,6 +354,28 @@ int main(int argc, char* argv[])
       std::fflush(stdout);
     }
   }
+  // Shader compile time per variant, without uploads: a second light changes
+  // every variant's shader source (VTK and this mapper emit code per light),
+  // so the first frame after adding it compiles a new program; the rest of
+  // that frame is an ordinary frame, whose median is subtracted.
+  scene.Window->SetSize(sizes[0][0], sizes[0][1]);
+  vtkNew<vtkLight> fill;
+  fill->SetLightTypeToSceneLight();
+  fill->SetPosition(-20, -5, 3);
+  fill->SetFocalPoint(0, 0, 0);
+  fill->SetIntensity(0.2);
+  scene.Renderer->AddLight(fill);
+  std::printf(
+    "\n| variant | shader compile ms at 800x600 (first frame with a second light, minus the "
+    "median frame) |\n|---|---|\n");
+  for (std::size_t v = 0; v < variants.size(); ++v)
+  {
+    show(v);
+    const auto t0 = Clock::now();
+    scene.Frame();
+    std::printf("| %s | %.1f |\n", variants[v].Name, Ms(t0, Clock::now()) - median[v][0]);
+  }
+  scene.Renderer->RemoveLight(fill);
   for (auto& a : actors)
   {
     scene.Renderer->RemoveActor(a);
