@@ -1,6 +1,8 @@
 set(classes
   vtkHeightMapToNormalMap
   vtkIcosphereSource
+  vtkPlanetAtmosphere
+  vtkPlanetAtmosphereMapper
   vtkPlanetMapper
   vtkPlanetShaderComposer
   vtkSunEphemeris
@@ -8,6 +10,8 @@ set(classes
 
 # GLSL snippets, embedded as C strings: nothing is read from disk at run time.
 set(shader_files
+  planet_aerial_perspective
+  planet_atmosphere
   planet_cloud_shadows
   planet_clouds
   planet_day
@@ -22,6 +26,7 @@ set(shader_files
   planet_normal_map_spherical
   planet_photometry
   planet_shading_geometric
+  planet_sky
   planet_texcoords)
 set(shader_sources)
 set(shader_headers)
@@ -37,8 +42,10 @@ endforeach ()
 
 vtk_module_add_module(PlanetShading::PlanetShading
   CLASSES         ${classes}
-  SOURCES         ${shader_sources} PlanetSeamCutter.cxx
-  PRIVATE_HEADERS ${shader_headers} PlanetSeamCutter.h)
+  SOURCES         ${shader_sources} PlanetAtmosphereModel.cxx PlanetAtmosphereUniforms.cxx
+                  PlanetSeamCutter.cxx
+  PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereModel.h PlanetAtmosphereUniforms.h
+                  PlanetSeamCutter.h)
 
 # sqrt() as one instruction in the tangent maths (errno is never read).
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -1,5 +1,7 @@
 #include "vtkPlanetMapper.h"
 
+#include "PlanetAtmosphereUniforms.h"
+
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCompositeDataSet.h"
@@ -11,6 +13,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkPlanetAtmosphere.h"
 #include "vtkPlanetShaderComposer.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -21,6 +24,7 @@
 #include "vtkTexture.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -214,6 +218,41 @@ void vtkPlanetMapper::SetPlanetRadius(double radius)
   this->PlanetRadius = std::max(1e-30, radius);
 }
 
+// Adding or removing the atmosphere changes the layer key: the shader is rebuilt.
+void vtkPlanetMapper::SetAtmosphere(vtkPlanetAtmosphere* atmosphere)
+{
+  this->Atmosphere = atmosphere;
+}
+
+vtkPlanetAtmosphere* vtkPlanetMapper::GetAtmosphere() const
+{
+  return this->Atmosphere;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetMapper::CheckAtmosphereRadius()
+{
+  vtkPolyData* input = this->GetInput();
+  if (!this->Atmosphere || !input || input->GetNumberOfPoints() == 0)
+  {
+    return std::string();
+  }
+  double b[6];
+  input->GetBounds(b);
+  const double radius = 0.5 * std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  const double expected = this->Atmosphere->GetModelRadius();
+  if (std::abs(radius / expected - 1.0) <= 0.02)
+  {
+    return std::string();
+  }
+  std::ostringstream warning;
+  warning << "The mesh's radius (" << radius << ", half its largest extent) is not the "
+          << "atmosphere's ModelRadius (" << expected << "): the air is drawn for a planet of "
+          << "radius " << expected << ". Call SetModelRadius(" << radius
+          << ") on the vtkPlanetAtmosphere.";
+  return warning.str();
+}
+
 // The model is shader code: the layer key changes, the shader is rebuilt.
 void vtkPlanetMapper::SetPhotometry(int model)
 {
@@ -384,6 +423,11 @@ void vtkPlanetMapper::UpdateLayers(vtkActor* act)
       ": the vertex normal is used. Run vtkTangentSpaceFilter on the mesh first.";
     this->LayerUsed[NORMAL_MAP] = false;
   }
+  const std::string radiusWarning = this->CheckAtmosphereRadius();
+  if (!radiusWarning.empty())
+  {
+    warning = radiusWarning;
+  }
   if (!warning.empty() && warning != this->LastWarning)
   {
     vtkWarningMacro(<< warning);
@@ -426,6 +470,7 @@ void vtkPlanetMapper::UpdateLayers(vtkActor* act)
   c->SetPhotometry(this->Photometry);
   c->SetCloudShadows(this->CloudShadowStrength > 0.0); // off: no code at all
   c->SetSphericalTextureCoordinates(this->SphericalTextureCoordinates);
+  c->SetAtmosphere(this->Atmosphere != nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -698,6 +743,7 @@ void vtkPlanetMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRend
                          static_cast<float>(this->CloudHeight / this->PlanetRadius));
   }
   this->SetModelFrameUniforms(program, ren, act);
+  planetshading::SetAtmosphereUniforms(program, this->Atmosphere, ren, act);
   if (program->IsUniformUsed("planetNormalStrength"))
   {
     program->SetUniformf("planetNormalStrength", static_cast<float>(this->NormalMapStrength));
@@ -778,5 +824,10 @@ void vtkPlanetMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "BinormalArrayName: " << (this->BinormalArrayName ? this->BinormalArrayName : "(none)")
      << "\n";
+  os << indent << "Atmosphere: " << (this->Atmosphere ? "" : "(none)") << "\n";
+  if (this->Atmosphere)
+  {
+    this->Atmosphere->PrintSelf(os, indent.GetNextIndent());
+  }
   os << indent << "LayerKey: " << this->GetLayerKey() << "\n";
 }

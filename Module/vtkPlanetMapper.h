@@ -84,6 +84,7 @@
 #include "PlanetShadingModule.h" // for export macro
 #include "vtkNew.h"              // for vtkNew
 #include "vtkOpenGLPolyDataMapper.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 #include "vtkWeakPointer.h" // for vtkWeakPointer
 
 #include <map>     // for std::map
@@ -91,6 +92,7 @@
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+class vtkPlanetAtmosphere;
 class vtkPlanetShaderComposer;
 class vtkProperty;
 class vtkTexture;
@@ -252,6 +254,23 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The atmosphere seen over the surface (aerial perspective; default none:
+   * no code, no uniforms, today's images). The sun, light 0, reaches the
+   * ground through the air, and the surface is seen through it: colour times
+   * the view ray's transmittance plus the light the air scatters, then the
+   * atmosphere's exposure and tone curve (see vtkPlanetAtmosphere). Draw the
+   * sky around the limb with a vtkPlanetAtmosphereMapper on the same
+   * atmosphere. Needs light. The mesh's radius (from its bounds) should be
+   * the atmosphere's ModelRadius: the mapper warns once when they differ by
+   * more than 2 %. Changing the atmosphere's parameters changes uniforms
+   * only.
+   */
+  void SetAtmosphere(vtkPlanetAtmosphere* atmosphere);
+  vtkPlanetAtmosphere* GetAtmosphere() const;
+  ///@}
+
+  ///@{
   /// Point arrays with the tangent frames (defaults "Tangents", "Binormals").
   vtkSetStringMacro(TangentArrayName);
   vtkGetStringMacro(TangentArrayName);
@@ -318,6 +337,8 @@ protected:
   bool HasTangentFrames(std::string& why, bool& withHandedness);
   /// Uploads the model/view rotations that spherical code needs, if used.
   void SetModelFrameUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act);
+  /// The warning when the mesh's radius is not the atmosphere's ModelRadius (or empty).
+  std::string CheckAtmosphereRadius();
   /// Maps or unmaps the tangent attributes so they are uploaded only when used.
   void UpdateTangentAttributes(bool wanted, bool withHandedness);
 
@@ -335,6 +356,7 @@ protected:
   double PlanetRadius = 6371.0;
   char* TangentArrayName = nullptr;
   char* BinormalArrayName = nullptr;
+  vtkSmartPointer<vtkPlanetAtmosphere> Atmosphere;
 
   vtkNew<vtkPlanetShaderComposer> Composer;
   bool LayerUsed[NUMBER_OF_LAYERS] = {};

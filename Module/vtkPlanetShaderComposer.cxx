@@ -3,6 +3,8 @@
 #include "vtkObjectFactory.h"
 
 // GLSL snippets from shaders/*.glsl, embedded at build time.
+#include "planet_aerial_perspective.h"
+#include "planet_atmosphere.h"
 #include "planet_cloud_shadows.h"
 #include "planet_clouds.h"
 #include "planet_day.h"
@@ -17,6 +19,7 @@
 #include "planet_normal_map_spherical.h"
 #include "planet_photometry.h"
 #include "planet_shading_geometric.h"
+#include "planet_sky.h"
 #include "planet_texcoords.h"
 
 #include <cstring>
@@ -148,6 +151,10 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   {
     code += Section(planet_photometry, "FSDec");
   }
+  if (this->UsesAtmosphere())
+  {
+    code += Section(planet_atmosphere, "FSDec");
+  }
   if (this->UsesGlint())
   {
     code += Section(planet_glint, "FSDec");
@@ -204,6 +211,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   for (int i = 0; i < this->LightsInCode(); ++i)
   {
     code += Section(this->LightSnippet(), "FSPerLight", i) + Section(shading, "FSPerLight", i);
+    if (i == 0 && this->UsesAtmosphere())
+    {
+      code += Section(planet_aerial_perspective, "FSSunThroughAir"); // light 0 is the sun
+    }
     if (this->UsesCloudShadows())
     {
       code += Section(
@@ -259,6 +270,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
                                                        : "FSDensityLuminance";
     code += Section(planet_clouds, density) + Section(planet_clouds, "FSComposite");
   }
+  if (this->UsesAtmosphere())
+  {
+    code += Section(planet_aerial_perspective, "FSComposite");
+  }
   code += Section(planet_lighting, "FSOutput");
   return code;
 }
@@ -309,7 +324,34 @@ std::string vtkPlanetShaderComposer::GetKey() const
   {
     key << "|spherical uv";
   }
+  if (this->UsesAtmosphere())
+  {
+    key << "|atmosphere";
+  }
   return key.str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::GetSkyVertexDeclarations()
+{
+  return Section(planet_model_position, "VSDec");
+}
+
+std::string vtkPlanetShaderComposer::GetSkyVertexImplementation()
+{
+  return Section(planet_model_position, "VSImpl");
+}
+
+std::string vtkPlanetShaderComposer::GetSkyFragmentDeclarations()
+{
+  return "// PlanetShading sky shell\n" + Section(planet_lighting, "FSDec") +
+    Section(planet_model_position, "FSDec") + Section(planet_atmosphere, "FSDec") +
+    Section(planet_sky, "FSDec");
+}
+
+std::string vtkPlanetShaderComposer::GetSkyFragmentImplementation()
+{
+  return Section(planet_sky, "FSImpl");
 }
 
 //------------------------------------------------------------------------------

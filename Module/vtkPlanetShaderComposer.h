@@ -146,6 +146,29 @@ public:
 
   ///@{
   /**
+   * The atmosphere's aerial perspective (needs light: the sun is light 0):
+   * light 0 reaches the ground through the air, and the surface is seen
+   * through it (colour T + S, then exposure and tone curve). Default off.
+   */
+  vtkSetMacro(Atmosphere, bool);
+  vtkGetMacro(Atmosphere, bool);
+  vtkBooleanMacro(Atmosphere, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The sky shell's code (vtkPlanetAtmosphereMapper): vertex code for the
+   * model position, and fragment code that replaces VTK's lighting result
+   * with the air's in-scattered light and opacity.
+   */
+  static std::string GetSkyVertexDeclarations();
+  static std::string GetSkyVertexImplementation();
+  static std::string GetSkyFragmentDeclarations();
+  static std::string GetSkyFragmentImplementation();
+  ///@}
+
+  ///@{
+  /**
    * VTK's lighting complexity (0 none, 1 headlight, 2 directional, 3
    * positional) and number of lights, as vtkOpenGLRenderer reports them.
    */
@@ -196,6 +219,7 @@ protected:
   bool SpecularMaskLayer = false;
   bool GlintFromDayAlpha = false;
   bool SphericalTextureCoordinates = false;
+  bool Atmosphere = false;
 
 private:
   vtkPlanetShaderComposer(const vtkPlanetShaderComposer&) = delete;
@@ -216,7 +240,8 @@ private:
   }
   bool UsesModelPosition() const
   {
-    return this->UsesCloudShadows() || (this->SphericalTextureCoordinates && this->ReadsTextures());
+    return this->UsesCloudShadows() || this->UsesAtmosphere() ||
+      (this->SphericalTextureCoordinates && this->ReadsTextures());
   }
   const char* LightSnippet() const;
   // Photometry needs light, and Lambert needs no code of its own.
@@ -227,6 +252,7 @@ private:
     return (this->SpecularMaskLayer || (this->GlintFromDayAlpha && this->DayLayer)) &&
       this->LightsInCode() > 0;
   }
+  bool UsesAtmosphere() const { return this->Atmosphere && this->LightsInCode() > 0; }
   bool UsesCloudShadows() const
   {
     return this->CloudShadows && this->CloudLayer && this->LightsInCode() > 0;

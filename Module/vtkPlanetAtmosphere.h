@@ -1,0 +1,199 @@
+/**
+ * @class   vtkPlanetAtmosphere
+ * @brief   a planet's atmosphere: single scattering in physical units
+ *
+ * vtkPlanetAtmosphere holds the parameters of an exponential atmosphere and
+ * computes, on the CPU in double precision, the light it scatters. Two
+ * mappers draw it from the same object: vtkPlanetMapper (SetAtmosphere) lays
+ * the aerial perspective over the surface, vtkPlanetAtmosphereMapper draws
+ * the sky shell (the glow around the limb against space).
+ *
+ * The model: Rayleigh scattering (per colour channel, phase 3/(16 pi)
+ * (1 + cos^2)) and Mie scattering (grey, Cornette-Shanks phase with asymmetry
+ * g, extinction = scattering + absorption), each with a density falling as
+ * exp(-height / scale height) up to the top of the atmosphere. Single
+ * scattering with extinction along the view ray and along the ray to the sun;
+ * the planet's shadow on the air comes from the sun ray's own extinction
+ * (Chapman's function below the horizon), so the night-side limb is dark and
+ * the air near the terminator reddens by itself. The surface is lit by the
+ * sun through the air (its transmittance at the ground point) and seen
+ * through it: colour T + S. No multiple scattering and no ozone: the twilight
+ * is darker than nature's (Hillaire 2020 adds a small table for that).
+ *
+ * The shader integrates with ViewSamples segments whose length grows away
+ * from the ray's lowest point, the density's log-mean per segment, the
+ * scattering spread over the segment's optical depth, and Chapman's function
+ * towards the sun (asymptotic form, exp(y^2) erfc(y) from Boerjesson and
+ * Sundberg's approximation). Its error against the reference integrator
+ * (4000 view steps, a 300-step march to the sun at each; converged to 1e-5),
+ * day-side pixels, Earth preset, from AtmosphereBenchmark on this project's
+ * machine (docs/atmosphere.md):
+ *
+ * | view segments | relative RMS | max |
+ * |---|---|---|
+ * | 4 | 6.7 % | 17 % |
+ * | 8 | 2.2 % | 6.2 % |
+ * | 12 | 1.0 % | 2.9 % |
+ * | 16 | 0.6 % | 1.6 % |
+ *
+ * The default, 12, is the fewest segments whose RMS error stays well inside
+ * the 3 % target on every sample set of the benchmark (8 is at 2.2 % on some
+ * views), and each further segment costs frame time on the whole disc.
+ *
+ * Units: lengths in metres, coefficients per metre at the ground. The
+ * planet's scene radius (ModelRadius: the mesh's radius in its actor's model
+ * coordinates, about the model origin) maps them onto the scene. The sun is
+ * the renderer's first switched-on light (VTK's light 0), its colour times
+ * intensity the sun's irradiance in the mapper's display units, in which a
+ * white Lambert surface lit at normal incidence has radiance 1.
+ *
+ * Display: Exposure multiplies the radiance (surface and air) before the tone
+ * curve; TONE_CLAMP (default) clamps to [0, 1], so with Exposure 1 a surface
+ * looks as without the atmosphere but for the model's own transmittance and
+ * in-scattered light; TONE_EXPONENTIAL maps x to 1 - exp(-x) (no clipping of
+ * bright limbs; darkens the surface). Then the usual sRGB encoding.
+ *
+ * Presets: SetEarthPreset() (Bruneton's published values: Rayleigh
+ * (5.802, 13.558, 33.1)e-6 per m, 8 km; Mie scattering 3.996e-6, extinction
+ * 4.44e-6 per m, 1.2 km, g 0.8) and SetMarsPreset() (OpenSpace's Mars asset:
+ * Rayleigh (19.918, 13.57, 5.75)e-6 per m at 680, 550, 440 nm, 10.44 km; Mie
+ * 53.6e-6 per m, 3.1 km; this module's choices: single-scattering albedo
+ * 0.9, g 0.65). The tops (100 km, 125 km) lie where the limb's glow has
+ * faded below one display level, so the shell's edge never shows.
+ *
+ * Pure arithmetic: no OpenGL, usable and testable without a window.
+ *
+ * @sa vtkPlanetMapper vtkPlanetAtmosphereMapper
+ */
+
+#ifndef vtkPlanetAtmosphere_h
+#define vtkPlanetAtmosphere_h
+
+#include "PlanetShadingModule.h" // for export macro
+#include "vtkObject.h"
+
+class vtkActor;
+class vtkRenderer;
+
+class PLANETSHADING_EXPORT vtkPlanetAtmosphere : public vtkObject
+{
+public:
+  static vtkPlanetAtmosphere* New();
+  vtkTypeMacro(vtkPlanetAtmosphere, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Presets (see the class description); each sets every physical parameter.
+  void SetEarthPreset();
+  void SetMarsPreset();
+  ///@}
+
+  ///@{
+  /// The planet's physical radius and the height of the top of the atmosphere (m).
+  vtkSetClampMacro(PlanetRadius, double, 1.0, 1e12);
+  vtkGetMacro(PlanetRadius, double);
+  vtkSetClampMacro(AtmosphereHeight, double, 1.0, 1e12);
+  vtkGetMacro(AtmosphereHeight, double);
+  ///@}
+
+  ///@{
+  /// Rayleigh scattering at the ground (per m, red, green, blue) and its scale height (m).
+  vtkSetVector3Macro(RayleighScattering, double);
+  vtkGetVector3Macro(RayleighScattering, double);
+  vtkSetClampMacro(RayleighScaleHeight, double, 1.0, 1e12);
+  vtkGetMacro(RayleighScaleHeight, double);
+  ///@}
+
+  ///@{
+  /// Mie scattering and extinction at the ground (per m, grey), scale height
+  /// (m) and the phase function's asymmetry g (-0.99 to 0.99).
+  vtkSetClampMacro(MieScattering, double, 0.0, 1.0);
+  vtkGetMacro(MieScattering, double);
+  vtkSetClampMacro(MieExtinction, double, 0.0, 1.0);
+  vtkGetMacro(MieExtinction, double);
+  vtkSetClampMacro(MieScaleHeight, double, 1.0, 1e12);
+  vtkGetMacro(MieScaleHeight, double);
+  vtkSetClampMacro(MieAsymmetry, double, -0.99, 0.99);
+  vtkGetMacro(MieAsymmetry, double);
+  ///@}
+
+  ///@{
+  /// The planet's radius in its actor's model coordinates (default 1).
+  vtkSetClampMacro(ModelRadius, double, 1e-30, 1e30);
+  vtkGetMacro(ModelRadius, double);
+  ///@}
+
+  ///@{
+  /// Segments along each view ray in the shaders (default 12; 1 to 64).
+  vtkSetClampMacro(ViewSamples, int, 1, 64);
+  vtkGetMacro(ViewSamples, int);
+  ///@}
+
+  enum ToneCurves
+  {
+    TONE_CLAMP = 0,      ///< min(x, 1): the surface as without air, but for T and S
+    TONE_EXPONENTIAL = 1 ///< 1 - exp(-x)
+  };
+
+  ///@{
+  /// Exposure (default 1) and tone curve (default TONE_CLAMP), see above.
+  vtkSetClampMacro(Exposure, double, 0.0, 1e6);
+  vtkGetMacro(Exposure, double);
+  vtkSetClampMacro(ToneCurve, int, TONE_CLAMP, TONE_EXPONENTIAL);
+  vtkGetMacro(ToneCurve, int);
+  ///@}
+
+  /// Radius of the top of the atmosphere in planet radii (1 + height / radius).
+  double GetTopRadius() const { return 1.0 + this->AtmosphereHeight / this->PlanetRadius; }
+
+  /**
+   * The light the air scatters towards `origin` along the ray origin + t
+   * direction, 0 <= t <= tMax (the ground ends it too), for a sun of
+   * irradiance 1 along `sun` (unit vector towards it): in-scattered radiance
+   * (display units) and the view ray's transmittance. Positions and tMax in
+   * planet radii from the planet's centre; `direction` and `sun` unit.
+   * Reference(): many steps (viewSteps along the ray, sunSteps towards the
+   * sun at each); Shader(): the shaders' algorithm with `segments`.
+   */
+  void Reference(const double origin[3], const double direction[3], double tMax,
+                 const double sun[3], int viewSteps, int sunSteps, double inscattered[3],
+                 double transmittance[3]) const;
+  void Shader(const double origin[3], const double direction[3], double tMax, const double sun[3],
+              int segments, double inscattered[3], double transmittance[3]) const;
+
+  /// Transmittance from point p (planet radii) to the sun: marched with
+  /// `steps`, or (steps 0) by the shaders' Chapman approximation.
+  void SunTransmittance(const double p[3], const double sun[3], int steps, double t[3]) const;
+
+  /**
+   * The sun for `actor` in `renderer`: the first switched-on light's
+   * direction in the actor's model coordinates (unit, towards the light; a
+   * positional light is seen from the model's origin) and its colour times
+   * intensity. False when no light is on.
+   */
+  static bool GetSun(vtkRenderer* renderer, vtkActor* actor, double directionMC[3],
+                     double colour[3]);
+
+protected:
+  vtkPlanetAtmosphere();
+  ~vtkPlanetAtmosphere() override = default;
+
+  double PlanetRadius = 6371e3;
+  double AtmosphereHeight = 100e3;
+  double RayleighScattering[3] = { 5.802e-6, 13.558e-6, 33.1e-6 };
+  double RayleighScaleHeight = 8000.0;
+  double MieScattering = 3.996e-6;
+  double MieExtinction = 4.44e-6;
+  double MieScaleHeight = 1200.0;
+  double MieAsymmetry = 0.8;
+  double ModelRadius = 1.0;
+  int ViewSamples = 12;
+  double Exposure = 1.0;
+  int ToneCurve = TONE_CLAMP;
+
+private:
+  vtkPlanetAtmosphere(const vtkPlanetAtmosphere&) = delete;
+  void operator=(const vtkPlanetAtmosphere&) = delete;
+};
+
+#endif
