@@ -4,8 +4,11 @@
 // inside it, and the planet hides them where it is in front); each pixel
 // integrates its whole view ray. Output for blending: colour = S and
 // alpha = 1 - T (the mean over the channels), premultiplied (blend ONE,
-// ONE_MINUS_SRC_ALPHA), or divided by alpha where VTK's pass premultiplies
-// itself (depth peeling).
+// ONE_MINUS_SRC_ALPHA), or as S / alpha where VTK's translucent pass
+// (order-independent translucency or depth peeling) premultiplies itself and
+// clamps the colour to 1 before blending: there alpha is raised to at least
+// S's largest channel, so that S arrives whole (over black space, exact) and
+// what lies behind is dimmed a little more than T says.
 uniform int planetSkyPremultiplied;
 //@section FSImpl
   // The sky shell (this replaces VTK's lighting result).
@@ -19,5 +22,12 @@ uniform int planetSkyPremultiplied;
     planetAtmScatter(planetSkyO, planetSkyD, 1e30, planetSkyT) * planetAtmSunColor);
   float planetSkyAlpha = clamp(1.0 - dot(planetSkyT, vec3(1.0 / 3.0)), 0.0, 1.0);
   vec3 planetSkyColor = planetLinearToSRGB(planetSkyS);
-  fragOutput0 = planetSkyPremultiplied == 1 ? vec4(planetSkyColor, planetSkyAlpha)
-    : vec4(planetSkyColor / max(planetSkyAlpha, 1e-6), planetSkyAlpha);
+  if (planetSkyPremultiplied == 1)
+  {
+    fragOutput0 = vec4(planetSkyColor, planetSkyAlpha);
+  }
+  else
+  {
+    planetSkyAlpha = max(planetSkyAlpha, max(planetSkyColor.r, max(planetSkyColor.g, planetSkyColor.b)));
+    fragOutput0 = vec4(planetSkyColor / max(planetSkyAlpha, 1e-6), planetSkyAlpha);
+  }

@@ -14,6 +14,7 @@ vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
 # Rendering tests that measure pixels instead of comparing with a baseline.
 vtk_add_test_cxx(PlanetShadingCxxTests property_tests
   NO_VALID NO_OUTPUT
+  TestPlanetAtmosphereReference.cxx
   TestPlanetCloudShadows.cxx
   TestPlanetGlint.cxx
   TestPlanetLayerProperties.cxx
