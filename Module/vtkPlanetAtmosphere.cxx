@@ -113,6 +113,17 @@ void vtkPlanetAtmosphere::SunTransmittance(const double p[3], const double sun[3
 }
 
 //------------------------------------------------------------------------------
+double vtkPlanetAtmosphere::RayleighPhase(double cosAngle)
+{
+  return planetshading::RayleighPhase(cosAngle);
+}
+
+double vtkPlanetAtmosphere::MiePhase(double cosAngle, double g)
+{
+  return planetshading::MiePhase(cosAngle, g);
+}
+
+//------------------------------------------------------------------------------
 bool vtkPlanetAtmosphere::GetSun(vtkRenderer* renderer, vtkActor* actor, double directionMC[3],
                                  double colour[3])
 {

@@ -165,6 +165,13 @@ public:
   /// `steps`, or (steps 0) by the shaders' Chapman approximation.
   void SunTransmittance(const double p[3], const double sun[3], int steps, double t[3]) const;
 
+  ///@{
+  /// The phase functions (per steradian): Rayleigh 3/(16 pi) (1 + c^2) and
+  /// Cornette-Shanks' 3/(8 pi) (1 - g^2)(1 + c^2) / ((2 + g^2)(1 + g^2 - 2 g c)^1.5).
+  static double RayleighPhase(double cosAngle);
+  static double MiePhase(double cosAngle, double g);
+  ///@}
+
   /**
    * The sun for `actor` in `renderer`: the first switched-on light's
    * direction in the actor's model coordinates (unit, towards the light; a

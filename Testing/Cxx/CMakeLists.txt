@@ -2,6 +2,7 @@
 vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestHeightMapToNormalMap.cxx
+  TestPlanetAtmosphereModel.cxx
   TestPlanetShaderComposer.cxx
   TestSunEphemeris.cxx
   TestTangentSpacePlane.cxx
@@ -14,6 +15,7 @@ vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
 # Rendering tests that measure pixels instead of comparing with a baseline.
 vtk_add_test_cxx(PlanetShadingCxxTests property_tests
   NO_VALID NO_OUTPUT
+  TestPlanetAtmosphereProperties.cxx
   TestPlanetAtmosphereReference.cxx
   TestPlanetCloudShadows.cxx
   TestPlanetGlint.cxx
