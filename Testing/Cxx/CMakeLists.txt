@@ -28,6 +28,9 @@ vtk_add_test_cxx(PlanetShadingCxxTests property_tests
 # Image regression tests: each compares against Testing/Data/Baseline/<name>.png
 # and fails when the baseline is missing.
 vtk_add_test_cxx(PlanetShadingCxxTests render_tests
+  TestPlanetAtmosphereLimb.cxx
+  TestPlanetAtmosphereMars.cxx
+  TestPlanetAtmosphereTerminator.cxx
   TestPlanetEarthClouds.cxx
   TestPlanetEarthDay.cxx
   TestPlanetEarthNight.cxx

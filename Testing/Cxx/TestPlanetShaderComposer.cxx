@@ -87,6 +87,7 @@ int TestPlanetShaderComposer(int, char*[])
         Expect(!Has(all, "@N@") && !Has(all, "//@section"), what + ": placeholders resolved");
         Expect(!Has(all, "planetSRGBToLinear"), what + ": no sRGB decoding (the GPU decodes)");
         Expect(!Has(all, "planetLunarLambert"), what + ": Lambert has no photometry code");
+        Expect(!Has(all, "planetAtm"), what + ": no atmosphere code without the atmosphere");
         // per-light code for every light, none for a missing one
         for (int i = 0; i < 3; ++i)
         {
@@ -228,6 +229,41 @@ int TestPlanetShaderComposer(int, char*[])
     c->NormalMapLayerOff();
     Expect(c->GetVertexDeclarations().empty() && !Has(c->GetKey(), "spherical"),
            "spherical coordinates without layers: no code");
+  }
+
+  // Atmosphere: its model, the sun (light 0 only) through the air, the
+  // surface through it before the one sRGB encode; nothing unlit. The sky
+  // shell's code composes from the same model.
+  {
+    vtkNew<vtkPlanetShaderComposer> c;
+    c->DayLayerOn();
+    c->NightLayerOn();
+    c->SetLightComplexity(2);
+    c->SetNumberOfLights(2);
+    const std::string plainKey = c->GetKey();
+    c->AtmosphereOn();
+    const std::string fs = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+    const std::size_t composite = fs.find("planetColor = planetAtmDisplay(");
+    Expect(Has(fs, "vec3 planetAtmScatter(") &&
+             Count(fs, "planetLightColor0 *= planetAtmSunTransmittance(") == 1 &&
+             !Has(fs, "planetLightColor1 *= planetAtmSunTransmittance(") &&
+             composite != std::string::npos && composite > fs.find("planetNightGain *") &&
+             composite < fs.find("fragOutput0 = vec4(planetLinearToSRGB(planetColor)"),
+           "atmosphere: the model, light 0 through the air, the surface through it after the "
+           "night lights and before the output");
+    Expect(Has(c->GetVertexImplementation(), "planetPositionMC = vertexMC.xyz;"),
+           "atmosphere: the model-space position");
+    Expect(c->GetKey() == plainKey + "|atmosphere", "atmosphere: a key of its own");
+    c->SetLightComplexity(0);
+    Expect(!Has(c->GetFragmentDeclarations() + c->GetFragmentImplementation(), "planetAtm") &&
+             c->GetVertexImplementation().empty(),
+           "atmosphere unlit: no code (no sun)");
+    const std::string sky = vtkPlanetShaderComposer::GetSkyFragmentDeclarations() +
+      vtkPlanetShaderComposer::GetSkyFragmentImplementation();
+    Expect(Has(sky, "vec3 planetAtmScatter(") && Has(sky, "if (gl_FrontFacing)") &&
+             Has(sky, "fragOutput0 = ") && !Has(sky, "//@section") &&
+             Has(vtkPlanetShaderComposer::GetSkyVertexImplementation(), "planetPositionMC"),
+           "sky shell: the same model, back faces, its own output");
   }
 
   // Section(): extraction and light index substitution.
