@@ -28,32 +28,36 @@ float planetAtmScaledErfc(float y)
 }
 
 // Column of exp(-(r - 1) / h) from radius r to infinity at cosine mu with the
-// vertical: Chapman's function, asymptotic form sqrt(pi x / 2) exp(y^2)
-// erfc(y), x = r / h, y = mu sqrt(x / 2); below the horizon twice the tangent
-// point's horizontal column less the upward column (the planet's shadow).
-float planetAtmUpwardColumn(float r, float mu, float h)
+// vertical, for a point whose density rho = exp(-(r - 1) / h) is known:
+// Chapman's function, asymptotic form sqrt(pi x / 2) exp(y^2) erfc(y),
+// x = r / h, y = mu sqrt(x / 2); below the horizon twice the tangent point's
+// horizontal column less the upward column (the planet's shadow).
+float planetAtmColumn(float r, float mu, float h, float rho)
 {
   float x = r / h;
-  return h * exp(-(r - 1.0) / h) * sqrt(1.5707963 * x) * planetAtmScaledErfc(mu * sqrt(0.5 * x));
-}
-float planetAtmColumn(float r, float mu, float h)
-{
+  float upward = h * rho * sqrt(1.5707963 * x) * planetAtmScaledErfc(abs(mu) * sqrt(0.5 * x));
   if (mu >= 0.0)
   {
-    return planetAtmUpwardColumn(r, mu, h);
+    return upward;
   }
   float rt = r * sqrt(max(0.0, 1.0 - mu * mu));
-  return 2.0 * h * exp(min(80.0, -(rt - 1.0) / h)) * sqrt(1.5707963 * rt / h) -
-    planetAtmUpwardColumn(r, -mu, h);
+  return 2.0 * h * exp(min(80.0, -(rt - 1.0) / h)) * sqrt(1.5707963 * rt / h) - upward;
+}
+
+// Transmittance to the sun from a point at radius r, densities rhoR and rhoM,
+// the sun at cosine mu with its vertical.
+vec3 planetAtmSunTransmittanceAt(float r, float mu, float rhoR, float rhoM)
+{
+  return exp(-(planetAtmRayleigh * planetAtmColumn(r, mu, planetAtmRayleighHeight, rhoR) +
+    planetAtmMieExtinction * planetAtmColumn(r, mu, planetAtmMieHeight, rhoM)));
 }
 
 // Transmittance from p (planet radii) to the sun.
 vec3 planetAtmSunTransmittance(vec3 p)
 {
   float r = length(p);
-  float mu = dot(p, planetAtmSunMC) / r;
-  return exp(-(planetAtmRayleigh * planetAtmColumn(r, mu, planetAtmRayleighHeight) +
-    planetAtmMieExtinction * planetAtmColumn(r, mu, planetAtmMieHeight)));
+  return planetAtmSunTransmittanceAt(r, dot(p, planetAtmSunMC) / r,
+    exp(-(r - 1.0) / planetAtmRayleighHeight), exp(-(r - 1.0) / planetAtmMieHeight));
 }
 
 // Mean density over a segment with end heights ha, hb: the log-mean.
@@ -103,25 +107,27 @@ vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
   float hA = length(pA) - 1.0;
   float rhoRA = exp(-hA / planetAtmRayleighHeight);
   float rhoMA = exp(-hA / planetAtmMieHeight);
-  vec3 sunA = planetAtmSunTransmittance(pA);
+  vec3 sunA = planetAtmSunTransmittanceAt(hA + 1.0, dot(pA, planetAtmSunMC) / (hA + 1.0), rhoRA, rhoMA);
   for (int i = 1; i <= planetAtmSamples; ++i)
   {
     float w = w0 + float(i) * dw;
     float tB = i == planetAtmSamples ? t1 : tc + w * abs(w);
     vec3 pB = o + tB * d;
-    float hB = length(pB) - 1.0;
+    float rB = length(pB);
+    float hB = rB - 1.0;
     float rhoRB = exp(-hB / planetAtmRayleighHeight);
     float rhoMB = exp(-hB / planetAtmMieHeight);
-    vec3 sunB = planetAtmSunTransmittance(pB);
+    vec3 sunB = planetAtmSunTransmittanceAt(rB, dot(pB, planetAtmSunMC) / rB, rhoRB, rhoMB);
     float dt = tB - tA;
     float colR = dt * planetAtmSegmentDensity(rhoRA, rhoRB, hA, hB, planetAtmRayleighHeight);
     float colM = dt * planetAtmSegmentDensity(rhoMA, rhoMB, hA, hB, planetAtmMieHeight);
     vec3 tau = planetAtmRayleigh * colR + planetAtmMieExtinction * colM;
     vec3 scattered = planetAtmRayleigh * (phaseR * colR) + vec3(planetAtmMie * phaseM * colM);
     // the scattering spread over the segment's optical depth
-    vec3 seen = mix(vec3(1.0), (1.0 - exp(-tau)) / max(tau, vec3(1e-6)), step(vec3(1e-6), tau));
+    vec3 segmentT = exp(-tau);
+    vec3 seen = mix(vec3(1.0), (1.0 - segmentT) / max(tau, vec3(1e-6)), step(vec3(1e-6), tau));
     inscattered += transmittance * scattered * seen * 0.5 * (sunA + sunB);
-    transmittance *= exp(-tau);
+    transmittance *= segmentT;
     tA = tB;
     hA = hB;
     rhoRA = rhoRB;

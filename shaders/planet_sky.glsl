@@ -18,8 +18,17 @@ uniform int planetSkyPremultiplied;
   }
   vec3 planetSkyO, planetSkyD, planetSkyT;
   planetAtmViewRay(planetPositionMC * planetAtmModelScale, planetSkyO, planetSkyD);
-  vec3 planetSkyS = planetAtmDisplay(
-    planetAtmScatter(planetSkyO, planetSkyD, 1e30, planetSkyT) * planetAtmSunColor);
+  // Rays that pass deep inside the planet are hidden by it (vtkPlanetMapper
+  // draws the air there): nothing to add. A margin of 1 % of the radius keeps
+  // the band between a coarse mesh's silhouette and the sphere's.
+  vec3 planetSkyLow = planetSkyO - dot(planetSkyO, planetSkyD) * planetSkyD;
+  vec3 planetSkyS = vec3(0.0);
+  planetSkyT = vec3(1.0);
+  if (dot(planetSkyO, planetSkyD) >= 0.0 || dot(planetSkyLow, planetSkyLow) >= 0.98)
+  {
+    planetSkyS = planetAtmDisplay(
+      planetAtmScatter(planetSkyO, planetSkyD, 1e30, planetSkyT) * planetAtmSunColor);
+  }
   float planetSkyAlpha = clamp(1.0 - dot(planetSkyT, vec3(1.0 / 3.0)), 0.0, 1.0);
   vec3 planetSkyColor = planetLinearToSRGB(planetSkyS);
   if (planetSkyPremultiplied == 1)

@@ -23,3 +23,12 @@ target_link_libraries(SoakPlanetMapper PRIVATE
   X11::X11)
 vtk_module_autoinit(TARGETS SoakPlanetMapper
   MODULES PlanetShading::PlanetShading VTK::RenderingOpenGL2)
+
+# The atmosphere's error against run time (uses the tests' scene helpers).
+add_executable(AtmosphereBenchmark AtmosphereBenchmark.cxx)
+target_include_directories(AtmosphereBenchmark PRIVATE ../Cxx)
+target_link_libraries(AtmosphereBenchmark PRIVATE
+  PlanetShading::PlanetShading VTK::FiltersSources VTK::IOImage VTK::RenderingOpenGL2
+  VTK::TestingCore VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS AtmosphereBenchmark
+  MODULES PlanetShading::PlanetShading VTK::RenderingOpenGL2 VTK::IOImage VTK::InteractionStyle)

@@ -1,0 +1,228 @@
+// The atmosphere's error against its run time, in one table: for each number
+// of view segments, the relative error of the GPU's pixels (and of the
+// shaders' algorithm on the CPU) against the reference integrator at the
+// day-side pixels of TestPlanetAtmosphereReference's three views, and the
+// frame time of the full Earth with the atmosphere (aerial perspective and
+// sky shell) against the same Earth without it, frames interleaved so that
+// the machine's noise hits every variant alike.
+//
+// Usage: AtmosphereBenchmark TEXTURE_DIR [--quick]
+#include "../Cxx/PlanetAtmosphereScene.h"
+
+#include "vtkJPEGReader.h"
+#include "vtkOpenGLRenderWindow.h"
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double Ms(Clock::time_point a, Clock::time_point b)
+{
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+vtkSmartPointer<vtkTexture> Texture(const std::string& dir, const char* name, bool srgb)
+{
+  vtkNew<vtkJPEGReader> reader;
+  reader->SetFileName((dir + "/" + name).c_str());
+  reader->Update();
+  auto t = vtkSmartPointer<vtkTexture>::New();
+  t->SetInputConnection(reader->GetOutputPort());
+  t->InterpolateOn();
+  t->MipmapOn();
+  t->SetUseSRGBColorSpace(srgb);
+  return t;
+}
+
+/// One variant of the timing: a planet actor, with the aerial perspective
+/// and/or a sky actor.
+struct Variant
+{
+  int Segments; // 0: no atmosphere
+  bool Aerial, Shell;
+  vtkSmartPointer<vtkActor> Planet, Sky;
+  vtkSmartPointer<vtkPlanetAtmosphere> Air;
+};
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "Usage: AtmosphereBenchmark TEXTURE_DIR [--quick]\n");
+    return 2;
+  }
+  const std::string dir = argv[1];
+  const bool quick = argc > 2 && std::strcmp(argv[2], "--quick") == 0;
+  const int frames = quick ? 5 : 30;
+  const std::vector<int> segments = { 4, 6, 8, 12, 16, 24, 32 };
+
+  // Errors: the reference comparison's scene and pixels.
+  std::vector<std::array<double, 6>> errors;
+  std::size_t samples = 0;
+  {
+    planet_test::AtmosphereScene scene(400, 400, 256);
+    scene.Actor->GetProperty()->SetColor(0.3, 0.3, 0.3);
+    scene.Atmosphere->SetExposure(2.0);
+    scene.Window->SetOffScreenRendering(1);
+    planet_test::AtmosphereComparison comparison(scene, planet_test::ReferenceViews(), quick ? 24 : 8);
+    samples = comparison.Samples.size();
+    for (int n : segments)
+    {
+      planet_test::RelativeError gpu, cpu, floor;
+      comparison.Measure(n, gpu, cpu, floor);
+      errors.push_back({ gpu.Rms(), gpu.Max, cpu.Rms(), cpu.Max, floor.Rms(), floor.Max });
+    }
+  }
+
+  // Frame times: the full Earth (4 layers) on a 512x256 sphere, with and without air.
+  vtkNew<vtkTexturedSphereSource> sphere;
+  sphere->SetRadius(1.0);
+  sphere->SetThetaResolution(512);
+  sphere->SetPhiResolution(256);
+  sphere->Update();
+  auto day = Texture(dir, "earth_day.jpg", true), night = Texture(dir, "earth_night.jpg", true);
+  auto clouds = Texture(dir, "earth_clouds.jpg", true), mask = Texture(dir, "earth_clouds.jpg", false);
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  vtkNew<vtkLight> sun;
+  sun->SetLightTypeToSceneLight();
+  sun->SetPositional(false);
+  sun->SetPosition(20, 12, 8);
+  sun->SetFocalPoint(0, 0, 0);
+  renderer->AddLight(sun);
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetPosition(3.2, 1.5, 1.0);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(30);
+
+  const int defaultSegments = vtkNew<vtkPlanetAtmosphere>()->GetViewSamples();
+  std::vector<Variant> variants;
+  variants.push_back({ 0, false, false });
+  for (int n : segments)
+  {
+    variants.push_back({ n, true, true });
+  }
+  variants.push_back({ defaultSegments, true, false }); // the parts of the default's cost
+  variants.push_back({ defaultSegments, false, true });
+  for (Variant& v : variants)
+  {
+    const int n = v.Segments;
+    v.Planet = vtkSmartPointer<vtkActor>::New();
+    vtkNew<vtkPlanetMapper> mapper;
+    mapper->SetInputConnection(sphere->GetOutputPort());
+    v.Planet->SetMapper(mapper);
+    vtkProperty* p = v.Planet->GetProperty();
+    p->SetAmbient(0.0);
+    p->SetDiffuse(1.0);
+    p->SetSpecular(0.1);
+    vtkPlanetMapper::SetLayerTexture(p, vtkPlanetMapper::DAY, day);
+    vtkPlanetMapper::SetLayerTexture(p, vtkPlanetMapper::NIGHT, night);
+    vtkPlanetMapper::SetLayerTexture(p, vtkPlanetMapper::CLOUDS, clouds);
+    vtkPlanetMapper::SetLayerTexture(p, vtkPlanetMapper::CLOUD_MASK, mask);
+    renderer->AddActor(v.Planet);
+    if (n > 0)
+    {
+      v.Air = vtkSmartPointer<vtkPlanetAtmosphere>::New();
+      v.Air->SetViewSamples(n);
+    }
+    if (v.Aerial)
+    {
+      mapper->SetAtmosphere(v.Air);
+    }
+    if (v.Shell)
+    {
+      vtkNew<vtkPlanetAtmosphereMapper> skyMapper;
+      skyMapper->SetAtmosphere(v.Air);
+      v.Sky = vtkSmartPointer<vtkActor>::New();
+      v.Sky->SetMapper(skyMapper);
+      renderer->AddActor(v.Sky);
+    }
+  }
+  renderer->ResetCameraClippingRange();
+  auto show = [&](std::size_t k)
+  {
+    for (std::size_t j = 0; j < variants.size(); ++j)
+    {
+      variants[j].Planet->SetVisibility(j == k);
+      if (variants[j].Sky)
+      {
+        variants[j].Sky->SetVisibility(j == k);
+      }
+    }
+    variants[k].Planet->RotateZ(0.5); // every frame really draws
+  };
+  auto frame = [&]()
+  {
+    window->Render();
+    vtkOpenGLRenderWindow::SafeDownCast(window)->WaitForCompletion();
+  };
+  const int sizes[2][2] = { { 800, 600 }, { 1920, 1080 } };
+  std::vector<std::array<double, 2>> median(variants.size());
+  for (int s = 0; s < 2; ++s)
+  {
+    window->SetSize(sizes[s][0], sizes[s][1]);
+    std::vector<std::vector<double>> ms(variants.size());
+    for (std::size_t v = 0; v < variants.size(); ++v)
+    {
+      show(v);
+      frame(); // compile and upload
+      frame();
+    }
+    for (int f = 0; f < frames; ++f)
+    {
+      for (std::size_t v = 0; v < variants.size(); ++v)
+      {
+        show(v);
+        const auto a = Clock::now();
+        frame();
+        ms[v].push_back(Ms(a, Clock::now()));
+      }
+    }
+    for (std::size_t v = 0; v < variants.size(); ++v)
+    {
+      std::sort(ms[v].begin(), ms[v].end());
+      median[v][s] = ms[v][ms[v].size() / 2];
+    }
+  }
+
+  std::printf("Atmosphere (Earth preset): error against the reference integrator (2000 view x "
+              "200 sun steps) at %zu day-side channel samples of 3 views, and the full Earth's "
+              "median frame (%d frames, interleaved) with the atmosphere\n\n",
+              samples, frames);
+  std::printf("| view segments | GPU relative RMS | GPU max | algorithm (CPU) RMS | algorithm max | "
+              "frame ms 800x600 | / no air | frame ms 1920x1080 | / no air |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| no atmosphere | | | | | %.2f | 1.00 | %.2f | 1.00 |\n", median[0][0], median[0][1]);
+  for (std::size_t i = 0; i < segments.size(); ++i)
+  {
+    const auto& e = errors[i];
+    const auto& m = median[i + 1];
+    std::printf("| %d%s | %.2f %% | %.1f %% | %.2f %% | %.1f %% | %.2f | %.2f | %.2f | %.2f |\n",
+                segments[i], segments[i] == defaultSegments ? " (default)" : "", 100 * e[0],
+                100 * e[1], 100 * e[2], 100 * e[3], m[0], m[0] / median[0][0], m[1],
+                m[1] / median[0][1]);
+  }
+  const std::size_t parts = segments.size() + 1;
+  const char* partNames[2] = { "aerial perspective only (no sky shell)",
+                               "sky shell only (no aerial perspective)" };
+  for (std::size_t k = 0; k < 2; ++k)
+  {
+    const auto& m = median[parts + k];
+    std::printf("| %d, %s | | | | | %.2f | %.2f | %.2f | %.2f |\n", defaultSegments, partNames[k],
+                m[0], m[0] / median[0][0], m[1], m[1] / median[0][1]);
+  }
+  std::printf("\n8-bit floor (the reference itself rounded to display levels): RMS %.2f %%, max "
+              "%.1f %%\n",
+              100 * errors[0][4], 100 * errors[0][5]);
+  return 0;
+}
