@@ -31,25 +31,28 @@ float planetAtmScaledErfc(float y)
 // vertical, for a point whose density rho = exp(-(r - 1) / h) is known:
 // Chapman's function, asymptotic form sqrt(pi x / 2) exp(y^2) erfc(y),
 // x = r / h, y = mu sqrt(x / 2); below the horizon twice the tangent point's
-// horizontal column less the upward column (the planet's shadow).
-float planetAtmColumn(float r, float mu, float h, float rho)
+// horizontal column less the upward column (the planet's shadow). sqrtR is
+// sqrt(r); the per-species constants are a = sqrt(pi h / 2), k = sqrt(1 / (2 h)).
+float planetAtmColumn(float r, float sqrtR, float mu, float h, float a, float k, float rho)
 {
-  float x = r / h;
-  float upward = h * rho * sqrt(1.5707963 * x) * planetAtmScaledErfc(abs(mu) * sqrt(0.5 * x));
+  float upward = a * rho * sqrtR * planetAtmScaledErfc(abs(mu) * k * sqrtR);
   if (mu >= 0.0)
   {
     return upward;
   }
   float rt = r * sqrt(max(0.0, 1.0 - mu * mu));
-  return 2.0 * h * exp(min(80.0, -(rt - 1.0) / h)) * sqrt(1.5707963 * rt / h) - upward;
+  return 2.0 * a * exp(min(80.0, -(rt - 1.0) / h)) * sqrt(rt) - upward;
 }
 
 // Transmittance to the sun from a point at radius r, densities rhoR and rhoM,
 // the sun at cosine mu with its vertical.
 vec3 planetAtmSunTransmittanceAt(float r, float mu, float rhoR, float rhoM)
 {
-  return exp(-(planetAtmRayleigh * planetAtmColumn(r, mu, planetAtmRayleighHeight, rhoR) +
-    planetAtmMieExtinction * planetAtmColumn(r, mu, planetAtmMieHeight, rhoM)));
+  float hR = planetAtmRayleighHeight, hM = planetAtmMieHeight;
+  float sqrtR = sqrt(r);
+  return exp(-(planetAtmRayleigh * planetAtmColumn(r, sqrtR, mu, hR, sqrt(1.5707963 * hR),
+    sqrt(0.5 / hR), rhoR) + planetAtmMieExtinction * planetAtmColumn(r, sqrtR, mu, hM,
+    sqrt(1.5707963 * hM), sqrt(0.5 / hM), rhoM)));
 }
 
 // Transmittance from p (planet radii) to the sun.

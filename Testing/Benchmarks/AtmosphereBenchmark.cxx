@@ -6,7 +6,7 @@
 // sky shell) against the same Earth without it, frames interleaved so that
 // the machine's noise hits every variant alike.
 //
-// Usage: AtmosphereBenchmark TEXTURE_DIR [--quick]
+// Usage: AtmosphereBenchmark TEXTURE_DIR [--quick] [--no-errors]
 #include "../Cxx/PlanetAtmosphereScene.h"
 
 #include "vtkJPEGReader.h"
@@ -54,18 +54,25 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "Usage: AtmosphereBenchmark TEXTURE_DIR [--quick]\n");
+    std::fprintf(stderr, "Usage: AtmosphereBenchmark TEXTURE_DIR [--quick] [--no-errors]\n");
     return 2;
   }
   const std::string dir = argv[1];
-  const bool quick = argc > 2 && std::strcmp(argv[2], "--quick") == 0;
+  bool quick = false, withErrors = true;
+  for (int i = 2; i < argc; ++i)
+  {
+    quick = quick || std::strcmp(argv[i], "--quick") == 0;
+    withErrors = withErrors && std::strcmp(argv[i], "--no-errors") != 0;
+  }
   const int frames = quick ? 5 : 30;
   const std::vector<int> segments = { 4, 6, 8, 12, 16, 24, 32 };
 
   // Errors: the reference comparison's scene and pixels.
-  std::vector<std::array<double, 6>> errors;
+  std::vector<std::array<double, 6>> errors(segments.size(), std::array<double, 6>{});
   std::size_t samples = 0;
+  if (withErrors)
   {
+    errors.clear();
     planet_test::AtmosphereScene scene(400, 400, 256);
     scene.Actor->GetProperty()->SetColor(0.3, 0.3, 0.3);
     scene.Atmosphere->SetExposure(2.0);
