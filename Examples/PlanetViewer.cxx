@@ -18,6 +18,9 @@
 //   --cloud-shadows S      strength of the Earth's cloud shadows, 0 to 1 (default
 //                          0.75, as Celestia; 0 turns them off)
 //   --cloud-height KM      height of the cloud shell (default 7 km)
+//   --atmosphere on|off    the air: sky shell and aerial perspective (default on
+//                          for the Earth and Mars, which has no preset for the Moon)
+//   --exposure E           the atmosphere's exposure (default 1)
 //   --night-gain G         brightness of the city lights (default 3)
 //   --textures DIR         folder with the texture files (see CREDITS.md)
 //   --resolution N         sphere with 2N x N quads (default 256)
@@ -31,6 +34,8 @@
 // Keys in the window are listed in its legend ('h' hides it).
 #include "vtkHeightMapToNormalMap.h"
 #include "vtkIcosphereSource.h"
+#include "vtkPlanetAtmosphere.h"
+#include "vtkPlanetAtmosphereMapper.h"
 #include "vtkPlanetMapper.h"
 #include "vtkSunEphemeris.h"
 #include "vtkTangentSpaceFilter.h"
@@ -110,6 +115,8 @@ struct Options
   std::string Utc;     // empty: no UTC instant
   int Photometry = -1; // -1: the body's default
   double CloudShadows = 0.75, CloudHeight = 7.0;
+  int Atmosphere = -1; // -1: the body's default (on for the Earth and Mars)
+  double Exposure = 1.0;
   std::string Textures;
   int Resolution = 256;
   std::string Mesh = "uv";
@@ -121,6 +128,7 @@ void Usage(std::ostream& os)
         "                    [--camera LON,LAT[,DIST]] [--sun LON,LAT] [--rotation DEG]\n"
         "                    [--utc YYYY-MM-DDTHH:MM:SSZ] [--photometry MODEL]\n"
         "                    [--cloud-shadows S] [--cloud-height KM]\n"
+        "                    [--atmosphere on|off] [--exposure E]\n"
         "                    [--night-gain G] [--textures DIR] [--resolution N]\n"
         "                    [--mesh uv|sphere|ico]\n"
         "  0 Earth with day, night lights, clouds and cloud mask (default)\n"
@@ -276,6 +284,23 @@ Options Parse(int argc, char* argv[])
       if (o.CloudHeight < 0 || o.CloudHeight > 1000)
       {
         throw std::runtime_error("--cloud-height expects kilometres from 0 to 1000");
+      }
+    }
+    else if (a == "--atmosphere")
+    {
+      const std::string onOff = value();
+      if (onOff != "on" && onOff != "off")
+      {
+        throw std::runtime_error("--atmosphere expects on or off, got '" + onOff + "'");
+      }
+      o.Atmosphere = onOff == "on" ? 1 : 0;
+    }
+    else if (a == "--exposure")
+    {
+      o.Exposure = Numbers(value(), ',', "--exposure").at(0);
+      if (o.Exposure <= 0 || o.Exposure > 1000)
+      {
+        throw std::runtime_error("--exposure expects a factor above 0 and up to 1000");
       }
     }
     else if (a == "--mesh")
@@ -471,6 +496,7 @@ public:
                             : o.Body == 0   ? vtkPlanetMapper::LAMBERT
                                             : vtkPlanetMapper::LUNAR_LAMBERT);
     Actor->SetMapper(Mapper);
+    SetUpAtmosphere(o);
     vtkProperty* p = Actor->GetProperty();
     p->SetColor(1, 1, 1); // the seed's white material
     p->SetAmbient(0.0);
@@ -493,6 +519,42 @@ public:
     Window->SetMultiSamples(0);
     Window->SetWindowName((std::string("PlanetViewer - ") + kBodyNames[o.Body]).c_str());
     Reset();
+  }
+
+  /// The Earth's or Mars' air: its preset, the sky shell's actor, and on
+  /// unless switched off (the Moon has none).
+  void SetUpAtmosphere(const Options& o)
+  {
+    HasAtmosphere = o.Body != 1;
+    if (o.Body == 2)
+    {
+      Air->SetMarsPreset();
+    }
+    Air->SetExposure(o.Exposure);
+    SkyMapper->SetAtmosphere(Air);
+    Sky->SetMapper(SkyMapper);
+    Sky->PickableOff();
+    Renderer->AddActor(Sky);
+    SetAtmosphere(HasAtmosphere && o.Atmosphere != 0);
+    if (o.Body == 1 && o.Atmosphere == 1)
+    {
+      std::cerr << "Note: the Moon has no atmosphere; --atmosphere on is ignored.\n";
+    }
+  }
+
+  void SetAtmosphere(bool on)
+  {
+    Mapper->SetAtmosphere(on ? Air.Get() : nullptr);
+    Sky->SetVisibility(on);
+  }
+
+  void ToggleAtmosphere()
+  {
+    if (HasAtmosphere)
+    {
+      SetAtmosphere(Mapper->GetAtmosphere() == nullptr);
+      UpdateLegend();
+    }
   }
 
   /// The uv sphere with frames, or a mesh without texture coordinates drawn
@@ -718,6 +780,10 @@ public:
       << ")\n, .  time -/+ 1 hour    < >  -/+ 1 day\n"
       << (UseUtc ? "   UTC " + Clock->GetUTCString() : std::string("   (no UTC instant)"))
       << "\np  photometry: " << photometry[Mapper->GetPhotometry()];
+    if (HasAtmosphere)
+    {
+      s << "\na  atmosphere" << (Mapper->GetAtmosphere() ? "  on" : "  off");
+    }
     if (Layers[vtkPlanetMapper::CLOUDS])
     {
       s << "\nc  cloud shadows" << (Mapper->GetCloudShadowStrength() > 0 ? "  on" : "  off");
@@ -773,6 +839,10 @@ public:
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkCornerAnnotation> Legend;
+  vtkNew<vtkPlanetAtmosphere> Air;
+  vtkNew<vtkPlanetAtmosphereMapper> SkyMapper;
+  vtkNew<vtkActor> Sky;
+  bool HasAtmosphere = false;
   vtkSmartPointer<vtkTexture> Layers[vtkPlanetMapper::NUMBER_OF_LAYERS];
   bool Enabled[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
   double Rotation = 0, SunLon = 0, SunLat = 0;
@@ -840,6 +910,9 @@ public:
         break;
       case 'p':
         Target->CyclePhotometry();
+        break;
+      case 'a':
+        Target->ToggleAtmosphere();
         break;
       case 'c':
         Target->ToggleCloudShadows();

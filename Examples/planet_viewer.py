@@ -5,11 +5,13 @@
                      [--camera LON,LAT[,DIST]] [--sun LON,LAT] [--rotation DEG]
                      [--utc YYYY-MM-DDTHH:MM:SSZ] [--photometry MODEL]
                      [--cloud-shadows S] [--cloud-height KM]
+                     [--atmosphere on|off] [--exposure E]
                      [--night-gain G] [--textures DIR] [--resolution N]
                      [--mesh uv|sphere|ico]
 
 0 the Earth with all four layers, 1 the Moon normal-mapped, 2 Mars
-normal-mapped (relief derived from its albedo). Run it with Debian's
+normal-mapped (relief derived from its albedo); the Earth and Mars with their
+atmospheres (sky shell and aerial perspective) unless --atmosphere off. Run it with Debian's
 /usr/bin/python3 and PYTHONPATH pointing at the built or installed
 `planetshading` package, e.g.
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/planet_viewer.py 1
@@ -19,8 +21,9 @@ import math
 import os
 import sys
 
-from planetshading import (vtkHeightMapToNormalMap, vtkIcosphereSource, vtkPlanetMapper,
-                           vtkSunEphemeris, vtkTangentSpaceFilter)
+from planetshading import (vtkHeightMapToNormalMap, vtkIcosphereSource, vtkPlanetAtmosphere,
+                           vtkPlanetAtmosphereMapper, vtkPlanetMapper, vtkSunEphemeris,
+                           vtkTangentSpaceFilter)
 from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkTexturedSphereSource
 from vtkmodules.vtkImagingCore import (vtkImageAppendComponents, vtkImageExtractComponents,
                                        vtkImageResize)
@@ -60,6 +63,9 @@ def parse(argv):
                    help="default: lambert for the Earth, lunar-lambert for the Moon and Mars")
     p.add_argument("--cloud-shadows", type=float, default=0.75, help="0 to 1, 0: off")
     p.add_argument("--cloud-height", type=float, default=7.0, help="kilometres")
+    p.add_argument("--atmosphere", choices=("on", "off"),
+                   help="default: on for the Earth and Mars (the Moon has none)")
+    p.add_argument("--exposure", type=float, default=1.0, help="the atmosphere's exposure")
     p.add_argument("--night-gain", type=float, default=3.0)
     p.add_argument("--textures", default=os.environ.get("PLANETSHADING_TEXTURES", DEFAULT_TEXTURES))
     p.add_argument("--resolution", type=int, default=256)
@@ -75,6 +81,8 @@ def parse(argv):
         p.error("--textures: '%s' is not a folder" % args.textures)
     if not 0.0 <= args.cloud_shadows <= 1.0:
         p.error("--cloud-shadows expects a strength from 0 to 1")
+    if not 0.0 < args.exposure <= 1000.0:
+        p.error("--exposure expects a factor above 0 and up to 1000")
     if not 0.0 <= args.cloud_height <= 1000.0:
         p.error("--cloud-height expects kilometres from 0 to 1000")
     if args.utc:
@@ -203,6 +211,18 @@ def build(args):
         args.clock.ApplyToLight(sun, planet)  # directional, from the subsolar point
     renderer = vtkRenderer()
     renderer.AddActor(planet)
+    air = None
+    if args.body != 1 and args.atmosphere != "off":  # the Moon has no air
+        air = vtkPlanetAtmosphere()
+        if args.body == 2:
+            air.SetMarsPreset()
+        air.SetExposure(args.exposure)
+        mapper.SetAtmosphere(air)  # the aerial perspective over the surface
+        sky_mapper = vtkPlanetAtmosphereMapper()  # the glow around the limb
+        sky_mapper.SetAtmosphere(air)
+        sky = vtkActor()
+        sky.SetMapper(sky_mapper)
+        renderer.AddActor(sky)
     renderer.AddLight(sun)
     renderer.SetBackground(0, 0, 0)
     distance = args.camera[2] if len(args.camera) == 3 else 4.4
@@ -217,7 +237,7 @@ def build(args):
     window.SetSize(*args.size)
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
-    return window, mapper, (frames, sphere, layers)
+    return window, mapper, (frames, sphere, layers, air)
 
 
 def write_png(window, path):

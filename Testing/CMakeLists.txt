@@ -52,8 +52,17 @@ if (PLANETSHADING_WRAP_PYTHON)
             --textures "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures")
   set_tests_properties(PlanetShading::PythonViewerIcosphere PROPERTIES
     PASS_REGULAR_EXPRESSION "normalmap\\(sphere\\)[^\n]*spherical uv")
+  # ... Mars with its atmosphere, the default.
+  add_test(NAME PlanetShading::PythonViewerMarsAtmosphere
+    COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
+            2 --offscreen --size 320x240
+            --output "${CMAKE_BINARY_DIR}/Testing/Temporary/python-mars.png"
+            --textures "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures")
+  set_tests_properties(PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
+    PASS_REGULAR_EXPRESSION "layers: day[^\n]*\\|atmosphere")
   set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonEarth
-    PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere PROPERTIES
+    PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere
+    PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     ENVIRONMENT "PYTHONPATH=${python_path}"
     FAIL_REGULAR_EXPRESSION "FAILED: ;Traceback;WARN[|]")
 
@@ -75,6 +84,6 @@ set_tests_properties(PlanetShading::SoakShort PROPERTIES FAIL_REGULAR_EXPRESSION
 set(display_tests PlanetShading::PlanetViewerBatch PlanetShading::SoakShort)
 if (PLANETSHADING_WRAP_PYTHON)
   list(APPEND display_tests PlanetShading::PythonEarth PlanetShading::PythonViewerExample
-    PlanetShading::PythonViewerIcosphere)
+    PlanetShading::PythonViewerIcosphere PlanetShading::PythonViewerMarsAtmosphere)
 endif ()
 set_tests_properties(${display_tests} PROPERTIES FIXTURES_REQUIRED PlanetShadingDisplay)

@@ -78,6 +78,18 @@ for camera, lit in (("0,-23", True), ("180,23", False)):
           "--utc 2026-12-14T12:00:00Z from %s: %s" % (camera, "the lit hemisphere" if lit else "night"))
     utc_checks += 1
 
+# --atmosphere: on by default for the Earth, whose lit disc then grows by the
+# glow around its limb; off draws the bare planet.
+radii = {}
+for air in ("on", "off"):
+    out = os.path.join(temp, "viewer-air-%s.png" % air)
+    r = run("0", "--offscreen", "--output", out, "--size", "320x240", "--camera", "10,0,4.4",
+            "--sun", "10,0", "--resolution", "64", "--atmosphere", air, "--night-gain", "0")
+    radii[air] = disc(out)[4] if r.returncode == 0 else 0.0
+print("  --atmosphere: lit radius on %.2f px, off %.2f px" % (radii["on"], radii["off"]))
+check(radii["off"] > 0 and radii["on"] > radii["off"], "--atmosphere on adds the glow around the limb")
+utc_checks += 1
+
 # --mesh: vtkSphereSource and vtkIcosphereSource without texture coordinates
 # draw the same disc as the uv sphere (spherical coordinates per fragment).
 for mesh in ("sphere", "ico"):
@@ -103,6 +115,8 @@ cases = [
     (["--utc", "2026-12-14T12:00:00+01:00", "--offscreen", "--output", bad_out], "must be UTC"),
     (["--photometry", "hapke", "--offscreen", "--output", bad_out], "--photometry expects"),
     (["--mesh", "cube", "--offscreen", "--output", bad_out], "--mesh expects uv, sphere or ico"),
+    (["--atmosphere", "maybe", "--offscreen", "--output", bad_out], "--atmosphere expects on or off"),
+    (["--exposure", "0", "--offscreen", "--output", bad_out], "--exposure expects"),
     (["--textures", os.path.join(temp, "nowhere"), "--offscreen", "--output", bad_out], "is not a folder"),
 ]
 # A texture folder with a truncated JPEG and one with a file missing.
