@@ -8,6 +8,8 @@
 //   --output FILE.png      write the rendered image
 //   --size WxH             image size (default 800x600)
 //   --camera LON,LAT[,D]   camera above geographic LON,LAT degrees, D radii away
+//   --look-at LON,LAT      look at the ground point LON,LAT instead of the centre
+//   --view-angle DEG       the camera's view angle (default 30)
 //   --sun LON,LAT          sun above LON,LAT (default: the seed's (15,15,15))
 //   --rotation DEG         turn the planet about its axis (default -155: 20 E faces
 //                          the seed's sun)
@@ -108,6 +110,8 @@ struct Options
   // By default the planet is turned so that longitude 20 E is under the seed's
   // sun at (15,15,15), and seen from a little west of it: a gibbous planet.
   double CameraLon = -25, CameraLat = 20, CameraDistance = 4.4;
+  bool LookAtPoint = false; // false: at the planet's centre
+  double LookLon = 0, LookLat = 0, ViewAngle = 30;
   bool HasSun = false;
   double SunLon = 0, SunLat = 0;
   double Rotation = 45.0 - 180.0 - 20.0;
@@ -125,7 +129,8 @@ struct Options
 void Usage(std::ostream& os)
 {
   os << "Usage: PlanetViewer [0|1|2] [--offscreen] [--output FILE.png] [--size WxH]\n"
-        "                    [--camera LON,LAT[,DIST]] [--sun LON,LAT] [--rotation DEG]\n"
+        "                    [--camera LON,LAT[,DIST]] [--look-at LON,LAT] [--view-angle DEG]\n"
+        "                    [--sun LON,LAT] [--rotation DEG]\n"
         "                    [--utc YYYY-MM-DDTHH:MM:SSZ] [--photometry MODEL]\n"
         "                    [--cloud-shadows S] [--cloud-height KM]\n"
         "                    [--atmosphere on|off] [--exposure E]\n"
@@ -231,6 +236,25 @@ Options Parse(int argc, char* argv[])
       if (v.size() == 3)
       {
         o.CameraDistance = v[2];
+      }
+    }
+    else if (a == "--look-at")
+    {
+      const auto v = Numbers(value(), ',', "--look-at");
+      if (v.size() != 2)
+      {
+        throw std::runtime_error("--look-at expects LON,LAT");
+      }
+      o.LookAtPoint = true;
+      o.LookLon = v[0];
+      o.LookLat = v[1];
+    }
+    else if (a == "--view-angle")
+    {
+      o.ViewAngle = Numbers(value(), ',', "--view-angle").at(0);
+      if (o.ViewAngle < 0.1 || o.ViewAngle > 120)
+      {
+        throw std::runtime_error("--view-angle expects degrees from 0.1 to 120");
       }
     }
     else if (a == "--sun")
@@ -652,11 +676,16 @@ public:
     double d[3];
     GeoDirection(Opt.CameraLon, Opt.CameraLat, Rotation, d);
     vtkCamera* cam = Renderer->GetActiveCamera();
-    cam->SetFocalPoint(0, 0, 0);
+    double focal[3] = { 0, 0, 0 };
+    if (Opt.LookAtPoint)
+    {
+      GeoDirection(Opt.LookLon, Opt.LookLat, Rotation, focal);
+    }
+    cam->SetFocalPoint(focal);
     cam->SetPosition(Opt.CameraDistance * d[0], Opt.CameraDistance * d[1],
                      Opt.CameraDistance * d[2]);
     cam->SetViewUp(0, 0, 1);
-    cam->SetViewAngle(30);
+    cam->SetViewAngle(Opt.ViewAngle);
     PlaceSun();
   }
 

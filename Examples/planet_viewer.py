@@ -2,7 +2,8 @@
 """planet_viewer.py: the Python twin of PlanetViewer's pipeline.
 
     planet_viewer.py [0|1|2] [--offscreen] [--output FILE.png] [--size WxH]
-                     [--camera LON,LAT[,DIST]] [--sun LON,LAT] [--rotation DEG]
+                     [--camera LON,LAT[,DIST]] [--look-at LON,LAT] [--view-angle DEG]
+                     [--sun LON,LAT] [--rotation DEG]
                      [--utc YYYY-MM-DDTHH:MM:SSZ] [--photometry MODEL]
                      [--cloud-shadows S] [--cloud-height KM]
                      [--atmosphere on|off] [--exposure E]
@@ -56,6 +57,9 @@ def parse(argv):
     p.add_argument("--output")
     p.add_argument("--size", type=lambda t: [int(v) for v in numbers(t, (2,), "x")], default=[800, 600])
     p.add_argument("--camera", type=lambda t: numbers(t, (2, 3)), default=[-25.0, 20.0])
+    p.add_argument("--look-at", type=lambda t: numbers(t, (2,)),
+                   help="look at the ground point LON,LAT instead of the centre")
+    p.add_argument("--view-angle", type=float, default=30.0)
     p.add_argument("--sun", type=lambda t: numbers(t, (2,)))
     p.add_argument("--rotation", type=float, default=45.0 - 180.0 - 20.0)
     p.add_argument("--utc", help="the sun of a UTC instant, YYYY-MM-DDTHH:MM:SSZ")
@@ -81,6 +85,8 @@ def parse(argv):
         p.error("--textures: '%s' is not a folder" % args.textures)
     if not 0.0 <= args.cloud_shadows <= 1.0:
         p.error("--cloud-shadows expects a strength from 0 to 1")
+    if not 0.1 <= args.view_angle <= 120.0:
+        p.error("--view-angle expects degrees from 0.1 to 120")
     if not 0.0 < args.exposure <= 1000.0:
         p.error("--exposure expects a factor above 0 and up to 1000")
     if not 0.0 <= args.cloud_height <= 1000.0:
@@ -228,10 +234,11 @@ def build(args):
     distance = args.camera[2] if len(args.camera) == 3 else 4.4
     x, y, z = geo_direction(args.camera[0], args.camera[1], args.rotation)
     camera = renderer.GetActiveCamera()
-    camera.SetFocalPoint(0, 0, 0)
+    camera.SetFocalPoint(*(geo_direction(args.look_at[0], args.look_at[1], args.rotation)
+                           if args.look_at else (0, 0, 0)))
     camera.SetPosition(distance * x, distance * y, distance * z)
     camera.SetViewUp(0, 0, 1)
-    camera.SetViewAngle(30)
+    camera.SetViewAngle(args.view_angle)
     renderer.ResetCameraClippingRange()
     window = vtkRenderWindow()
     window.SetSize(*args.size)

@@ -25,20 +25,30 @@
  * scattering spread over the segment's optical depth, and Chapman's function
  * towards the sun (asymptotic form, exp(y^2) erfc(y) from Boerjesson and
  * Sundberg's approximation). Its error against the reference integrator
- * (4000 view steps, a 300-step march to the sun at each; converged to 1e-5),
- * day-side pixels, Earth preset, from AtmosphereBenchmark on this project's
- * machine (docs/atmosphere.md):
+ * (2000 view steps, a 200-step march to the sun at each; converged to 2e-5),
+ * over 14,181 day-side channel samples of three views (the disc at phase 60
+ * degrees, the day-side limb, the limb near the terminator), Earth preset,
+ * and the full Earth's frame on llvmpipe, from AtmosphereBenchmark
+ * (docs/atmosphere.md, 2026-12-14, 2-core VM):
  *
- * | view segments | relative RMS | max |
- * |---|---|---|
- * | 4 | 6.7 % | 17 % |
- * | 8 | 2.2 % | 6.2 % |
- * | 12 | 1.0 % | 2.9 % |
- * | 16 | 0.6 % | 1.6 % |
+ * | view segments | GPU relative RMS | algorithm max | frame, 800x600 / 1920x1080, vs no air |
+ * |---|---|---|---|
+ * | 4 | 5.5 % | 55 % | 1.58 / 1.70 |
+ * | 8 | 1.8 % | 14 % | 1.83 / 1.98 |
+ * | 12 | 1.0 % | 6.4 % | 2.11 / 2.18 |
+ * | 16 | 0.8 % | 3.6 % | 2.28 / 2.46 |
+ * | 32 | 0.6 % | 1.0 % | 3.24 / 3.62 |
  *
- * The default, 12, is the fewest segments whose RMS error stays well inside
- * the 3 % target on every sample set of the benchmark (8 is at 2.2 % on some
- * views), and each further segment costs frame time on the whole disc.
+ * The default, 12: 8 segments meet the 3 % RMS target over these pixels,
+ * most of them on the disc, but not on the day-side limb's rays alone (4.5 %
+ * there, 2.1 % at 12: the benchmark's second table), and 12 keep the worst
+ * sample under 7 % (14 % at 8) for 10-15 % more frame time; beyond 12 the
+ * GPU's RMS error approaches its 8-bit floor (0.6 %) while the time keeps
+ * growing. The night side of the limb (the twilight arc, where the planet's
+ * shadow crosses the ray) is the weak case: 18-36 % RMS at 6-16 segments.
+ * The atmosphere is not cheap on a software rasteriser: the aerial
+ * perspective runs the integration on every planet pixel (1.9-2.0x the full
+ * Earth's frame at 12 segments), the sky shell only around the limb (1.15x).
  *
  * Units: lengths in metres, coefficients per metre at the ground. The
  * planet's scene radius (ModelRadius: the mesh's radius in its actor's model

@@ -17,6 +17,9 @@ render() {
 }
 # Earth: the seed's sun at (15,15,15), longitude 20 E turned towards it.
 render earth-day 0 --camera 15,20
+render earth-day-no-atmosphere 0 --camera 15,20 --atmosphere off
+# The day-side limb from 640 km over the western Pacific, towards the horizon.
+render earth-limb 0 --camera 150,15,1.1 --look-at 175,15 --view-angle 25 --sun 170,50
 render earth-night 0 --camera 20,35 --sun -145,-10
 render earth-terminator 0 --camera -10,25 --sun 80,5
 # Ocean glint off the South Atlantic, stopping at Brazil's coast.

@@ -48,6 +48,91 @@ struct Variant
   vtkSmartPointer<vtkActor> Planet, Sky;
   vtkSmartPointer<vtkPlanetAtmosphere> Air;
 };
+/**
+ * The shaders' algorithm on the CPU against the reference by kind of ray:
+ * rays onto the disc, limb rays on the day side and on the night side (the
+ * sun below the horizon at the ray's lowest point), at 24 angles around the
+ * disc, from 4.4 radii, sun at phase 30, 60 and 90 degrees; radiance of a
+ * grey ground of albedo 0.15 seen through the air, or the sky.
+ */
+void PrintErrorByRayKind(const std::vector<int>& segments)
+{
+  vtkNew<vtkPlanetAtmosphere> air;
+  struct Ray
+  {
+    double O[3], D[3];
+    int Kind; // 0 disc, 1 day-side limb, 2 night-side limb
+    double Sun[3];
+  };
+  std::vector<Ray> rays;
+  for (double phase : { 30.0, 60.0, 90.0 })
+  {
+    const double a = vtkMath::RadiansFromDegrees(phase);
+    const double sun[3] = { std::sin(a), -std::cos(a), 0.0 };
+    for (int k = 0; k < 24; ++k)
+    {
+      const double phi = k * 2.0 * vtkMath::Pi() / 24;
+      std::vector<double> impacts = { 0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 0.95, 0.98, 0.99, 0.995 };
+      for (int j = 0; j < 10; ++j)
+      {
+        impacts.push_back(1.001 + j * 0.003);
+      }
+      for (double b : impacts)
+      {
+        Ray r{ { b * std::cos(phi), -4.4, b * std::sin(phi) }, { 0, 1, 0 }, 0, { sun[0], sun[1], sun[2] } };
+        if (b > 1.0)
+        {
+          const double lowest[3] = { std::cos(phi), 0.0, std::sin(phi) };
+          r.Kind = vtkMath::Dot(lowest, sun) > 0.0 ? 1 : 2;
+        }
+        rays.push_back(r);
+      }
+    }
+  }
+  const char* kinds[3] = { "disc (ground)", "day-side limb", "night-side limb" };
+  std::vector<std::array<double, 3>> reference;
+  for (const Ray& r : rays)
+  {
+    double s[3], t[3], v[3];
+    air->Reference(r.O, r.D, 1e30, r.Sun, 2000, 200, s, t);
+    for (int k = 0; k < 3; ++k)
+    {
+      v[k] = (r.Kind == 0 ? 0.15 * t[k] : 0.0) + s[k];
+    }
+    reference.push_back({ v[0], v[1], v[2] });
+  }
+  std::printf("\nThe algorithm (CPU) against the reference by kind of ray: relative RMS / max over "
+              "values above 0.01 (%zu rays, phases 30, 60, 90 degrees)\n\n| view segments |",
+              rays.size());
+  for (const char* k : kinds)
+  {
+    std::printf(" %s |", k);
+  }
+  std::printf("\n|---|---|---|---|\n");
+  for (int n : segments)
+  {
+    planet_test::RelativeError e[3];
+    for (std::size_t i = 0; i < rays.size(); ++i)
+    {
+      double s[3], t[3];
+      air->Shader(rays[i].O, rays[i].D, 1e30, rays[i].Sun, n, s, t);
+      for (int k = 0; k < 3; ++k)
+      {
+        const double value = (rays[i].Kind == 0 ? 0.15 * t[k] : 0.0) + s[k];
+        if (reference[i][k] > 0.01)
+        {
+          e[rays[i].Kind].Add(value, reference[i][k]);
+        }
+      }
+    }
+    std::printf("| %d |", n);
+    for (const auto& kind : e)
+    {
+      std::printf(" %.2f %% / %.1f %% |", 100 * kind.Rms(), 100 * kind.Max);
+    }
+    std::printf("\n");
+  }
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -231,5 +316,6 @@ int main(int argc, char* argv[])
   std::printf("\n8-bit floor (the reference itself rounded to display levels): RMS %.2f %%, max "
               "%.1f %%\n",
               100 * errors[0][4], 100 * errors[0][5]);
+  PrintErrorByRayKind(segments);
   return 0;
 }

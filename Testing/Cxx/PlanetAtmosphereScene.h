@@ -257,8 +257,6 @@ struct AtmosphereComparison
         shown = s.View;
       }
       gpu.Add(LinearOfLevel(Pixel(image, s.X, s.Y)[s.Channel]), s.Reference);
-      if (std::getenv("PLANET_DEBUG") && std::abs(LinearOfLevel(Pixel(image, s.X, s.Y)[s.Channel]) / s.Reference - 1) > 0.05)
-        std::printf("view %d (%d,%d) ch %d gpu %d ref %.1f\n", s.View, s.X, s.Y, s.Channel, Pixel(image, s.X, s.Y)[s.Channel], DisplayLevel(s.Reference));
       double radiance[3];
       Scene.Expected(s.X, s.Y, Albedo, segments, radiance);
       cpu.Add(Scene.Atmosphere->GetExposure() * radiance[s.Channel], s.Reference);
