@@ -23,11 +23,11 @@ namespace planetshading
 {
 struct AtmosphereMedium
 {
-  double Top = 1.0157;                       ///< radius of the top of the atmosphere
+  double Top = 1.0157;                        ///< radius of the top of the atmosphere
   double RayleighScattering[3] = { 0, 0, 0 }; ///< at the ground, per planet radius
-  double RayleighHeight = 0.00126;           ///< scale height
-  double MieScattering = 0.0;                ///< grey, at the ground
-  double MieExtinction = 0.0;                ///< scattering + absorption
+  double RayleighHeight = 0.00126;            ///< scale height
+  double MieScattering = 0.0;                 ///< grey, at the ground
+  double MieExtinction = 0.0;                 ///< scattering + absorption
   double MieHeight = 0.00019;
   double MieAsymmetry = 0.8; ///< Cornette-Shanks g
 };

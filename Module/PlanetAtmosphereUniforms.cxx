@@ -61,7 +61,8 @@ void SetAtmosphereUniforms(vtkShaderProgram* program, vtkPlanetAtmosphere* atmos
   program->SetUniformf("planetAtmMieHeight", static_cast<float>(m.MieHeight));
   program->SetUniformf("planetAtmMieG", static_cast<float>(m.MieAsymmetry));
   program->SetUniformi("planetAtmSamples", atmosphere->GetViewSamples());
-  program->SetUniformf("planetAtmModelScale", static_cast<float>(1.0 / atmosphere->GetModelRadius()));
+  program->SetUniformf("planetAtmModelScale",
+                       static_cast<float>(1.0 / atmosphere->GetModelRadius()));
   program->SetUniformf("planetAtmExposure", static_cast<float>(atmosphere->GetExposure()));
   program->SetUniformi("planetAtmToneCurve", atmosphere->GetToneCurve());
 

@@ -67,7 +67,8 @@ AtmosphereMedium MediumOf(const vtkPlanetAtmosphere* a)
   m.RayleighHeight = atmosphere->GetRayleighScaleHeight() / radius;
   m.MieScattering = atmosphere->GetMieScattering() * radius;
   // Extinction is at least the scattering: absorption is never negative.
-  m.MieExtinction = std::max(atmosphere->GetMieExtinction(), atmosphere->GetMieScattering()) * radius;
+  m.MieExtinction =
+    std::max(atmosphere->GetMieExtinction(), atmosphere->GetMieScattering()) * radius;
   m.MieHeight = atmosphere->GetMieScaleHeight() / radius;
   m.MieAsymmetry = atmosphere->GetMieAsymmetry();
   return m;
@@ -75,13 +76,13 @@ AtmosphereMedium MediumOf(const vtkPlanetAtmosphere* a)
 } // namespace planetshading
 
 //------------------------------------------------------------------------------
-void vtkPlanetAtmosphere::Reference(const double origin[3], const double direction[3],
-                                    double tMax, const double sun[3], int viewSteps, int sunSteps,
+void vtkPlanetAtmosphere::Reference(const double origin[3], const double direction[3], double tMax,
+                                    const double sun[3], int viewSteps, int sunSteps,
                                     double inscattered[3], double transmittance[3]) const
 {
-  const planetshading::AtmosphereSample s = planetshading::Reference(
-    planetshading::MediumOf(this), origin, direction, tMax, sun, std::max(1, viewSteps),
-    std::max(1, sunSteps));
+  const planetshading::AtmosphereSample s =
+    planetshading::Reference(planetshading::MediumOf(this), origin, direction, tMax, sun,
+                             std::max(1, viewSteps), std::max(1, sunSteps));
   std::copy(s.Inscattered, s.Inscattered + 3, inscattered);
   std::copy(s.Transmittance, s.Transmittance + 3, transmittance);
 }

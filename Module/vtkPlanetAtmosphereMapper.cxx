@@ -164,8 +164,8 @@ void vtkPlanetAtmosphereMapper::ReplaceShaderValues(std::map<vtkShader::Type, vt
   vtkShader* vs = shaders[vtkShader::Vertex];
   vtkShader* fs = shaders[vtkShader::Fragment];
   // Declarations before VTK's (ours come first at its light uniforms).
-  bool ok = Substitute(fs, "//VTK::Light::Dec",
-                       vtkPlanetShaderComposer::GetSkyFragmentDeclarations()) &&
+  bool ok =
+    Substitute(fs, "//VTK::Light::Dec", vtkPlanetShaderComposer::GetSkyFragmentDeclarations()) &&
     Substitute(vs, "//VTK::Light::Dec", vtkPlanetShaderComposer::GetSkyVertexDeclarations());
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   ok = ok &&
@@ -178,8 +178,8 @@ void vtkPlanetAtmosphereMapper::ReplaceShaderValues(std::map<vtkShader::Type, vt
 }
 
 //------------------------------------------------------------------------------
-void vtkPlanetAtmosphereMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO,
-                                                          vtkRenderer* ren, vtkActor* act)
+void vtkPlanetAtmosphereMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                                          vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   planetshading::SetAtmosphereUniforms(cellBO.Program, this->Atmosphere, ren, act);

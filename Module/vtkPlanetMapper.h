@@ -85,7 +85,7 @@
 #include "vtkNew.h"              // for vtkNew
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
-#include "vtkWeakPointer.h" // for vtkWeakPointer
+#include "vtkWeakPointer.h"  // for vtkWeakPointer
 
 #include <map>     // for std::map
 #include <string>  // for std::string

@@ -79,7 +79,9 @@ void PrintErrorByRayKind(const std::vector<int>& segments)
       }
       for (double b : impacts)
       {
-        Ray r{ { b * std::cos(phi), -4.4, b * std::sin(phi) }, { 0, 1, 0 }, 0, { sun[0], sun[1], sun[2] } };
+        Ray r{
+          { b * std::cos(phi), -4.4, b * std::sin(phi) }, { 0, 1, 0 }, 0, { sun[0], sun[1], sun[2] }
+        };
         if (b > 1.0)
         {
           const double lowest[3] = { std::cos(phi), 0.0, std::sin(phi) };
@@ -162,7 +164,8 @@ int main(int argc, char* argv[])
     scene.Actor->GetProperty()->SetColor(0.3, 0.3, 0.3);
     scene.Atmosphere->SetExposure(2.0);
     scene.Window->SetOffScreenRendering(1);
-    planet_test::AtmosphereComparison comparison(scene, planet_test::ReferenceViews(), quick ? 24 : 8);
+    planet_test::AtmosphereComparison comparison(scene, planet_test::ReferenceViews(),
+                                                 quick ? 24 : 8);
     samples = comparison.Samples.size();
     for (int n : segments)
     {
@@ -179,7 +182,8 @@ int main(int argc, char* argv[])
   sphere->SetPhiResolution(256);
   sphere->Update();
   auto day = Texture(dir, "earth_day.jpg", true), night = Texture(dir, "earth_night.jpg", true);
-  auto clouds = Texture(dir, "earth_clouds.jpg", true), mask = Texture(dir, "earth_clouds.jpg", false);
+  auto clouds = Texture(dir, "earth_clouds.jpg", true),
+       mask = Texture(dir, "earth_clouds.jpg", false);
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -291,10 +295,12 @@ int main(int argc, char* argv[])
               "200 sun steps) at %zu day-side channel samples of 3 views, and the full Earth's "
               "median frame (%d frames, interleaved) with the atmosphere\n\n",
               samples, frames);
-  std::printf("| view segments | GPU relative RMS | GPU max | algorithm (CPU) RMS | algorithm max | "
-              "frame ms 800x600 | / no air | frame ms 1920x1080 | / no air |\n");
+  std::printf(
+    "| view segments | GPU relative RMS | GPU max | algorithm (CPU) RMS | algorithm max | "
+    "frame ms 800x600 | / no air | frame ms 1920x1080 | / no air |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|\n");
-  std::printf("| no atmosphere | | | | | %.2f | 1.00 | %.2f | 1.00 |\n", median[0][0], median[0][1]);
+  std::printf("| no atmosphere | | | | | %.2f | 1.00 | %.2f | 1.00 |\n", median[0][0],
+              median[0][1]);
   for (std::size_t i = 0; i < segments.size(); ++i)
   {
     const auto& e = errors[i];

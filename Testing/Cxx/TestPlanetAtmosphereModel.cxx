@@ -155,9 +155,9 @@ int TestPlanetAtmosphereModel(int, char*[])
     bool exact = true;
     for (int k = 0; k < 3; ++k)
     {
-      const double expected =
-        std::exp(-column(atmosphere->GetRayleighScattering()[k], atmosphere->GetRayleighScaleHeight()) -
-                 column(atmosphere->GetMieExtinction(), atmosphere->GetMieScaleHeight()));
+      const double expected = std::exp(
+        -column(atmosphere->GetRayleighScattering()[k], atmosphere->GetRayleighScaleHeight()) -
+        column(atmosphere->GetMieExtinction(), atmosphere->GetMieScaleHeight()));
       exact = exact && Rel(t[k], expected) < 1e-5;
     }
     std::printf("one air mass: T = %.4f %.4f %.4f\n", t[0], t[1], t[2]);
@@ -239,7 +239,8 @@ int TestPlanetAtmosphereModel(int, char*[])
     sunLight->SetPositional(true);
     sunLight->SetPosition(0, 0, 5); // seen from the model's origin
     vtkPlanetAtmosphere::GetSun(renderer, actor, direction, colour);
-    Expect(std::abs(direction[2] - 1.0) < 1e-12, "a positional light is seen from the model's origin");
+    Expect(std::abs(direction[2] - 1.0) < 1e-12,
+           "a positional light is seen from the model's origin");
     vtkNew<vtkRenderer> dark;
     Expect(!vtkPlanetAtmosphere::GetSun(dark, actor, direction, colour), "no light: no sun");
   }

@@ -91,8 +91,8 @@ int TestPlanetAtmosphereProperties(int, char*[])
         ++checked;
       }
     }
-    Expect(checked >= 5 && blue, "day-side limb blue, B > G > R (" + std::to_string(checked) +
-             " pixels at 10-40 km)");
+    Expect(checked >= 5 && blue,
+           "day-side limb blue, B > G > R (" + std::to_string(checked) + " pixels at 10-40 km)");
   }
 
   // 2. The limb reddens as the sun nears the horizon along it: the red/blue
@@ -145,7 +145,8 @@ int TestPlanetAtmosphereProperties(int, char*[])
         brightest = std::max({ brightest, int(c[0]), int(c[1]), int(c[2]) });
       }
     }
-    Expect(brightest < 2, "the sky in the planet's shadow is below 2 levels (brightest " +
+    Expect(brightest < 2,
+           "the sky in the planet's shadow is below 2 levels (brightest " +
              std::to_string(brightest) + ")");
   }
 
@@ -171,15 +172,18 @@ int TestPlanetAtmosphereProperties(int, char*[])
     scene.Sky->VisibilityOn();
     // The centre, and a point 0.9 of the disc's radius out along the row.
     const int centre = 150;
-    const int limb = centre + static_cast<int>(0.9 * (PixelAtHeight(scene, centre, 1, centre, 0.0) - centre));
+    const int limb =
+      centre + static_cast<int>(0.9 * (PixelAtHeight(scene, centre, 1, centre, 0.0) - centre));
     auto transmitted = [&](int x, int channel)
     {
-      auto lin = [&](vtkImageData* im) { return planet_test::LinearOfLevel(Pixel(im, x, centre)[channel]); };
+      auto lin = [&](vtkImageData* im)
+      { return planet_test::LinearOfLevel(Pixel(im, x, centre)[channel]); };
       return (lin(brightOn) - lin(darkOn)) / (lin(brightOff) - lin(darkOff));
     };
     const double tCentre = transmitted(centre, 2), tLimb = transmitted(limb, 2);
     std::printf("  blue transmitted: centre %.3f, at 0.9 of the radius %.3f\n", tCentre, tLimb);
-    Expect(tLimb < tCentre && tCentre < 1.0, "the ground is dimmed more near the limb than at the centre");
+    Expect(tLimb < tCentre && tCentre < 1.0,
+           "the ground is dimmed more near the limb than at the centre");
   }
 
   // 5. The halo is gone before the shell's geometric edge: below 1 level
@@ -216,8 +220,8 @@ int TestPlanetAtmosphereProperties(int, char*[])
     auto peeled = scene.Capture();
     scene.Renderer->UseDepthPeelingOff();
     const int worst = planet_test::MaxDifference(usual, peeled, 2);
-    Expect(worst <= 2, "depth peeling: the same sky within 2 levels (max " +
-             std::to_string(worst) + ")");
+    Expect(worst <= 2,
+           "depth peeling: the same sky within 2 levels (max " + std::to_string(worst) + ")");
   }
 
   // 7. Without the atmosphere, bit-identical to a mapper that never had one.
@@ -233,7 +237,8 @@ int TestPlanetAtmosphereProperties(int, char*[])
            "the layer key names the atmosphere");
     plain.Mapper->SetAtmosphere(nullptr);
     auto without = plain.Capture();
-    Expect(planet_test::MaxDifference(reference, withAir, 0) > 0, "the atmosphere changes the image");
+    Expect(planet_test::MaxDifference(reference, withAir, 0) > 0,
+           "the atmosphere changes the image");
     Expect(planet_test::MaxDifference(reference, without, 0) == 0,
            "removed again: bit-identical to never having one");
   }
