@@ -43,9 +43,9 @@ endforeach ()
 vtk_module_add_module(PlanetShading::PlanetShading
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereModel.cxx PlanetAtmosphereUniforms.cxx
-                  PlanetSeamCutter.cxx
+                  PlanetLayerPack.cxx PlanetSeamCutter.cxx
   PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereModel.h PlanetAtmosphereUniforms.h
-                  PlanetSeamCutter.h)
+                  PlanetLayerPack.h PlanetSeamCutter.h)
 
 # sqrt() as one instruction in the tangent maths (errno is never read).
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

@@ -1,6 +1,7 @@
 #include "vtkPlanetMapper.h"
 
 #include "PlanetAtmosphereUniforms.h"
+#include "PlanetLayerPack.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -109,8 +110,14 @@ std::string QuoteErrorLines(const std::string& source, const std::string& log)
 }
 } // namespace
 
+struct vtkPlanetMapper::Packs
+{
+  planetshading::LayerPack Day, Clouds;
+};
+
 //------------------------------------------------------------------------------
 vtkPlanetMapper::vtkPlanetMapper()
+  : Packed(new Packs)
 {
   this->SetTangentArrayName("Tangents");
   this->SetBinormalArrayName("Binormals");
@@ -216,6 +223,12 @@ void vtkPlanetMapper::SetCloudHeight(double height)
 void vtkPlanetMapper::SetPlanetRadius(double radius)
 {
   this->PlanetRadius = std::max(1e-30, radius);
+}
+
+// Packing changes the layer key (what the shader reads): the shader is rebuilt.
+void vtkPlanetMapper::SetPackLayers(bool pack)
+{
+  this->PackLayers = pack;
 }
 
 // Adding or removing the atmosphere changes the layer key: the shader is rebuilt.
@@ -365,6 +378,10 @@ void vtkPlanetMapper::UpdateLayers(vtkActor* act)
   for (int layer = 0; layer < NUMBER_OF_LAYERS; ++layer)
   {
     textures[layer] = prop->GetTexture(kTextureNames[layer]);
+    if (textures[layer] && textures[layer]->GetNumberOfInputConnections(0) > 0)
+    {
+      textures[layer]->GetInputAlgorithm()->Update(); // its image, before it is looked at
+    }
     this->LayerUsed[layer] = textures[layer] != nullptr;
     if (textures[layer] && !HasImage(textures[layer]))
     {
@@ -437,6 +454,11 @@ void vtkPlanetMapper::UpdateLayers(vtkActor* act)
   this->UpdateTangentAttributes(this->LayerUsed[NORMAL_MAP] && !this->SphericalTextureCoordinates,
                                 withHandedness);
 
+  this->UpdatePacks(textures);
+  if (this->PackedDay)
+  {
+    waterInDayAlpha = true; // the water mask now rides in the day texture's alpha
+  }
   int cloudDensity = vtkPlanetShaderComposer::DENSITY_FROM_LUMINANCE;
   if (this->LayerUsed[CLOUDS] && !this->LayerUsed[CLOUD_MASK])
   {
@@ -461,16 +483,37 @@ void vtkPlanetMapper::UpdateLayers(vtkActor* act)
   c->SetDayLayer(this->LayerUsed[DAY]);
   c->SetNightLayer(this->LayerUsed[NIGHT]);
   c->SetCloudLayer(this->LayerUsed[CLOUDS]);
-  c->SetCloudMaskLayer(this->LayerUsed[CLOUD_MASK]);
+  c->SetCloudMaskLayer(this->LayerUsed[CLOUD_MASK] && !this->PackedClouds);
   c->SetNormalMapLayer(this->LayerUsed[NORMAL_MAP]);
-  c->SetSpecularMaskLayer(this->LayerUsed[SPECULAR_MASK]);
+  c->SetSpecularMaskLayer(this->LayerUsed[SPECULAR_MASK] && !this->PackedDay);
   c->SetGlintFromDayAlpha(waterInDayAlpha);
   c->SetTangentsWithHandedness(withHandedness);
-  c->SetCloudDensitySource(cloudDensity);
+  c->SetCloudDensitySource(this->PackedClouds ? vtkPlanetShaderComposer::DENSITY_FROM_ALPHA
+                                              : cloudDensity);
   c->SetPhotometry(this->Photometry);
   c->SetCloudShadows(this->CloudShadowStrength > 0.0); // off: no code at all
   c->SetSphericalTextureCoordinates(this->SphericalTextureCoordinates);
   c->SetAtmosphere(this->Atmosphere != nullptr);
+}
+
+//------------------------------------------------------------------------------
+void vtkPlanetMapper::UpdatePacks(vtkTexture* textures[])
+{
+  std::string why;
+  const bool day = this->PackLayers && this->LayerUsed[DAY] && this->LayerUsed[SPECULAR_MASK];
+  this->PackedDay =
+    day ? this->Packed->Day.Update(textures[DAY], textures[SPECULAR_MASK], why) : nullptr;
+  const bool clouds = this->PackLayers && this->LayerUsed[CLOUDS] && this->LayerUsed[CLOUD_MASK];
+  this->PackedClouds =
+    clouds ? this->Packed->Clouds.Update(textures[CLOUDS], textures[CLOUD_MASK], why) : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPlanetMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Packed->Day.ReleaseGraphicsResources(window);
+  this->Packed->Clouds.ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------
@@ -488,6 +531,24 @@ std::vector<std::pair<vtkTexture*, std::string>> vtkPlanetMapper::GetTextures(vt
                                     !HasImage(t.first);
                                 }),
                  textures.end());
+  // Packed masks: the pack takes the colour layer's place, the mask leaves.
+  auto swap = [&textures](vtkTexture* pack, const char* colour, const char* mask)
+  {
+    if (!pack)
+    {
+      return;
+    }
+    for (auto& t : textures)
+    {
+      t.first = t.second == colour ? pack : t.first;
+    }
+    textures.erase(std::remove_if(textures.begin(), textures.end(),
+                                  [mask](const std::pair<vtkTexture*, std::string>& t)
+                                  { return t.second == mask; }),
+                   textures.end());
+  };
+  swap(this->PackedDay, kTextureNames[DAY], kTextureNames[SPECULAR_MASK]);
+  swap(this->PackedClouds, kTextureNames[CLOUDS], kTextureNames[CLOUD_MASK]);
   return textures;
 }
 
@@ -536,7 +597,23 @@ void vtkPlanetMapper::ReportCompositeInput()
 void vtkPlanetMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
   this->UpdateLayers(act);
+  // The property loads and binds its own textures; the packs are ours.
+  vtkTexture* packs[2] = { this->PackedDay, this->PackedClouds };
+  for (vtkTexture* pack : packs)
+  {
+    if (pack)
+    {
+      pack->Render(ren);
+    }
+  }
   this->Superclass::RenderPiece(ren, act);
+  for (vtkTexture* pack : packs)
+  {
+    if (pack)
+    {
+      pack->PostRender(ren);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -824,6 +901,7 @@ void vtkPlanetMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "BinormalArrayName: " << (this->BinormalArrayName ? this->BinormalArrayName : "(none)")
      << "\n";
+  os << indent << "PackLayers: " << (this->PackLayers ? "On" : "Off") << "\n";
   os << indent << "Atmosphere: " << (this->Atmosphere ? "" : "(none)") << "\n";
   if (this->Atmosphere)
   {

@@ -88,6 +88,7 @@
 #include "vtkWeakPointer.h"  // for vtkWeakPointer
 
 #include <map>     // for std::map
+#include <memory>  // for std::unique_ptr
 #include <string>  // for std::string
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
@@ -271,6 +272,22 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Packing (default on): a mask layer that has the size of its colour layer
+   * rides in that layer's alpha, so the shader reads one texture instead of
+   * two: the water mask (SPECULAR_MASK) in the day texture, the cloud density
+   * (CLOUD_MASK) in the cloud texture. An sRGB texture keeps its alpha
+   * linear, so an 8-bit mask is packed exactly; the pack is made at upload
+   * and remade when a source image or texture changes. Layers stay separate
+   * when packing would lose or change anything: images that are not 8-bit,
+   * different sizes, a colour image with its own alpha. The layers are set
+   * as before; GetLayerKey() shows what the shader reads ("clouds(alpha)").
+   */
+  void SetPackLayers(bool pack);
+  bool GetPackLayers() const { return this->PackLayers; }
+  ///@}
+
+  ///@{
   /// Point arrays with the tangent frames (defaults "Tangents", "Binormals").
   vtkSetStringMacro(TangentArrayName);
   vtkGetStringMacro(TangentArrayName);
@@ -305,6 +322,7 @@ protected:
   ~vtkPlanetMapper() override;
 
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
   /// VTK's textures of the actor, less the planet layers that have no image.
   std::vector<std::pair<vtkTexture*, std::string>> GetTextures(vtkActor* actor) override;
   /// Errors once for a composite input, which VTK would draw as nothing, silently.
@@ -339,6 +357,8 @@ protected:
   void SetModelFrameUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act);
   /// The warning when the mesh's radius is not the atmosphere's ModelRadius (or empty).
   std::string CheckAtmosphereRadius();
+  /// Packs the masks into their colour layers' alpha where that is lossless.
+  void UpdatePacks(vtkTexture* textures[]);
   /// Maps or unmaps the tangent attributes so they are uploaded only when used.
   void UpdateTangentAttributes(bool wanted, bool withHandedness);
 
@@ -357,6 +377,11 @@ protected:
   char* TangentArrayName = nullptr;
   char* BinormalArrayName = nullptr;
   vtkSmartPointer<vtkPlanetAtmosphere> Atmosphere;
+  bool PackLayers = true;
+  struct Packs; // the masks in the day's and the clouds' alpha
+  std::unique_ptr<Packs> Packed;
+  vtkTexture* PackedDay = nullptr; // this render's packs (owned by Packed)
+  vtkTexture* PackedClouds = nullptr;
 
   vtkNew<vtkPlanetShaderComposer> Composer;
   bool LayerUsed[NUMBER_OF_LAYERS] = {};

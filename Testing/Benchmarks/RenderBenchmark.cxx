@@ -299,6 +299,7 @@ int main(int argc, char* argv[])
   const Options glintFromAlpha = [](vtkPlanetMapper* m) { m->SetGlintFromDayAlpha(true); };
   const Options lunarLambert = [](vtkPlanetMapper* m) { m->SetPhotometryToLunarLambert(); };
   const Options sphericalUV = [](vtkPlanetMapper* m) { m->SetSphericalTextureCoordinates(true); };
+  const Options unpacked = [](vtkPlanetMapper* m) { m->SetPackLayers(false); };
   const std::vector<Variant> variants = {
     { "stock vtkOpenGLPolyDataMapper, 1 texture",
       [&](vtkActor* a)
@@ -310,7 +311,8 @@ int main(int argc, char* argv[])
     { "vtkPlanetMapper day only", planet(dayLayer) },
     { "vtkPlanetMapper day + night", planet(dayNight) },
     { "vtkPlanetMapper day + night + clouds (no mask)", planet(dayNightClouds) },
-    { "vtkPlanetMapper full Earth (4 layers)", planet(earth) },
+    { "vtkPlanetMapper full Earth (4 layers; the mask packed into the clouds' alpha)",
+      planet(earth) },
     // Stellarium's Moon map stores green pointing down the image.
     { "vtkPlanetMapper Moon, normal-mapped", planet(moonLayers, false) },
     { "VTK 9.1 built-in normal mapping (normalTex + our tangents)",
@@ -325,9 +327,14 @@ int main(int argc, char* argv[])
     { "full Earth + cloud shadows", planet(earth, true, shadows) },
     { "full Earth + ocean glint, mask in the day alpha",
       planet(earthWaterInDay, true, glintFromAlpha) },
-    { "full Earth + ocean glint, mask texture of its own", planet(earthWaterMask) },
+    { "full Earth + ocean glint, mask texture of its own (packed into the day alpha)",
+      planet(earthWaterMask) },
     { "full Earth, Lunar-Lambert photometry", planet(earth, true, lunarLambert) },
     { "full Earth, spherical texture coordinates per fragment", planet(earth, true, sphericalUV) },
+    { "full Earth, layers unpacked (SetPackLayers off: 4 texture reads)",
+      planet(earth, true, unpacked) },
+    { "full Earth + ocean glint, mask texture of its own, unpacked (5 reads)",
+      planet(earthWaterMask, true, unpacked) },
   };
   enum
   {
@@ -343,7 +350,9 @@ int main(int argc, char* argv[])
     EARTH_GLINT_ALPHA,
     EARTH_GLINT_MASK,
     EARTH_LUNAR_LAMBERT,
-    EARTH_SPHERICAL_UV
+    EARTH_SPHERICAL_UV,
+    EARTH_UNPACKED,
+    EARTH_GLINT_MASK_UNPACKED
   };
 
   std::printf(
@@ -451,12 +460,15 @@ int main(int argc, char* argv[])
   ratio("day + night / stock", DAY_NIGHT, STOCK, "");
   ratio("day + night + clouds / stock", DAY_NIGHT_CLOUDS, STOCK, "");
   ratio("full Earth / stock", EARTH, STOCK, "<= 1.6");
+  ratio("full Earth unpacked (4 reads) / stock", EARTH_UNPACKED, STOCK, "");
   ratio("reference: full Earth shader with 4x2 textures / stock", TINY_EARTH, STOCK, "");
   ratio("Moon / VTK built-in normal mapping", MOON, VTK_NORMAL_MAPPING, "<= 1.2");
   ratio("cloud shadows / full Earth", EARTH_SHADOWS, EARTH, "<= 1.2");
   ratio("ocean glint, mask in the day alpha / full Earth", EARTH_GLINT_ALPHA, EARTH, "<= 1.1");
-  ratio("bound: ocean glint, mask texture of its own (one more read) / full Earth",
-        EARTH_GLINT_MASK, EARTH, "");
+  ratio("ocean glint, mask texture of its own, packed / full Earth", EARTH_GLINT_MASK, EARTH,
+        "<= 1.1");
+  ratio("bound: ocean glint, mask unpacked (one more read) / full Earth unpacked",
+        EARTH_GLINT_MASK_UNPACKED, EARTH_UNPACKED, "");
   ratio("Lunar-Lambert / full Earth (Lambert)", EARTH_LUNAR_LAMBERT, EARTH, "<= 1.1");
   ratio("spherical texture coordinates / full Earth (mesh uv)", EARTH_SPHERICAL_UV, EARTH, "");
 

@@ -19,6 +19,7 @@ vtk_add_test_cxx(PlanetShadingCxxTests property_tests
   TestPlanetAtmosphereReference.cxx
   TestPlanetCloudShadows.cxx
   TestPlanetGlint.cxx
+  TestPlanetLayerPacking.cxx
   TestPlanetLayerProperties.cxx
   TestPlanetMapperInputs.cxx
   TestPlanetMapperRobustness.cxx

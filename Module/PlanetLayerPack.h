@@ -1,0 +1,53 @@
+// A mask layer packed into the alpha of a colour layer's texture, so that the
+// shader reads one texture instead of two (a private unit of the module).
+//
+// On a software rasteriser every mipmapped texture read costs about a third
+// of a plain textured frame, and a mask needs only one channel: an sRGB
+// texture keeps its alpha linear, so an 8-bit mask fits there exactly. The
+// pack is made at upload from the two source images and remade when either
+// changes (their MTime or the textures'); it is not made when packing would
+// lose or change anything (images that are not 8-bit, sizes that differ, a
+// colour image that has its own alpha).
+#ifndef PlanetLayerPack_h
+#define PlanetLayerPack_h
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+#include "vtkTexture.h"
+#include "vtkWeakPointer.h"
+
+#include <string>
+
+class vtkWindow;
+
+namespace planetshading
+{
+class LayerPack
+{
+public:
+  /**
+   * The texture holding `colour`'s image in RGB and the first channel of
+   * `mask`'s in alpha, sampled as `colour` is; null, with the reason in
+   * `why`, when the two cannot be packed without loss.
+   */
+  vtkTexture* Update(vtkTexture* colour, vtkTexture* mask, std::string& why);
+
+  /// The packed texture of the last successful Update (or null).
+  vtkTexture* GetTexture() const { return this->Packed; }
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  /// Whether the pack is older than either source.
+  bool IsStale(vtkTexture* colour, vtkTexture* mask) const;
+  void Build(vtkImageData* colour, vtkImageData* mask);
+
+  vtkSmartPointer<vtkTexture> Packed;
+  vtkNew<vtkImageData> Image;
+  vtkWeakPointer<vtkTexture> ColourSource, MaskSource;
+  vtkMTimeType BuiltAt = 0;
+};
+} // namespace planetshading
+
+#endif

@@ -1,0 +1,120 @@
+// Packing the masks into their colour layers' alpha (vtkPlanetMapper's
+// PackLayers, on by default): the packed Earth draws the pixels of the
+// unpacked one (within 1 level) with two texture reads fewer, a source image
+// changed after the first render changes the picture, and layers that cannot
+// be packed without loss (different sizes, 16-bit masks, a colour image with
+// its own alpha) stay separate.
+#include "PlanetTestScene.h"
+
+#include "vtkUnsignedShortArray.h"
+
+namespace
+{
+using planet_test::Expect;
+
+bool Has(const std::string& key, const char* what)
+{
+  return key.find(what) != std::string::npos;
+}
+
+/// The Earth with every layer that has a mask: day + water mask (glint),
+/// clouds + cloud mask, night lights; sun over the South Atlantic.
+struct Earth : planet_test::Scene
+{
+  Earth(int argc, char* argv[])
+    : Scene(300, 300, 64)
+  {
+    Day = planet_test::ReadImage(argc, argv, "Textures/earth_day.jpg");
+    Water = planet_test::ReadImage(argc, argv, "Textures/earth_water.png");
+    Clouds = planet_test::ReadImage(argc, argv, "Textures/earth_clouds.jpg");
+    Mask = vtkSmartPointer<vtkImageData>::New();
+    Mask->DeepCopy(Clouds);
+    SetLayer(vtkPlanetMapper::DAY, Day);
+    SetLayer(vtkPlanetMapper::SPECULAR_MASK, Water);
+    SetLayer(vtkPlanetMapper::NIGHT,
+             planet_test::ReadImage(argc, argv, "Textures/earth_night.jpg"));
+    SetLayer(vtkPlanetMapper::CLOUDS, Clouds);
+    SetLayer(vtkPlanetMapper::CLOUD_MASK, Mask);
+    Actor->GetProperty()->SetSpecular(0.0);
+    LookFrom(-20, -5);
+    SunFrom(-30, 0);
+  }
+  vtkSmartPointer<vtkImageData> Day, Water, Clouds, Mask;
+
+  vtkSmartPointer<vtkImageData> Draw(bool pack)
+  {
+    Mapper->SetPackLayers(pack);
+    return Capture();
+  }
+};
+} // namespace
+
+int TestPlanetLayerPacking(int argc, char* argv[])
+{
+  Earth earth(argc, argv);
+  if (!earth.Day || !earth.Water || !earth.Clouds)
+  {
+    return EXIT_FAILURE;
+  }
+
+  // 1. Packed and unpacked: the same pixels; the shader reads the alpha.
+  auto unpacked = earth.Draw(false);
+  const std::string unpackedKey = earth.Mapper->GetLayerKey();
+  auto packed = earth.Draw(true);
+  const std::string packedKey = earth.Mapper->GetLayerKey();
+  vtkIdType over = 0;
+  const int worst = planet_test::MaxDifference(packed, unpacked, 1, &over);
+  std::cout << "  unpacked: " << unpackedKey << "\n  packed:   " << packedKey
+            << "\n  largest difference " << worst << " levels\n";
+  Expect(Has(unpackedKey, "clouds(mask)") && Has(unpackedKey, "glint(mask)"),
+         "unpacked: the masks are textures of their own");
+  Expect(Has(packedKey, "clouds(alpha)") && Has(packedKey, "glint(day alpha)"),
+         "packed: both masks ride in their colour layers' alpha");
+  Expect(worst <= 1, "packed = unpacked within 1 level");
+  Expect(earth.Mapper->GetLayerUsed(vtkPlanetMapper::CLOUD_MASK) &&
+           earth.Mapper->GetLayerUsed(vtkPlanetMapper::SPECULAR_MASK),
+         "the packed masks still count as used layers");
+
+  // 2. A source image changed after the first render changes the picture:
+  //    no clouds where the mask is 0 (its southern half), as unpacked draws it.
+  auto* m = static_cast<unsigned char*>(earth.Mask->GetScalarPointer());
+  int dims[3];
+  earth.Mask->GetDimensions(dims);
+  for (int j = 0; j < dims[1] / 2; ++j)
+  {
+    std::fill(m + j * dims[0], m + (j + 1) * dims[0], 0);
+  }
+  earth.Mask->Modified();
+  auto changed = earth.Draw(true);
+  auto changedUnpacked = earth.Draw(false);
+  Expect(planet_test::MaxDifference(changed, packed, 8) > 8,
+         "changing the mask image after the first render changes the picture");
+  Expect(planet_test::MaxDifference(changed, changedUnpacked, 1) <= 1,
+         "the repacked mask draws as the unpacked one");
+
+  // 3. What cannot be packed without loss stays separate.
+  auto smallMask =
+    planet_test::MakeImage(512, 256, 1, [](double, double, unsigned char* p) { p[0] = 200; });
+  earth.SetLayer(vtkPlanetMapper::CLOUD_MASK, smallMask);
+  earth.Draw(true);
+  Expect(Has(earth.Mapper->GetLayerKey(), "clouds(mask)"), "a mask of another size: separate");
+  auto wide = vtkSmartPointer<vtkImageData>::New();
+  wide->SetDimensions(dims[0], dims[1], 1);
+  wide->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+  auto* w = static_cast<unsigned short*>(wide->GetScalarPointer());
+  std::fill(w, w + dims[0] * dims[1], 40000);
+  earth.SetLayer(vtkPlanetMapper::CLOUD_MASK, wide);
+  earth.Draw(true);
+  Expect(Has(earth.Mapper->GetLayerKey(), "clouds(mask)"), "a 16-bit mask: separate");
+  auto dayWithAlpha = planet_test::MakeImage(dims[0], dims[1], 4,
+                                             [](double, double, unsigned char* p)
+                                             {
+                                               p[0] = p[1] = p[2] = 128;
+                                               p[3] = 255;
+                                             });
+  earth.SetLayer(vtkPlanetMapper::DAY, dayWithAlpha);
+  earth.Draw(true);
+  Expect(Has(earth.Mapper->GetLayerKey(), "glint(mask)"),
+         "a day image with its own alpha: the water mask stays separate");
+  return planet_test::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
