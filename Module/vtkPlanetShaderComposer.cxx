@@ -191,6 +191,7 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
     code += Section(planet_texcoords, this->SphericalTextureCoordinates ? "FSSpherical" : "FSMesh");
   }
   code += Section(planet_lighting, this->LightsInCode() ? "FSNormal" : "FSNoNormal") +
+    Section(planet_lighting, this->LightsInCode() ? "FSEye" : "FSNoEye") +
     Section(planet_lighting, "FSImpl") + Section(shading, "FSImpl");
   if (this->CloudLayer)
   {
@@ -243,7 +244,7 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   {
     code += Section(planet_day, "FSDecode");
   }
-  code += Section(planet_lighting, "FSSurface");
+  code += Section(planet_lighting, this->LightsInCode() ? "FSSurface" : "FSSurfaceUnlit");
   if (this->UsesGlint())
   {
     code += (waterInDay ? std::string() : Section(planet_glint, "FSMask")) +

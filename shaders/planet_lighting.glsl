@@ -39,8 +39,12 @@ vec3 planetSRGBToLinear(vec3 c)
 //@section FSNoNormal
   // PlanetShading, unlit: VTK declares no normal then.
   vec3 planetNg = vec3(0.0, 0.0, 1.0);
-//@section FSImpl
+//@section FSEye
   vec3 planetV = cameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vertexVC.xyz);
+//@section FSNoEye
+  // Unlit: VTK declares no view position (and no specular colour) then.
+  vec3 planetV = vec3(0.0, 0.0, 1.0);
+//@section FSImpl
   vec3 planetDiffuseLight = vec3(0.0);
   vec3 planetSpecularLight = vec3(0.0);
   // Largest cosine of a light's elevation over the geometric horizon.
@@ -56,6 +60,8 @@ vec3 planetSRGBToLinear(vec3 c)
   planetSunFacing = max(planetSunFacing, dot(planetNg, planetLightVC@N@));
 //@section FSDefaultAlbedo
   vec3 planetAlbedo = vec3(1.0);
+//@section FSSurfaceUnlit
+  vec3 planetColor = planetAlbedo * (ambientColor + diffuseColor * planetDiffuseLight);
 //@section FSSurface
   vec3 planetColor = planetAlbedo * (ambientColor + diffuseColor * planetDiffuseLight)
     + specularColor * planetSpecularLight;

@@ -163,6 +163,26 @@ void NoNormals()
          "a mesh without normals is lit (facet normals)");
 }
 
+/// Lighting off on the property: VTK's unlit shader has no view position or
+/// specular colour, which our code must not use; the day colour shows as it
+/// is, and every layer, the clouds too, draws.
+void LightingOff()
+{
+  Scene s(120, 120, 32);
+  s.LookFrom(0, 0);
+  s.SetLayer(vtkPlanetMapper::DAY, Constant(3, 150));
+  s.SetLayer(vtkPlanetMapper::NIGHT, Constant(3, 60));
+  s.Actor->GetProperty()->LightingOff();
+  auto image = s.Capture();
+  std::cout << "  unlit: " << s.Mapper->GetLayerKey() << "\n";
+  Expect(PixelNear(image, 60, 60, 150, 150, 150, 1) &&
+           s.Mapper->GetLayerKey().find("lights 0x0") != std::string::npos,
+         "lighting off: the day colour as it is, no night lights, our shading (not VTK's)");
+  s.SetLayer(vtkPlanetMapper::CLOUDS, Constant(3, 255));
+  image = s.Capture();
+  Expect(PixelNear(image, 60, 60, 255, 255, 255, 1), "lighting off: clouds of density 1 cover it");
+}
+
 void MaskWithoutClouds()
 {
   Scene s(96, 96, 16);
@@ -275,6 +295,7 @@ int TestPlanetMapperRobustness(int, char*[])
   MaskChannels();
   WideColourLayers();
   NoNormals();
+  LightingOff();
   MaskWithoutClouds();
   TextureWithoutImage();
   CloseAndReopen();
