@@ -108,6 +108,13 @@ double SegmentDensity(double rhoA, double rhoB, double ha, double hb, double h)
   return std::abs(dh) > 1e-3 * h ? (rhoA - rhoB) * h / dh : 0.5 * (rhoA + rhoB);
 }
 
+/// What both integrators start from: the ray's part in the air and the
+/// phase functions' values for its angle with the sun.
+struct RayStart
+{
+  double T0, T1, Tc, PhaseR, PhaseM;
+};
+
 void Extinction(const AtmosphereMedium& m, double rayleighColumn, double mieColumn, double tau[3])
 {
   for (int i = 0; i < 3; ++i)
@@ -148,6 +155,24 @@ bool AtmosphereInterval(const AtmosphereMedium& m, const double o[3], const doub
   }
   return t1 > t0;
 }
+
+//------------------------------------------------------------------------------
+namespace
+{
+bool StartRay(const AtmosphereMedium& m, const double o[3], const double d[3], double tMax,
+              const double sun[3], RayStart& r)
+{
+  if (!AtmosphereInterval(m, o, d, tMax, r.T0, r.T1))
+  {
+    return false;
+  }
+  r.Tc = ClosestApproach(o, d, r.T0, r.T1);
+  const double c = Dot(d, sun);
+  r.PhaseR = RayleighPhase(c);
+  r.PhaseM = MiePhase(c, m.MieAsymmetry);
+  return true;
+}
+} // namespace
 
 //------------------------------------------------------------------------------
 void SunTransmittanceReference(const AtmosphereMedium& m, const double p[3], const double sun[3],
@@ -204,14 +229,13 @@ AtmosphereSample Reference(const AtmosphereMedium& m, const double o[3], const d
                            double tMax, const double sun[3], int viewSteps, int sunSteps)
 {
   AtmosphereSample out;
-  double t0, t1;
-  if (!AtmosphereInterval(m, o, d, tMax, t0, t1))
+  RayStart r;
+  if (!StartRay(m, o, d, tMax, sun, r))
   {
     return out;
   }
-  const double c = Dot(d, sun);
-  const double pr = RayleighPhase(c), pm = MiePhase(c, m.MieAsymmetry);
-  const Warp warp(t0, t1, ClosestApproach(o, d, t0, t1), viewSteps);
+  const double pr = r.PhaseR, pm = r.PhaseM;
+  const Warp warp(r.T0, r.T1, r.Tc, viewSteps);
   double* tv = out.Transmittance;
   for (int i = 0; i < viewSteps; ++i)
   {
@@ -243,14 +267,13 @@ AtmosphereSample LikeShader(const AtmosphereMedium& m, const double o[3], const 
                             double tMax, const double sun[3], int segments)
 {
   AtmosphereSample out;
-  double t0, t1;
-  if (!AtmosphereInterval(m, o, d, tMax, t0, t1))
+  RayStart r;
+  if (!StartRay(m, o, d, tMax, sun, r))
   {
     return out;
   }
-  const double c = Dot(d, sun);
-  const double pr = RayleighPhase(c), pm = MiePhase(c, m.MieAsymmetry);
-  const Warp warp(t0, t1, ClosestApproach(o, d, t0, t1), segments);
+  const double pr = r.PhaseR, pm = r.PhaseM;
+  const Warp warp(r.T0, r.T1, r.Tc, segments);
   // The values at a segment boundary: height, densities, sun transmittance.
   struct Boundary
   {

@@ -33,22 +33,23 @@
  *
  * | view segments | GPU relative RMS | algorithm max | frame, 800x600 / 1920x1080, vs no air |
  * |---|---|---|---|
- * | 4 | 5.5 % | 55 % | 1.58 / 1.70 |
- * | 8 | 1.8 % | 14 % | 1.83 / 1.98 |
- * | 12 | 1.0 % | 6.4 % | 2.11 / 2.18 |
- * | 16 | 0.8 % | 3.6 % | 2.28 / 2.46 |
- * | 32 | 0.6 % | 1.0 % | 3.24 / 3.62 |
+ * | 4 | 5.5 % | 55 % | 1.66 / 2.03 |
+ * | 8 | 1.8 % | 14 % | 1.90 / 2.24 |
+ * | 12 | 1.0 % | 6.4 % | 2.10 / 2.64 |
+ * | 16 | 0.8 % | 3.6 % | 2.32 / 3.02 |
+ * | 32 | 0.6 % | 1.0 % | 3.40 / 4.49 |
  *
  * The default, 12: 8 segments meet the 3 % RMS target over these pixels,
  * most of them on the disc, but not on the day-side limb's rays alone (4.5 %
  * there, 2.1 % at 12: the benchmark's second table), and 12 keep the worst
- * sample under 7 % (14 % at 8) for 10-15 % more frame time; beyond 12 the
+ * sample under 7 % (14 % at 8) for 10-18 % more frame time; beyond 12 the
  * GPU's RMS error approaches its 8-bit floor (0.6 %) while the time keeps
  * growing. The night side of the limb (the twilight arc, where the planet's
- * shadow crosses the ray) is the weak case: 18-36 % RMS at 6-16 segments.
+ * shadow crosses the ray) is the weak case: 20 % RMS at 12 segments.
  * The atmosphere is not cheap on a software rasteriser: the aerial
- * perspective runs the integration on every planet pixel (1.9-2.0x the full
- * Earth's frame at 12 segments), the sky shell only around the limb (1.15x).
+ * perspective runs the integration on every planet pixel (1.97 / 2.42x the
+ * full Earth's frame at 12 segments), the sky shell only around the limb
+ * (1.12 / 1.21x).
  *
  * Units: lengths in metres, coefficients per metre at the ground. The
  * planet's scene radius (ModelRadius: the mesh's radius in its actor's model

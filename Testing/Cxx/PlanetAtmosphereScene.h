@@ -79,19 +79,8 @@ struct AtmosphereScene : Scene
   /// not moved, so world = model = planet radii).
   void PixelRay(int x, int y, double origin[3], double direction[3])
   {
-    double nearPoint[4], farPoint[4];
-    Renderer->SetDisplayPoint(x + 0.5, y + 0.5, 0.0);
-    Renderer->DisplayToWorld();
-    Renderer->GetWorldPoint(nearPoint);
-    Renderer->SetDisplayPoint(x + 0.5, y + 0.5, 1.0);
-    Renderer->DisplayToWorld();
-    Renderer->GetWorldPoint(farPoint);
-    Renderer->GetActiveCamera()->GetPosition(origin);
-    for (int i = 0; i < 3; ++i)
-    {
-      direction[i] = farPoint[i] / farPoint[3] - nearPoint[i] / nearPoint[3];
-    }
-    vtkMath::Normalize(direction);
+    planet_test::PixelRay(Renderer, x, y, origin, direction);
+    Renderer->GetActiveCamera()->GetPosition(origin); // from the eye, as the shaders
   }
 
   /// What the model says pixel (x, y) shows, linear, before exposure: a grey

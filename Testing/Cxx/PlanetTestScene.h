@@ -50,6 +50,25 @@ inline void GeoDirection(double lonDeg, double latDeg, double out[3], double rot
   out[2] = std::sin(lat);
 }
 
+/// The world ray through the centre of pixel (x, y): its point on the near
+/// plane and its unit direction.
+inline void PixelRay(vtkRenderer* renderer, int x, int y, double origin[3], double direction[3])
+{
+  double nearPoint[4], farPoint[4];
+  renderer->SetDisplayPoint(x + 0.5, y + 0.5, 0.0);
+  renderer->DisplayToWorld();
+  renderer->GetWorldPoint(nearPoint);
+  renderer->SetDisplayPoint(x + 0.5, y + 0.5, 1.0);
+  renderer->DisplayToWorld();
+  renderer->GetWorldPoint(farPoint);
+  for (int i = 0; i < 3; ++i)
+  {
+    origin[i] = nearPoint[i] / nearPoint[3];
+    direction[i] = farPoint[i] / farPoint[3] - origin[i];
+  }
+  vtkMath::Normalize(direction);
+}
+
 /// Reads a bundled texture (path relative to the -D data directory).
 inline vtkSmartPointer<vtkImageData> ReadImage(int argc, char* argv[], const char* relative)
 {

@@ -84,20 +84,8 @@ struct GlintScene : Scene
   /// Geographic longitude of the surface under pixel (i, j), false off the disc.
   bool Longitude(int i, int j, double& lon)
   {
-    double nearW[4], farW[4];
-    Renderer->SetDisplayPoint(i + 0.5, j + 0.5, 0.0);
-    Renderer->DisplayToWorld();
-    Renderer->GetWorldPoint(nearW);
-    Renderer->SetDisplayPoint(i + 0.5, j + 0.5, 1.0);
-    Renderer->DisplayToWorld();
-    Renderer->GetWorldPoint(farW);
     double o[3], d[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      o[k] = nearW[k] / nearW[3];
-      d[k] = farW[k] / farW[3] - o[k];
-    }
-    vtkMath::Normalize(d);
+    planet_test::PixelRay(Renderer, i, j, o, d);
     const double b = vtkMath::Dot(o, d), c = vtkMath::Dot(o, o) - 1.0, disc = b * b - c;
     if (disc <= 0.0)
     {
