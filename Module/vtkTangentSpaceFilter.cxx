@@ -1,6 +1,9 @@
 #include "vtkTangentSpaceFilter.h"
 
 #include "PlanetSeamCutter.h"
+#include "PlanetTangentMath.h"
+#include "PlanetTriangleList.h"
+#include "PlanetZeroedMemory.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -20,8 +23,6 @@
 
 #include <glm/glm.hpp>
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -35,144 +36,20 @@
 
 vtkStandardNewMacro(vtkTangentSpaceFilter);
 
-// The per-triangle helpers are small and hot: make sure they are inlined.
-#if defined(__GNUC__) || defined(__clang__)
-#define PLANET_INLINE inline __attribute__((always_inline))
-#else
-#define PLANET_INLINE inline
-#endif
-
 namespace
 {
+using namespace planetshading; // the filter's private units
 using glm::dvec2;
 using glm::dvec3;
 
 // Relative tolerances: every test compares a quantity with the magnitudes it
 // was computed from, so the result does not depend on the mesh's scale.
 constexpr double kDegenerateRelative = 1e-10;
-// A tangent that keeps less than this fraction of its length after removing
-// its normal component (or after its contributions cancel) has no direction.
-constexpr double kParallelRelative = 1e-6;
 // Seam welding: normals within 30 degrees, tangents within 45 degrees.
 const double kWeldNormalCos = std::cos(30.0 * M_PI / 180.0);
 const double kWeldTangentCos = std::cos(45.0 * M_PI / 180.0);
 // Positions closer than this fraction of the bounding-box diagonal coincide.
 constexpr double kWeldPositionRelative = 1e-7;
-
-// Large per-point buffers come straight from mmap, zeroed by the kernel and
-// 2 MiB-aligned with transparent huge pages requested: on a virtual machine
-// first-touch page faults otherwise cost more than the tangent maths. Small
-// ones use calloc (recycled by malloc). A 64-byte header records how the block
-// was made, so the memory can be handed to a vtkFloatArray with a free
-// function that only gets the pointer.
-constexpr std::size_t kHeader = 64;
-constexpr std::size_t kHugePage = std::size_t(2) << 20;
-
-/// An allocation that failed, with its size (RequestData reports it).
-class AllocationError : public std::bad_alloc
-{
-public:
-  explicit AllocationError(std::size_t bytes)
-    : Bytes(bytes)
-  {
-  }
-  const char* what() const noexcept override { return "vtkTangentSpaceFilter: out of memory"; }
-  std::size_t Bytes;
-};
-
-struct BlockHeader
-{
-  void* Base;         // what to free or unmap
-  std::size_t Length; // mapping length, 0 for calloc
-};
-
-void* AllocateZeroed(std::size_t bytes)
-{
-  char* block;
-  BlockHeader header;
-  if (bytes + kHeader < kHugePage)
-  {
-    header.Base = std::calloc(1, bytes + kHeader);
-    header.Length = 0;
-    if (!header.Base)
-    {
-      throw AllocationError(bytes);
-    }
-    block = static_cast<char*>(header.Base);
-  }
-  else
-  {
-    header.Length = bytes + kHeader + kHugePage;
-    header.Base =
-      mmap(nullptr, header.Length, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (header.Base == MAP_FAILED)
-    {
-      throw AllocationError(bytes);
-    }
-    const std::uintptr_t aligned =
-      (reinterpret_cast<std::uintptr_t>(header.Base) + kHugePage - 1) & ~(kHugePage - 1);
-    block = reinterpret_cast<char*>(aligned);
-#ifdef MADV_HUGEPAGE
-    madvise(block, header.Length - (block - static_cast<char*>(header.Base)), MADV_HUGEPAGE);
-#endif
-  }
-  std::memcpy(block, &header, sizeof(header));
-  return block + kHeader;
-}
-
-void FreeZeroed(void* p)
-{
-  if (!p)
-  {
-    return;
-  }
-  BlockHeader header;
-  std::memcpy(&header, static_cast<char*>(p) - kHeader, sizeof(header));
-  if (header.Length == 0)
-  {
-    std::free(header.Base);
-  }
-  else
-  {
-    munmap(header.Base, header.Length);
-  }
-}
-
-/// A fixed-size, zero-initialised array of a trivially copyable type.
-template <typename T>
-class ZeroedArray
-{
-public:
-  ZeroedArray() = default;
-  explicit ZeroedArray(std::size_t n)
-    : Data(static_cast<T*>(AllocateZeroed(std::max<std::size_t>(n, 1) * sizeof(T))))
-    , Size(n)
-  {
-  }
-  ZeroedArray(ZeroedArray&& o) noexcept { *this = std::move(o); }
-  ZeroedArray& operator=(ZeroedArray&& o) noexcept
-  {
-    std::swap(Data, o.Data);
-    std::swap(Size, o.Size);
-    return *this;
-  }
-  ~ZeroedArray() { FreeZeroed(Data); }
-  T& operator[](std::size_t i) { return Data[i]; }
-  const T& operator[](std::size_t i) const { return Data[i]; }
-  std::size_t size() const { return Size; }
-  /// Gives up ownership (to a vtkDataArray with FreeZeroed as free function).
-  T* Release()
-  {
-    T* d = Data;
-    Data = nullptr;
-    Size = 0;
-    return d;
-  }
-
-private:
-  T* Data = nullptr;
-  std::size_t Size = 0;
-};
 
 // Per output point flags (Flags): what had to be repaired.
 enum RepairFlags : std::uint8_t
@@ -191,115 +68,6 @@ enum SeenSigns : std::uint32_t
   SEEN_POSITIVE = 1,
   SEEN_NEGATIVE = 2
 };
-
-PLANET_INLINE bool IsFinite(const dvec3& v)
-{
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
-PLANET_INLINE bool IsFinite(const dvec2& v)
-{
-  return std::isfinite(v.x) && std::isfinite(v.y);
-}
-
-dvec3 SafeNormalizeScaled(const dvec3& v);
-
-/// Unit vector, or zero when the input has no usable direction. Very small
-/// and very large vectors are scaled by their largest component first, so
-/// 1e-30 and 1e+30 inputs normalise exactly.
-PLANET_INLINE dvec3 SafeNormalize(const dvec3& v)
-{
-  const double l2 = glm::dot(v, v);
-  if (l2 > 1e-280 && l2 < 1e280)
-  {
-    return v * (1.0 / std::sqrt(l2));
-  }
-  return SafeNormalizeScaled(v);
-}
-
-dvec3 SafeNormalizeScaled(const dvec3& v)
-{
-  if (!IsFinite(v))
-  {
-    return dvec3(0.0);
-  }
-  const double m = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
-  if (!(m > 0.0))
-  {
-    return dvec3(0.0);
-  }
-  const dvec3 s = v / m;
-  return s / std::sqrt(glm::dot(s, s));
-}
-
-/// atan2(y, x) for y >= 0 (an angle in [0, pi]) to about 1e-7 rad: a minimax
-/// polynomial for atan on [0, 1] (Abramowitz-Stegun style) instead of libm's
-/// atan2, which cost a fifth of the run time. Used only for angle weights,
-/// where such an error is far below what changes a tangent.
-PLANET_INLINE double AngleFromSinCos(double y, double x)
-{
-  const double ax = std::abs(x);
-  const bool steep = y > ax;
-  const double t = steep ? ax / y : (ax > 0 ? y / ax : 0.0);
-  const double t2 = t * t;
-  double a = t *
-    (0.99999932 +
-     t2 *
-       (-0.33329856 +
-        t2 *
-          (0.19946536 +
-           t2 *
-             (-0.13908534 +
-              t2 * (0.09642004 + t2 * (-0.05590988 + t2 * (0.02186123 - t2 * 0.00405404)))))));
-  if (steep)
-  {
-    a = 0.5 * M_PI - a;
-  }
-  return x < 0 ? M_PI - a : a;
-}
-
-/// Deterministic unit vector perpendicular to a unit n.
-dvec3 PerpendicularTo(const dvec3& n)
-{
-  const dvec3 a = std::abs(n.x) < 0.9 ? dvec3(1, 0, 0) : dvec3(0, 1, 0);
-  return SafeNormalize(a - glm::dot(n, a) * n);
-}
-
-/// Gram-Schmidt: the part of t perpendicular to the unit normal n, normalised;
-/// zero when t is zero or (nearly) parallel to n.
-dvec3 OrthogonalTangent(const dvec3& t, const dvec3& n)
-{
-  const dvec3 ut = SafeNormalize(t);
-  const dvec3 p = ut - glm::dot(n, ut) * n;
-  if (!(glm::dot(p, p) > kParallelRelative * kParallelRelative))
-  {
-    return dvec3(0.0);
-  }
-  return SafeNormalize(p);
-}
-
-/// The unit tangent from a vertex's sum t of contributions whose lengths add
-/// up to tanLength, made perpendicular to the unit normal n; zero when the
-/// contributions (nearly) cancel, as on a mirror line, or t is parallel to n.
-/// Squared tests and one square root for ordinary magnitudes; the scaled
-/// functions above for extreme ones.
-PLANET_INLINE dvec3 FinalTangent(const dvec3& t, double tanLength, const dvec3& n)
-{
-  const double tt = glm::dot(t, t);
-  constexpr double r2 = kParallelRelative * kParallelRelative;
-  if (tt > 1e-280 && tanLength < 1e140) // tt <= tanLength^2: no overflow below
-  {
-    if (!(tt > r2 * (tanLength * tanLength)))
-    {
-      return dvec3(0.0);
-    }
-    const dvec3 p = t - glm::dot(n, t) * n;
-    const double pp = glm::dot(p, p);
-    return pp > r2 * tt ? p * (1.0 / std::sqrt(pp)) : dvec3(0.0);
-  }
-  const bool cancelled = !(std::sqrt(tt) > kParallelRelative * tanLength);
-  return cancelled ? dvec3(0.0) : OrthogonalTangent(t, n);
-}
 
 /// Float or double AOS array, or a double copy of any other array.
 vtkSmartPointer<vtkDataArray> AsReal(vtkDataArray* a)
@@ -329,116 +97,6 @@ void WithRealPointer(vtkDataArray* a, F&& f)
   else
   {
     f(static_cast<const float*>(nullptr));
-  }
-}
-
-/// The triangles that polys and strips decompose into: 3 point ids each, and
-/// the face (poly, then strip) each came from.
-struct TriangleList
-{
-  std::vector<vtkIdType> Own;
-  const vtkIdType* Corners = nullptr;
-  std::vector<vtkIdType> Face; // empty: triangle i is face i
-  vtkIdType Count = 0;
-  vtkIdType NumberOfFaces = 0;
-
-  vtkIdType FaceOf(vtkIdType t) const { return Face.empty() ? t : Face[t]; }
-
-  void Build(vtkPolyData* input);
-
-private:
-  void AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,
-                  vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris);
-  void Add(vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType face)
-  {
-    Own.insert(Own.end(), { a, b, c });
-    Face.push_back(face);
-  }
-};
-
-void TriangleList::Build(vtkPolyData* input)
-{
-  vtkCellArray* polys = input->GetPolys();
-  NumberOfFaces = input->GetNumberOfPolys() + input->GetNumberOfStrips();
-  // All triangles, 64-bit storage: use the connectivity as it is.
-  if (input->GetNumberOfStrips() == 0 && polys->GetNumberOfCells() > 0 && polys->IsStorage64Bit() &&
-      polys->IsHomogeneous() == 3 && sizeof(vtkIdType) == sizeof(vtkTypeInt64))
-  {
-    Corners = reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
-    Count = polys->GetNumberOfCells();
-    return;
-  }
-  vtkNew<vtkPolygon> polygon;
-  vtkNew<vtkIdList> localTris;
-  Own.reserve(
-    3 * (polys->GetNumberOfConnectivityIds() + input->GetStrips()->GetNumberOfConnectivityIds()));
-  vtkIdType face = 0;
-  vtkIdType npts;
-  const vtkIdType* pts;
-  for (vtkCellArray* cells : { polys, input->GetStrips() })
-  {
-    const bool isStrip = cells == input->GetStrips();
-    auto it = vtk::TakeSmartPointer(cells->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++face)
-    {
-      it->GetCurrentCell(npts, pts);
-      AppendCell(npts, pts, face, isStrip, input->GetPoints(), polygon, localTris);
-    }
-  }
-  Corners = Own.data();
-  Count = static_cast<vtkIdType>(Face.size());
-}
-
-/// Polygons are ear-cut (concave ones too); when ear cutting fails on a
-/// degenerate polygon a fan is used, whose degenerate triangles the maths skips.
-void TriangleList::AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,
-                              vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris)
-{
-  if (npts < 3)
-  {
-    return;
-  }
-  if (isStrip)
-  {
-    for (vtkIdType i = 0; i + 2 < npts; ++i)
-    {
-      // Every second strip triangle has the opposite winding.
-      if (i % 2 == 0)
-      {
-        Add(pts[i], pts[i + 1], pts[i + 2], face);
-      }
-      else
-      {
-        Add(pts[i + 1], pts[i], pts[i + 2], face);
-      }
-    }
-    return;
-  }
-  if (npts == 3)
-  {
-    Add(pts[0], pts[1], pts[2], face);
-    return;
-  }
-  polygon->PointIds->SetNumberOfIds(npts);
-  polygon->Points->SetNumberOfPoints(npts);
-  for (vtkIdType i = 0; i < npts; ++i)
-  {
-    polygon->PointIds->SetId(i, i);
-    polygon->Points->SetPoint(i, points->GetPoint(pts[i]));
-  }
-  localTris->Reset();
-  if (polygon->Triangulate(localTris) && localTris->GetNumberOfIds() == 3 * (npts - 2))
-  {
-    for (vtkIdType i = 0; i < localTris->GetNumberOfIds(); i += 3)
-    {
-      Add(pts[localTris->GetId(i)], pts[localTris->GetId(i + 1)], pts[localTris->GetId(i + 2)],
-          face);
-    }
-    return;
-  }
-  for (vtkIdType i = 1; i + 1 < npts; ++i)
-  {
-    Add(pts[0], pts[i], pts[i + 1], face);
   }
 }
 

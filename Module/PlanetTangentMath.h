@@ -1,0 +1,139 @@
+// The per-triangle vector helpers of vtkTangentSpaceFilter: finiteness,
+// normalisation that survives 1e-30 and 1e+30, a fast angle, Gram-Schmidt and
+// the final tangent of a vertex (a private unit of the module; header-only,
+// inlined where they are hot).
+#ifndef PlanetTangentMath_h
+#define PlanetTangentMath_h
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+// The per-triangle helpers are small and hot: make sure they are inlined.
+#if defined(__GNUC__) || defined(__clang__)
+#define PLANET_INLINE inline __attribute__((always_inline))
+#else
+#define PLANET_INLINE inline
+#endif
+
+namespace planetshading
+{
+using glm::dvec2;
+using glm::dvec3;
+
+// A tangent that keeps less than this fraction of its length after removing
+// its normal component (or after its contributions cancel) has no direction.
+constexpr double kParallelRelative = 1e-6;
+
+PLANET_INLINE bool IsFinite(const dvec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+PLANET_INLINE bool IsFinite(const dvec2& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y);
+}
+
+inline dvec3 SafeNormalizeScaled(const dvec3& v);
+
+/// Unit vector, or zero when the input has no usable direction. Very small
+/// and very large vectors are scaled by their largest component first, so
+/// 1e-30 and 1e+30 inputs normalise exactly.
+PLANET_INLINE dvec3 SafeNormalize(const dvec3& v)
+{
+  const double l2 = glm::dot(v, v);
+  if (l2 > 1e-280 && l2 < 1e280)
+  {
+    return v * (1.0 / std::sqrt(l2));
+  }
+  return SafeNormalizeScaled(v);
+}
+
+inline dvec3 SafeNormalizeScaled(const dvec3& v)
+{
+  if (!IsFinite(v))
+  {
+    return dvec3(0.0);
+  }
+  const double m = std::max({ std::abs(v.x), std::abs(v.y), std::abs(v.z) });
+  if (!(m > 0.0))
+  {
+    return dvec3(0.0);
+  }
+  const dvec3 s = v / m;
+  return s / std::sqrt(glm::dot(s, s));
+}
+
+/// atan2(y, x) for y >= 0 (an angle in [0, pi]) to about 1e-7 rad: a minimax
+/// polynomial for atan on [0, 1] (Abramowitz-Stegun style) instead of libm's
+/// atan2, which cost a fifth of the run time. Used only for angle weights,
+/// where such an error is far below what changes a tangent.
+PLANET_INLINE double AngleFromSinCos(double y, double x)
+{
+  const double ax = std::abs(x);
+  const bool steep = y > ax;
+  const double t = steep ? ax / y : (ax > 0 ? y / ax : 0.0);
+  const double t2 = t * t;
+  double a = t *
+    (0.99999932 +
+     t2 *
+       (-0.33329856 +
+        t2 *
+          (0.19946536 +
+           t2 *
+             (-0.13908534 +
+              t2 * (0.09642004 + t2 * (-0.05590988 + t2 * (0.02186123 - t2 * 0.00405404)))))));
+  if (steep)
+  {
+    a = 0.5 * M_PI - a;
+  }
+  return x < 0 ? M_PI - a : a;
+}
+
+/// Deterministic unit vector perpendicular to a unit n.
+inline dvec3 PerpendicularTo(const dvec3& n)
+{
+  const dvec3 a = std::abs(n.x) < 0.9 ? dvec3(1, 0, 0) : dvec3(0, 1, 0);
+  return SafeNormalize(a - glm::dot(n, a) * n);
+}
+
+/// Gram-Schmidt: the part of t perpendicular to the unit normal n, normalised;
+/// zero when t is zero or (nearly) parallel to n.
+inline dvec3 OrthogonalTangent(const dvec3& t, const dvec3& n)
+{
+  const dvec3 ut = SafeNormalize(t);
+  const dvec3 p = ut - glm::dot(n, ut) * n;
+  if (!(glm::dot(p, p) > kParallelRelative * kParallelRelative))
+  {
+    return dvec3(0.0);
+  }
+  return SafeNormalize(p);
+}
+
+/// The unit tangent from a vertex's sum t of contributions whose lengths add
+/// up to tanLength, made perpendicular to the unit normal n; zero when the
+/// contributions (nearly) cancel, as on a mirror line, or t is parallel to n.
+/// Squared tests and one square root for ordinary magnitudes; the scaled
+/// functions above for extreme ones.
+PLANET_INLINE dvec3 FinalTangent(const dvec3& t, double tanLength, const dvec3& n)
+{
+  const double tt = glm::dot(t, t);
+  constexpr double r2 = kParallelRelative * kParallelRelative;
+  if (tt > 1e-280 && tanLength < 1e140) // tt <= tanLength^2: no overflow below
+  {
+    if (!(tt > r2 * (tanLength * tanLength)))
+    {
+      return dvec3(0.0);
+    }
+    const dvec3 p = t - glm::dot(n, t) * n;
+    const double pp = glm::dot(p, p);
+    return pp > r2 * tt ? p * (1.0 / std::sqrt(pp)) : dvec3(0.0);
+  }
+  const bool cancelled = !(std::sqrt(tt) > kParallelRelative * tanLength);
+  return cancelled ? dvec3(0.0) : OrthogonalTangent(t, n);
+}
+} // namespace planetshading
+
+#endif

@@ -1,0 +1,44 @@
+// The triangles of a vtkPolyData's polygons and strips, for
+// vtkTangentSpaceFilter: 3 point ids each and the face each came from; the
+// input's own connectivity when it is all triangles (a private unit of the
+// module).
+#ifndef PlanetTriangleList_h
+#define PlanetTriangleList_h
+
+#include "vtkType.h"
+
+#include <vector>
+
+class vtkIdList;
+class vtkPoints;
+class vtkPolyData;
+class vtkPolygon;
+
+namespace planetshading
+{
+/// The triangles that polys and strips decompose into: 3 point ids each, and
+/// the face (poly, then strip) each came from.
+struct TriangleList
+{
+  std::vector<vtkIdType> Own;
+  const vtkIdType* Corners = nullptr;
+  std::vector<vtkIdType> Face; // empty: triangle i is face i
+  vtkIdType Count = 0;
+  vtkIdType NumberOfFaces = 0;
+
+  vtkIdType FaceOf(vtkIdType t) const { return Face.empty() ? t : Face[t]; }
+
+  void Build(vtkPolyData* input);
+
+private:
+  void AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,
+                  vtkPoints* points, vtkPolygon* polygon, vtkIdList* localTris);
+  void Add(vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType face)
+  {
+    Own.insert(Own.end(), { a, b, c });
+    Face.push_back(face);
+  }
+};
+} // namespace planetshading
+
+#endif
