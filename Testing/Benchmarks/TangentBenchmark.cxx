@@ -5,6 +5,8 @@
 // than ~8 degrees from the poles), NaN and zero-vector counts, peak memory.
 //
 // Usage: TangentBenchmark [--quick]   (--quick: small spheres, few repeats)
+//        TangentBenchmark --fresh [PAIRS]  (first runs in fresh processes, paired
+//        with vtkPolyDataTangents: what a pipeline sees once per mesh; default 8)
 #include "vtkTangentSpaceFilter.h"
 
 #include "vtkCellArray.h"
@@ -25,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <functional>
@@ -318,12 +321,10 @@ vtkSmartPointer<vtkPolyData> RunVTK(vtkPolyData* in)
 }
 } // namespace
 
-int main(int argc, char* argv[])
+/// The benchmark's methods (the fresh-process mode picks from them by name).
+std::vector<Method> Methods()
 {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  vtkObject::GlobalWarningDisplayOff();
-
-  std::vector<Method> methods = {
+  return {
     { "ours Uniform, no weld/split/seam cut",
       [](vtkPolyData* p) { return RunOurs(p, 0, false, false, false); } },
     { "ours Uniform", [](vtkPolyData* p) { return RunOurs(p, 0, true, true); } },
@@ -336,6 +337,105 @@ int main(int argc, char* argv[])
     { "reference: bare seed loop, raw pointers, buffers reused",
       [](vtkPolyData* p) { return RunBareSeed(p); } },
   };
+}
+
+/// One timed run in this process: what a pipeline sees once per mesh, with
+/// the first touch of fresh output arrays (VTK's filter pays it too).
+int OneRun(const std::string& method, int threads, int theta, int phi)
+{
+  vtkObject::GlobalWarningDisplayOff();
+  vtkSMPTools::Initialize(threads);
+  auto mesh = Sphere(theta, phi);
+  for (const Method& m : Methods())
+  {
+    if (m.Name == method)
+    {
+      const auto t0 = std::chrono::steady_clock::now();
+      auto out = m.Run(mesh);
+      const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      std::printf("%.3f %lld\n", ms, static_cast<long long>(out->GetNumberOfPoints()));
+      return 0;
+    }
+  }
+  std::fprintf(stderr, "no method '%s'\n", method.c_str());
+  return 2;
+}
+
+/// Paired first runs in fresh processes (this program run again with
+/// --one-run), ours and VTK's alternating, medians of `pairs` runs each.
+int FreshProcesses(const char* self, int pairs)
+{
+  const char* ours[2] = { "ours Angle (default)", "ours Uniform, no weld/split/seam cut" };
+  std::printf("Fresh processes: one filter run per process on a new vtkTexturedSphereSource, "
+              "%d paired runs, medians\n\n",
+              pairs);
+  std::printf("| sphere | threads | method | median ms | vtkPolyDataTangents median ms | "
+              "VTK / ours (above 1: ours faster) | single-pair ratios min-max |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  auto run = [self](const std::string& method, int threads, int theta, int phi)
+  {
+    const std::string command = std::string("'") + self + "' --one-run '" + method + "' " +
+      std::to_string(threads) + " " + std::to_string(theta) + " " + std::to_string(phi);
+    FILE* pipe = popen(command.c_str(), "r");
+    double ms = -1.0;
+    if (!pipe || std::fscanf(pipe, "%lf", &ms) != 1)
+    {
+      ms = -1.0;
+    }
+    if (pipe)
+    {
+      pclose(pipe);
+    }
+    return ms;
+  };
+  const int sizes[2][2] = { { 1024, 512 }, { 2048, 1024 } };
+  for (const auto& size : sizes)
+  {
+    for (int threads : { 1, 2 })
+    {
+      for (const char* method : ours)
+      {
+        std::vector<double> a, b, ratio;
+        for (int i = 0; i < pairs; ++i)
+        {
+          const double vtk = run("vtkPolyDataTangents", threads, size[0], size[1]);
+          const double mine = run(method, threads, size[0], size[1]);
+          if (vtk <= 0 || mine <= 0)
+          {
+            std::fprintf(stderr, "FAILED: a fresh run did not report its time\n");
+            return 1;
+          }
+          a.push_back(mine);
+          b.push_back(vtk);
+          ratio.push_back(vtk / mine);
+        }
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        std::sort(ratio.begin(), ratio.end());
+        std::printf("| %dx%d | %d | %s | %.1f | %.1f | %.2f | %.2f-%.2f |\n", size[0], size[1],
+                    threads, method, a[a.size() / 2], b[b.size() / 2], ratio[ratio.size() / 2],
+                    ratio.front(), ratio.back());
+        std::fflush(stdout);
+      }
+    }
+  }
+  return 0;
+}
+
+int main(int argc, char* argv[])
+{
+  if (argc == 6 && std::strcmp(argv[1], "--one-run") == 0)
+  {
+    return OneRun(argv[2], std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));
+  }
+  if (argc >= 2 && std::strcmp(argv[1], "--fresh") == 0)
+  {
+    return FreshProcesses(argv[0], argc >= 3 ? std::max(1, std::atoi(argv[2])) : 8);
+  }
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  vtkObject::GlobalWarningDisplayOff();
+  const std::vector<Method> methods = Methods();
 
   struct Case
   {
