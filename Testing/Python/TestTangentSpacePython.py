@@ -4,6 +4,7 @@ same defaults, and its options work from Python.
 
 Usage: TestTangentSpacePython.py TANGENTFRAMES TEMP_DIR
 """
+import math
 import os
 import subprocess
 import sys
@@ -62,5 +63,24 @@ sun = (abs(clock.GetDeclination() - 23.436) < 0.05 and not light.GetPositional()
 print(("ok: " if parsed and sun else "FAILED: ") + "vtkSunEphemeris from Python: declination %.4f"
       % clock.GetDeclination())
 failures += not (parsed and sun)
-print("%d passed, %d failed" % (5 - failures, failures))
+
+# The atmosphere's model from Python: presets, and the shaders' algorithm
+# within 3 % of the reference on a ray onto the disc (phase 60 degrees).
+from planetshading import vtkPlanetAtmosphere  # noqa: E402
+
+air = vtkPlanetAtmosphere()
+earth_top = air.GetTopRadius()
+air.SetMarsPreset()
+mars_red = air.GetRayleighScattering()[0] > air.GetRayleighScattering()[2]
+air.SetEarthPreset()
+sun_dir = (math.sin(math.radians(60.0)), -0.5, 0.0)
+ref_s, ref_t, alg_s, alg_t = [0.0] * 3, [0.0] * 3, [0.0] * 3, [0.0] * 3
+air.Reference((0.3, -4.4, 0.2), (0.0, 1.0, 0.0), 1e30, sun_dir, 2000, 200, ref_s, ref_t)
+air.Shader((0.3, -4.4, 0.2), (0.0, 1.0, 0.0), 1e30, sun_dir, air.GetViewSamples(), alg_s, alg_t)
+close = all(abs(a - r) <= 0.03 * r for a, r in zip(alg_s, ref_s)) and min(ref_s) > 0.0
+atmosphere = abs(earth_top - (1.0 + 100e3 / 6371e3)) < 1e-12 and mars_red and close
+print(("ok: " if atmosphere else "FAILED: ") + "vtkPlanetAtmosphere from Python: S %s, reference %s"
+      % (["%.4f" % v for v in alg_s], ["%.4f" % v for v in ref_s]))
+failures += not atmosphere
+print("%d passed, %d failed" % (6 - failures, failures))
 sys.exit(1 if failures else 0)
