@@ -1,6 +1,7 @@
 """The Python-wrapped vtkTangentSpaceFilter gives the same arrays, bit for bit,
 as the C++ pipeline (the TangentFrames example, which writes a .vtp), with the
-same defaults, and its options work from Python.
+same defaults, and its options work from Python; vtkSunEphemeris and
+vtkPlanetAtmosphere answer from Python too.
 
 Usage: TestTangentSpacePython.py TANGENTFRAMES TEMP_DIR
 """
