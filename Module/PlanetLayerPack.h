@@ -33,9 +33,6 @@ public:
    */
   vtkTexture* Update(vtkTexture* colour, vtkTexture* mask, std::string& why);
 
-  /// The packed texture of the last successful Update (or null).
-  vtkTexture* GetTexture() const { return this->Packed; }
-
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:

@@ -14,21 +14,6 @@
 
 namespace planet_test
 {
-/// Linear to sRGB display levels (0..255, not rounded).
-inline double DisplayLevel(double linear)
-{
-  const double c = std::min(1.0, std::max(0.0, linear));
-  const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-  return 255.0 * s;
-}
-
-/// sRGB display level (0..255) to linear.
-inline double LinearOfLevel(double level)
-{
-  const double s = level / 255.0;
-  return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
-}
-
 struct AtmosphereScene : Scene
 {
   vtkNew<vtkPlanetAtmosphere> Atmosphere;

@@ -50,6 +50,21 @@ inline void GeoDirection(double lonDeg, double latDeg, double out[3], double rot
   out[2] = std::sin(lat);
 }
 
+/// Linear to sRGB display levels (0..255, not rounded; clamped to [0, 1] first).
+inline double DisplayLevel(double linear)
+{
+  const double c = std::min(1.0, std::max(0.0, linear));
+  const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+  return 255.0 * s;
+}
+
+/// sRGB display level (0..255) to linear.
+inline double LinearOfLevel(double level)
+{
+  const double s = level / 255.0;
+  return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+}
+
 /// The world ray through the centre of pixel (x, y): its point on the near
 /// plane and its unit direction.
 inline void PixelRay(vtkRenderer* renderer, int x, int y, double origin[3], double direction[3])

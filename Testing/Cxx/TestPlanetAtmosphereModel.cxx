@@ -3,6 +3,8 @@
 // against it, the physics it must reproduce (one air mass, phase functions
 // that integrate to 1, a glow that fades before the top, Mars' red-weighted
 // air) and the sun taken from a renderer's lights.
+#include "PlanetTestScene.h" // for DisplayLevel
+
 #include "vtkActor.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
@@ -53,13 +55,6 @@ std::vector<Ray> TestRays()
 double Rel(double a, double b)
 {
   return std::abs(a - b) / std::max(std::abs(b), 1e-300);
-}
-
-/// Linear to sRGB levels.
-double Level(double linear)
-{
-  const double c = std::min(1.0, std::max(0.0, linear));
-  return 255.0 * (c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
 }
 } // namespace
 
@@ -195,7 +190,7 @@ int TestPlanetAtmosphereModel(int, char*[])
     const double sideSun[3] = { 1, 0, 0 };
     double s[3], t[3];
     a->Reference(o, d, 1e30, sideSun, 2000, 200, s, t);
-    const double level = Level(std::max({ s[0], s[1], s[2] }));
+    const double level = planet_test::DisplayLevel(std::max({ s[0], s[1], s[2] }));
     std::printf("%s: glow at 0.999 of the top: %.3f levels\n", preset ? "Mars" : "Earth", level);
     Expect(level < 1.0, std::string(preset ? "Mars" : "Earth") + " glow below 1 level at the top");
   }

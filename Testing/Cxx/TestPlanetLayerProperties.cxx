@@ -36,18 +36,6 @@ vtkSmartPointer<vtkImageData> ConstantGrey(int v)
                    [=](double, double, unsigned char* p) { p[0] = static_cast<unsigned char>(v); });
 }
 
-double SRGBToLinear(double c)
-{
-  c /= 255.0;
-  return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-
-double LinearToSRGB(double c)
-{
-  c = std::min(1.0, std::max(0.0, c));
-  return 255.0 * (c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
-}
-
 /// Counts BuildShaders calls to see when the mapper rebuilds its program.
 class CountingMapper : public vtkPlanetMapper
 {
@@ -174,7 +162,7 @@ void NightLights()
     const int texel[3] = { 100, 60, 20 };
     for (int k = 0; k < 3; ++k)
     {
-      const double want = LinearToSRGB(gain * SRGBToLinear(texel[k]));
+      const double want = planet_test::DisplayLevel(gain * planet_test::LinearOfLevel(texel[k]));
       ok = ok && std::abs(c[k] - want) <= 1.5;
       std::cout << "  gain " << gain << " channel " << k << ": " << int(c[k]) << " want " << want
                 << "\n";

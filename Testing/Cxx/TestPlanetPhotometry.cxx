@@ -37,9 +37,7 @@ double Dot(const double a[3], const double b[3])
 
 int Encode(double linear)
 {
-  const double c = std::min(1.0, std::max(0.0, linear));
-  const double s = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
-  return static_cast<int>(std::lround(255.0 * s));
+  return static_cast<int>(std::lround(planet_test::DisplayLevel(linear)));
 }
 
 struct PhotometryScene : Scene
@@ -104,7 +102,7 @@ struct PhotometryScene : Scene
       c = -c;
     }
     const double phase = std::acos(std::min(1.0, Dot(l, v))) * 180.0 / M_PI;
-    const double albedo = std::pow((200 / 255.0 + 0.055) / 1.055, 2.4);
+    const double albedo = planet_test::LinearOfLevel(200);
     return Encode(albedo * LunarLambert(Dot(n, l), Dot(n, v), phase, mcEwen));
   }
 };
