@@ -43,10 +43,11 @@ endforeach ()
 vtk_module_add_module(PlanetShading::PlanetShading
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereModel.cxx PlanetAtmosphereUniforms.cxx
-                  PlanetLayerPack.cxx PlanetSeamCutter.cxx PlanetTriangleList.cxx
+                  PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetSeamCutter.cxx PlanetTriangleList.cxx
                   PlanetZeroedMemory.cxx
   PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereModel.h PlanetAtmosphereUniforms.h
-                  PlanetLayerPack.h PlanetSeamCutter.h PlanetTangentMath.h PlanetTriangleList.h
+                  PlanetLayerPack.h PlanetLayerShading.h PlanetSeamCutter.h PlanetTangentMath.h
+                  PlanetTriangleList.h
                   PlanetZeroedMemory.h)
 
 # sqrt() as one instruction in the tangent maths (errno is never read).

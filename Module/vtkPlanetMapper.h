@@ -48,7 +48,8 @@
  * VTK's textures modulate the colour; like the property's colours they are
  * taken as linear factors. Cell normals alone light with the facet normals.
  * A composite input (vtkMultiBlockDataSet) draws nothing: the mapper says so
- * once with an error; merge its blocks first (vtkCompositeDataGeometryFilter).
+ * once with an error; draw it with vtkCompositePlanetMapper, or merge its
+ * blocks first (vtkCompositeDataGeometryFilter).
  *
  * Lighting: every light of the renderer (headlight, directional, positional
  * and spot scene lights) with the property's ambient, diffuse, specular and
@@ -75,14 +76,13 @@
  * at most MaximumCachedPrograms such results. The parameters below are uniforms: changing them does
  * not rebuild shaders or buffers.
  *
- * @sa vtkTangentSpaceFilter vtkPlanetShaderComposer
+ * @sa vtkTangentSpaceFilter vtkPlanetShaderComposer vtkCompositePlanetMapper
  */
 
 #ifndef vtkPlanetMapper_h
 #define vtkPlanetMapper_h
 
 #include "PlanetShadingModule.h" // for export macro
-#include "vtkNew.h"              // for vtkNew
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 #include "vtkWeakPointer.h"  // for vtkWeakPointer
@@ -94,9 +94,12 @@
 #include <vector>  // for std::vector
 
 class vtkPlanetAtmosphere;
-class vtkPlanetShaderComposer;
 class vtkProperty;
 class vtkTexture;
+namespace planetshading
+{
+class LayerShading;
+}
 
 class PLANETSHADING_EXPORT vtkPlanetMapper : public vtkOpenGLPolyDataMapper
 {
@@ -328,39 +331,20 @@ protected:
   /// Errors once for a composite input, which VTK would draw as nothing, silently.
   void ReportCompositeInput();
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  /**
+   * Our code in VTK's shaders. The program is compiled as VTK will (once per
+   * distinct source) before VTK does, because VTK 9.1 crashes on a program
+   * that does not compile; when it fails: one error with the layer set, the
+   * compiler's log and the failing lines, and VTK's own shading for it.
+   */
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
                            vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
-  /// Our code in VTK's shaders (false, after an error, when a tag is missing).
-  bool InsertLayerCode(std::map<vtkShader::Type, vtkShader*>& shaders, vtkRenderer* ren,
-                       vtkActor* act, const std::string& layers);
-  /**
-   * Compiles the program's vertex and fragment shaders as VTK will (once per
-   * distinct source), because VTK 9.1 crashes on a program that does not
-   * compile. When one fails: one error with the layer set, the compiler's log
-   * and the failing lines, and VTK's own shading for this program.
-   */
-  bool ProgramCompiles(std::map<vtkShader::Type, vtkShader*>& shaders, const std::string& layers);
   /// The fragment code of the layers (the composer's; a seam for tests).
   virtual std::string GetLayerFragmentCode();
-
-  /// Finds the layers of this render and prepares textures and attributes.
-  void UpdateLayers(vtkActor* act);
-  /// Whether the input has 2- or 3-component point texture coordinates; says why not.
-  bool HasTextureCoordinates(std::string& why);
-  /// The texture names of the layers in use, quoted and comma-separated.
-  std::string UsedLayerNames() const;
-  /// Whether the input has frames the normal map can use; says why not.
-  bool HasTangentFrames(std::string& why, bool& withHandedness);
-  /// Uploads the model/view rotations that spherical code needs, if used.
-  void SetModelFrameUniforms(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act);
-  /// The warning when the mesh's radius is not the atmosphere's ModelRadius (or empty).
-  std::string CheckAtmosphereRadius();
-  /// Packs the masks into their colour layers' alpha where that is lossless.
-  void UpdatePacks(vtkTexture* textures[]);
-  /// Maps or unmaps the tangent attributes so they are uploaded only when used.
-  void UpdateTangentAttributes(bool wanted, bool withHandedness);
+  /// Maps or unmaps the tangent attributes (0, 3 or 4 components) so they are uploaded only when used.
+  void UpdateTangentAttributes(int components);
 
   double NightLightGain = 1.0;
   double TwilightWidth = 0.1;
@@ -378,19 +362,11 @@ protected:
   char* BinormalArrayName = nullptr;
   vtkSmartPointer<vtkPlanetAtmosphere> Atmosphere;
   bool PackLayers = true;
-  struct Packs; // the masks in the day's and the clouds' alpha
-  std::unique_ptr<Packs> Packed;
-  vtkTexture* PackedDay = nullptr; // this render's packs (owned by Packed)
-  vtkTexture* PackedClouds = nullptr;
 
-  vtkNew<vtkPlanetShaderComposer> Composer;
-  bool LayerUsed[NUMBER_OF_LAYERS] = {};
+  // Layers, packs, shader code and uniforms (shared with vtkCompositePlanetMapper).
+  std::unique_ptr<planetshading::LayerShading> Shading;
   int MappedTangents = 0; // 0 none, 3 tangents + binormals, 4 tangents with handedness
-  std::string LastWarning;
   vtkWeakPointer<vtkDataObject> ReportedComposite; // the composite input last reported
-  std::map<const vtkOpenGLHelper*, std::string> BuiltKeys;
-  // Hash of a program's sources -> whether it compiles; cleared when full.
-  std::map<std::size_t, bool> CompiledPrograms;
 
 private:
   vtkPlanetMapper(const vtkPlanetMapper&) = delete;

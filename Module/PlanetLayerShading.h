@@ -1,0 +1,129 @@
+// The planet shading that a VTK OpenGL polydata mapper adds to VTK's own: which
+// layers a render uses, the packed textures, the shader code and its uniforms
+// (a private unit of the module).
+//
+// vtkPlanetMapper owns one; so does each block helper of
+// vtkCompositePlanetMapper, whose blocks are drawn by vtkCompositeMapperHelper2
+// subclasses and not by vtkPlanetMapper. The mapper that owns it keeps what is
+// its own (vertex attribute mapping, buffer building, VTK's Replace* pass) and
+// asks this class the rest. The settings (gains, photometry, atmosphere, ...)
+// are read from a vtkPlanetMapper at each call.
+#ifndef PlanetLayerShading_h
+#define PlanetLayerShading_h
+
+#include "vtkNew.h"
+#include "vtkPlanetMapper.h"
+#include "vtkPlanetShaderComposer.h"
+#include "vtkShader.h"
+#include "vtkSmartPointer.h"
+
+#include <cstddef>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+class vtkActor;
+class vtkObject;
+class vtkPolyData;
+class vtkProperty;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkTexture;
+class vtkWindow;
+
+namespace planetshading
+{
+/// Whether a layer holds colours (sRGB) rather than data (linear).
+bool IsColourLayer(int layer);
+
+class LayerShading
+{
+public:
+  LayerShading();
+  ~LayerShading();
+
+  /**
+   * Finds this render's layers from the property's textures and the meshes
+   * to be drawn (all must have what a layer needs), sets the textures' colour
+   * space, packs masks, and sets up the composer. Warns through `reporter`,
+   * once per distinct warning. Returns the tangent attributes the meshes
+   * should upload: 0 none, 3 tangents + binormals, 4 tangents with handedness.
+   */
+  int Update(vtkPlanetMapper* settings, vtkProperty* property,
+             const std::vector<vtkPolyData*>& meshes, vtkObject* reporter);
+
+  ///@{
+  /// Binds / unbinds this render's packed textures (the property binds its own).
+  void RenderPacks(vtkRenderer* renderer);
+  void PostRenderPacks(vtkRenderer* renderer);
+  ///@}
+
+  /// VTK's textures of the actor less the layers without an image, with the packs swapped in.
+  void FilterTextures(std::vector<std::pair<vtkTexture*, std::string>>& textures) const;
+
+  /// Records the primitive's lights (from VTK's PrimitiveInfo) for the shader key.
+  void SetLights(int lightComplexity, int lightCount);
+
+  /// Whether the shader of `primitive` must be rebuilt (VTK's answer, or a new layer key).
+  bool NeedsRebuild(const void* primitive, bool vtkRebuild);
+
+  /// The fragment code of the layers.
+  std::string GetFragmentImplementation() const;
+
+  /**
+   * Inserts the layer code around VTK's own Replace* pass (`vtkPass`), then
+   * compiles the program as VTK will (VTK 9.1 crashes on a program that does
+   * not compile). When a tag is missing or the program does not compile: one
+   * error through `reporter` and VTK's own shading (the sources are restored
+   * and `vtkPass` runs on them).
+   */
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders,
+                           const std::string& fragmentCode,
+                           const std::function<void(std::map<vtkShader::Type, vtkShader*>&)>& vtkPass,
+                           vtkObject* reporter);
+
+  /// Uploads the settings' uniforms that the program uses.
+  void SetUniforms(vtkShaderProgram* program, vtkPlanetMapper* settings, vtkRenderer* renderer,
+                   vtkActor* actor);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+  std::string GetKey() const;
+  bool GetLayerUsed(int layer) const;
+  std::size_t GetNumberOfCachedPrograms() const { return this->CompiledPrograms.size(); }
+
+  /**
+   * The mesh as the buffers should see it, or null when `input` can be
+   * uploaded as it is: without the TANGENTS attribute flag (VTK would upload it
+   * as "tangentMC" for its own normal mapping, which this shading replaces) and
+   * with 3-component texture coordinates cut to (u, v) (VTK declares none for 3).
+   */
+  static vtkSmartPointer<vtkPolyData> BufferView(vtkPolyData* input);
+
+private:
+  /// The warning for a mesh without usable frames for the normal map (or empty).
+  static std::string CheckTangentFrames(vtkPlanetMapper* settings,
+                                        const std::vector<vtkPolyData*>& meshes,
+                                        bool& withHandedness);
+  void UpdatePacks(bool pack, vtkTexture* textures[]);
+  std::string UsedLayerNames() const;
+  bool ProgramCompiles(std::map<vtkShader::Type, vtkShader*>& shaders, const std::string& layers,
+                       vtkObject* reporter);
+
+  struct Packs; // the masks in the day's and the clouds' alpha
+  std::unique_ptr<Packs> Packed;
+  vtkTexture* PackedDay = nullptr; // this render's packs (owned by Packed)
+  vtkTexture* PackedClouds = nullptr;
+  vtkNew<vtkPlanetShaderComposer> Composer;
+  bool LayerUsed[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
+  std::string LastWarning;
+  std::map<const void*, std::string> BuiltKeys;
+  // Hash of a program's sources -> whether it compiles; cleared when full.
+  std::map<std::size_t, bool> CompiledPrograms;
+};
+} // namespace planetshading
+
+#endif
