@@ -1,4 +1,5 @@
 set(classes
+  vtkCompositePlanetMapper
   vtkHeightMapToNormalMap
   vtkIcosphereSource
   vtkPlanetAtmosphere

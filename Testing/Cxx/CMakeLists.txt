@@ -15,6 +15,7 @@ vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
 # Rendering tests that measure pixels instead of comparing with a baseline.
 vtk_add_test_cxx(PlanetShadingCxxTests property_tests
   NO_VALID NO_OUTPUT
+  TestCompositePlanetMapper.cxx
   TestPlanetAtmosphereProperties.cxx
   TestPlanetAtmosphereReference.cxx
   TestPlanetCloudShadows.cxx

@@ -1,0 +1,170 @@
+// vtkCompositePlanetMapper: a multiblock of planet pieces draws the pixels of
+// vtkPlanetMapper on the whole mesh (within 1 level) with every layer (day,
+// night, clouds, water glint, a normal map on the blocks' own tangent frames,
+// cloud shadows), a single vtkPolyData input too; the settings object's
+// parameters reach the blocks; block visibility hides a block; a block
+// without tangent frames turns the normal map off with one warning that
+// counts the blocks; and vtkPlanetMapper's error for a composite input names
+// the composite mapper.
+#include "PlanetTestScene.h"
+
+#include "vtkCompositeDataDisplayAttributes.h"
+#include "vtkCompositePlanetMapper.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkTestErrorObserver.h"
+
+namespace
+{
+using planet_test::Expect;
+
+/// The cells of `mesh` whose first point has z >= 0 (north) or < 0 (south),
+/// with all the points and their data.
+vtkSmartPointer<vtkPolyData> Half(vtkPolyData* mesh, bool north)
+{
+  auto half = vtkSmartPointer<vtkPolyData>::New();
+  half->DeepCopy(mesh);
+  half->BuildLinks();
+  for (vtkIdType c = 0; c < half->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    half->GetCellPoints(c, n, ids);
+    double p[3];
+    half->GetPoint(ids[0], p);
+    if ((p[2] >= 0.0) != north)
+    {
+      half->DeleteCell(c);
+    }
+  }
+  half->RemoveDeletedCells();
+  return half;
+}
+
+struct Earth : planet_test::Scene
+{
+  Earth(int argc, char* argv[])
+    : Scene(300, 300, 64)
+  {
+    Loaded = LoadEarth(argc, argv);
+    auto water = planet_test::ReadImage(argc, argv, "Textures/earth_water.png");
+    auto relief = planet_test::ReadImage(argc, argv, "Textures/moon_normal.png");
+    Loaded = Loaded && water && relief;
+    SetLayer(vtkPlanetMapper::SPECULAR_MASK, water);
+    SetLayer(vtkPlanetMapper::NORMAL_MAP, relief);
+    Actor->GetProperty()->SetSpecular(0.0);
+    LookFrom(-20, 25);
+    SunFrom(-60, 10);
+    Mapper->SetCloudShadowStrength(0.8);
+    Mapper->SetNightLightGain(1.5);
+    Frames->Update();
+    Whole = Frames->GetOutput();
+    Blocks->SetNumberOfBlocks(2);
+    Blocks->SetBlock(0, Half(Whole, true));
+    Blocks->SetBlock(1, Half(Whole, false));
+    Composite->SetInputDataObject(Blocks);
+    Composite->SetPlanetMapper(Mapper); // the same settings as the single mapper
+  }
+
+  vtkSmartPointer<vtkImageData> DrawWith(vtkMapper* mapper)
+  {
+    Actor->SetMapper(mapper);
+    return Capture();
+  }
+
+  bool Loaded = false;
+  vtkPolyData* Whole = nullptr;
+  vtkNew<vtkMultiBlockDataSet> Blocks;
+  vtkNew<vtkCompositePlanetMapper> Composite;
+};
+} // namespace
+
+int TestCompositePlanetMapper(int argc, char* argv[])
+{
+  Earth earth(argc, argv);
+  if (!earth.Loaded)
+  {
+    return EXIT_FAILURE;
+  }
+  vtkIdType cells[2] = { vtkPolyData::SafeDownCast(earth.Blocks->GetBlock(0))->GetNumberOfCells(),
+                         vtkPolyData::SafeDownCast(earth.Blocks->GetBlock(1))->GetNumberOfCells() };
+  std::cout << "  blocks: " << cells[0] << " + " << cells[1] << " of "
+            << earth.Whole->GetNumberOfCells() << " cells\n";
+  Expect(cells[0] > 0 && cells[1] > 0 && cells[0] + cells[1] == earth.Whole->GetNumberOfCells(),
+         "the two blocks split the sphere's cells");
+
+  // 1. The same pixels as vtkPlanetMapper on the whole mesh.
+  auto single = earth.DrawWith(earth.Mapper);
+  const std::string singleKey = earth.Mapper->GetLayerKey();
+  auto blocks = earth.DrawWith(earth.Composite);
+  const std::string blockKey = earth.Composite->GetLayerKey();
+  vtkIdType over = 0;
+  const int worst = planet_test::MaxDifference(single, blocks, 1, &over);
+  std::cout << "  single: " << singleKey << "\n  blocks: " << blockKey << "\n  largest difference "
+            << worst << " levels, " << over << " values over 1\n";
+  Expect(blockKey == singleKey, "the blocks are drawn with the single mapper's layer key");
+  Expect(singleKey.find("normal") != std::string::npos &&
+           singleKey.find("shadow") != std::string::npos,
+         "the key has the normal map and the cloud shadows");
+  Expect(worst <= 1, "2 blocks = vtkPlanetMapper on the whole mesh, within 1 level");
+  Expect(earth.Composite->GetLayerUsed(vtkPlanetMapper::NORMAL_MAP),
+         "the normal map is drawn on the blocks' tangent frames");
+
+  // 2. One vtkPolyData into the composite mapper: the same image.
+  vtkNew<vtkCompositePlanetMapper> plain;
+  plain->SetInputData(earth.Whole);
+  plain->SetPlanetMapper(earth.Mapper);
+  auto plainImage = earth.DrawWith(plain);
+  Expect(planet_test::MaxDifference(single, plainImage, 1) <= 1,
+         "a single vtkPolyData input draws vtkPlanetMapper's image");
+
+  // 3. The settings' uniforms reach the blocks.
+  earth.Mapper->SetNightLightGain(0.0);
+  auto dark = earth.DrawWith(earth.Composite);
+  auto darkSingle = earth.DrawWith(earth.Mapper);
+  Expect(planet_test::MaxDifference(dark, blocks, 4) > 4, "night gain 0 changes the blocks' image");
+  Expect(planet_test::MaxDifference(dark, darkSingle, 1) <= 1, "... as it changes the single one");
+  earth.Mapper->SetNightLightGain(1.5);
+
+  // 4. Block visibility: the hidden southern block leaves background.
+  vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+  earth.Composite->SetCompositeDataDisplayAttributes(attributes);
+  earth.Composite->SetBlockVisibility(2, false); // flat index: root 0, blocks 1 and 2
+  auto north = earth.DrawWith(earth.Composite);
+  vtkIdType changed = 0;
+  planet_test::MaxDifference(north, blocks, 8, &changed);
+  const unsigned char* south = planet_test::Pixel(north, 150, 60);
+  std::cout << "  pixel (150, 60) with the south hidden: " << int(south[0]) << " " << int(south[1])
+            << " " << int(south[2]) << "; " << changed << " values changed\n";
+  Expect(changed > 1000 && south[0] + south[1] + south[2] == 0,
+         "a hidden block is not drawn (background where the south was)");
+  earth.Composite->RemoveBlockVisibilities();
+
+  // 5. A block without tangent frames: no normal map, one warning counting blocks.
+  vtkNew<vtkPolyData> bare;
+  bare->DeepCopy(earth.Blocks->GetBlock(1));
+  bare->GetPointData()->RemoveArray("Tangents");
+  earth.Blocks->SetBlock(1, bare);
+  vtkNew<vtkTest::ErrorObserver> warnings;
+  earth.Composite->AddObserver(vtkCommand::WarningEvent, warnings);
+  earth.DrawWith(earth.Composite);
+  const std::string warning = warnings->GetWarningMessage();
+  std::cout << "  warning: " << warning << "\n";
+  warnings->Clear();
+  earth.DrawWith(earth.Composite);
+  Expect(!warning.empty() && !warnings->GetWarning(), "one warning, not one per render");
+  Expect(warning.find("normal map") != std::string::npos &&
+           warning.find("(1 of 2 blocks)") != std::string::npos,
+         "it names the normal map and counts the blocks without frames");
+  Expect(!earth.Composite->GetLayerUsed(vtkPlanetMapper::NORMAL_MAP),
+         "the normal map is off on that block group");
+
+  // 6. vtkPlanetMapper's error for a composite input names this mapper.
+  vtkNew<vtkPlanetMapper> wrong;
+  wrong->SetInputDataObject(earth.Blocks);
+  vtkNew<vtkTest::ErrorObserver> errors;
+  wrong->AddObserver(vtkCommand::ErrorEvent, errors);
+  earth.DrawWith(wrong);
+  Expect(errors->GetErrorMessage().find("vtkCompositePlanetMapper") != std::string::npos,
+         "vtkPlanetMapper's composite-input error names vtkCompositePlanetMapper");
+  return planet_test::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
