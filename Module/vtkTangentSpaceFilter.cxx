@@ -9,8 +9,10 @@
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
@@ -20,6 +22,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolygon.h"
 #include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <glm/glm.hpp>
 
@@ -1059,11 +1062,98 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
 vtkTangentSpaceFilter::vtkTangentSpaceFilter() = default;
 
 //------------------------------------------------------------------------------
+int vtkTangentSpaceFilter::RequestUpdateExtent(vtkInformation*, vtkInformationVector** inputVector,
+                                               vtkInformationVector* outputVector)
+{
+  // One ring of ghost cells more than downstream asks for: a point on a piece
+  // boundary then sums all its triangles, as in a single-process run.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()));
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES()));
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(),
+              outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS()) + 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
 int vtkTangentSpaceFilter::RequestData(vtkInformation*, vtkInformationVector** inputVector,
                                        vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int pieces = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+  if (pieces > 1 && input->GetNumberOfPoints() == 0)
+  {
+    output->Initialize(); // an empty piece of distributed data: nothing to do, no error
+    return 1;
+  }
+  if (!this->ComputePiece(input, output))
+  {
+    return 0;
+  }
+  this->FinishPiece(input, output, pieces,
+                    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()));
+  if (this->RepairCountsInFieldData)
+  {
+    this->AddRepairCounts(output);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkTangentSpaceFilter::FinishPiece(vtkPolyData* input, vtkPolyData* output, int pieces,
+                                        int ghostLevels)
+{
+  if (input->GetCellGhostArray())
+  {
+    if (ghostLevels == 0)
+    {
+      output->RemoveGhostCells(); // and the points only they used; ghost points stay marked
+    }
+    return;
+  }
+  if (pieces > 1 && !this->ReportedMissingGhostCells)
+  {
+    this->ReportedMissingGhostCells = true;
+    vtkWarningMacro("Piece " << input->GetInformation()->Get(vtkDataObject::DATA_PIECE_NUMBER())
+                             << " of " << pieces
+                             << " has no ghost cells: points on the boundary between pieces sum "
+                                "only their own piece's triangles, so their frames may differ "
+                                "from a single-process run. Generate one level of ghost cells "
+                                "upstream (vtkGhostCellsGenerator, ParaView's Ghost Cells filter).");
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkTangentSpaceFilter::AddRepairCounts(vtkPolyData* output) const
+{
+  const std::pair<const char*, vtkIdType> counts[] = {
+    { "SkippedTriangles", this->NumberOfSkippedTriangles },
+    { "NonFiniteTriangles", this->NumberOfNonFiniteTriangles },
+    { "PointsRepairedFromNeighbors", this->NumberOfPointsRepairedFromNeighbors },
+    { "PointsWithDefaultTangent", this->NumberOfPointsWithDefaultTangent },
+    { "RepairedNormals", this->NumberOfRepairedNormals },
+    { "SplitPoints", this->NumberOfSplitPoints },
+    { "WeldedPoints", this->NumberOfWeldedPoints },
+    { "SeamCells", this->NumberOfSeamCells },
+    { "SeamPoints", this->NumberOfSeamPoints },
+    { "PolePoints", this->NumberOfPolePoints },
+  };
+  for (const auto& count : counts)
+  {
+    vtkNew<vtkIdTypeArray> array;
+    array->SetName((std::string("TangentSpace") + count.first).c_str());
+    array->InsertNextValue(count.second);
+    output->GetFieldData()->AddArray(array);
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkTangentSpaceFilter::ComputePiece(vtkPolyData* input, vtkPolyData* output)
+{
   this->NumberOfSkippedTriangles = this->NumberOfNonFiniteTriangles = 0;
   this->NumberOfPointsRepairedFromNeighbors = this->NumberOfPointsWithDefaultTangent = 0;
   this->NumberOfRepairedNormals = this->NumberOfSplitPoints = this->NumberOfWeldedPoints = 0;
@@ -1227,6 +1317,8 @@ void vtkTangentSpaceFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeBinormals: " << (this->ComputeBinormals ? "On" : "Off") << "\n";
   os << indent << "CutPeriodicSeams: " << (this->CutPeriodicSeams ? "On" : "Off") << "\n";
   os << indent << "CutPeriodicSeamsInV: " << (this->CutPeriodicSeamsInV ? "On" : "Off") << "\n";
+  os << indent << "RepairCountsInFieldData: " << (this->RepairCountsInFieldData ? "On" : "Off")
+     << "\n";
   os << indent << "NumberOfSeamCells: " << this->NumberOfSeamCells << "\n";
   os << indent << "NumberOfSeamPoints: " << this->NumberOfSeamPoints << "\n";
   os << indent << "NumberOfPolePoints: " << this->NumberOfPolePoints << "\n";

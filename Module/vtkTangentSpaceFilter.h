@@ -63,6 +63,15 @@
  * Angle is the default; Uniform with WeldSeams and SplitMirroredVertices off is
  * the fastest setting.
  *
+ * Distributed data: the filter asks upstream for one more level of ghost
+ * cells than downstream asks for and sums the ghost triangles too, so that a
+ * point on a piece boundary gets the frame of a single-process run; the
+ * ghost cells (and the points only they use) are then dropped when
+ * downstream asked for none, as VTK's filters do, and points owned by
+ * another piece stay marked in the point ghost array. A piece of several
+ * without ghost cells is still computed, with one warning (per filter) that
+ * its boundary points may differ. An empty piece gives an empty output
+ * without an error. The repair counts include the ghost triangles.
  * Threading: the per-triangle and per-vertex work runs through vtkSMPTools;
  * the accumulation happens in a fixed triangle order, so the result is
  * bit-identical whatever the number of threads.
@@ -202,11 +211,33 @@ public:
   vtkGetMacro(NumberOfPolePoints, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * Add the counts above to the output's field data, one single-value
+   * vtkIdTypeArray each, named "TangentSpace" + the count's name
+   * ("TangentSpaceSkippedTriangles", ...), so they travel with the data (and
+   * show in ParaView's Information panel). Default off.
+   */
+  vtkSetMacro(RepairCountsInFieldData, bool);
+  vtkGetMacro(RepairCountsInFieldData, bool);
+  vtkBooleanMacro(RepairCountsInFieldData, bool);
+  ///@}
+
 protected:
   vtkTangentSpaceFilter();
   ~vtkTangentSpaceFilter() override = default;
 
+  /// Asks upstream for one level of ghost cells more than downstream asks for.
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Seams, then the frames (ComputeOutput); errors and an empty output on bad input.
+  int ComputePiece(vtkPolyData* input, vtkPolyData* output);
+  /**
+   * Drops the ghost cells (and the points only they use) when downstream
+   * asked for none; warns once when a piece of several has no ghost cells.
+   */
+  void FinishPiece(vtkPolyData* input, vtkPolyData* output, int pieces, int ghostLevels);
+  void AddRepairCounts(vtkPolyData* output) const;
   /// The work of RequestData on validated input (throws std::bad_alloc).
   int ComputeOutput(vtkPolyData* input, vtkPolyData* output, vtkDataArray* tcoords,
                     vtkDataArray* inNormals);
@@ -220,6 +251,8 @@ protected:
   bool ComputeBinormals = true;
   bool CutPeriodicSeams = true;
   bool CutPeriodicSeamsInV = false;
+  bool RepairCountsInFieldData = false;
+  bool ReportedMissingGhostCells = false;
 
   vtkIdType NumberOfSkippedTriangles = 0;
   vtkIdType NumberOfNonFiniteTriangles = 0;

@@ -10,6 +10,7 @@ vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
   TestTangentSpaceSphere.cxx
   TestTangentSpaceStiff.cxx
   TestTangentSpaceMemory.cxx
+  TestTangentSpacePieces.cxx
   TestTangentSpaceThreads.cxx)
 
 # Rendering tests that measure pixels instead of comparing with a baseline.
