@@ -41,7 +41,11 @@ foreach (shader IN LISTS shader_files)
   list(APPEND shader_headers "${header}")
 endforeach ()
 
-vtk_module_add_module(PlanetShading::PlanetShading
+# The ParaView plugin's build (../ParaView) links the module into the plugin.
+if (PLANETSHADING_PLUGIN_STATIC_MODULES)
+  set(planetshading_force_static FORCE_STATIC)
+endif ()
+vtk_module_add_module(PlanetShading::PlanetShading ${planetshading_force_static}
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereModel.cxx PlanetAtmosphereUniforms.cxx
                   PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetSeamCutter.cxx PlanetTriangleList.cxx

@@ -18,7 +18,7 @@ sudo=""
 
 scripts/setup.sh >/dev/null   # the module's own build and packages first
 
-runtime=(paraview paraview-dev)
+runtime=(paraview paraview-dev mpi-default-bin)
 need=()
 for p in "${runtime[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need+=("$p")

@@ -1,0 +1,271 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="TangentSpace" class="vtkTangentSpaceFilter" label="Tangent Space">
+      <Documentation long_help="Per-point tangent frames (Tangents, Binormals, Normals) from the texture coordinates, for normal mapping."
+                     short_help="Tangent frames from texture coordinates.">
+        Computes for every point of a polygonal mesh with point texture
+        coordinates an orthonormal tangent frame: T along +u of the texture,
+        B along +v, N the normal (input normals, or area-weighted ones from the
+        faces). Periodic seams (a sphere mapped by longitude) are cut, mirrored
+        vertices split and seam columns welded, so the frames are continuous.
+        Bad input (NaN, degenerate triangles, zero normals) is repaired and
+        counted; the counts are in the output's field data
+        (TangentSpace... arrays, shown in the Information panel) and in the
+        read-only properties below. On distributed data the filter asks for
+        one level of ghost cells and uses them, so frames on piece boundaries
+        equal a single-process run; without ghost cells upstream it warns once.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A polygonal mesh with point texture coordinates (2 or 3 components).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Weighting" command="SetWeighting" number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Uniform"/>
+          <Entry value="1" text="Area"/>
+          <Entry value="2" text="Angle"/>
+        </EnumerationDomain>
+        <Documentation>How triangle contributions are summed on a vertex: Uniform (the plain sum of unnormalised per-triangle tangents, fastest), Area (unit tangents weighted by area) or Angle (by the triangle's angle at the vertex; the default, 7x more accurate on a uv sphere).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitMirroredVertices" command="SetSplitMirroredVertices" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Split a vertex whose triangles disagree on handedness (mirrored uv) into one point per side, so the mirrored halves do not cancel.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WeldSeams" command="SetWeldSeams" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Give points that share a position and a normal but carry different texture coordinates (a uv sphere's seam column) one tangent frame when their handedness and tangents agree.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CutPeriodicSeams" command="SetCutPeriodicSeams" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Cut periodic seams in u: polygons whose u runs from about 1 back to 0 (a sphere mapped by longitude) get copies of their low corners with u + 1, so the texture and the frames are continuous; a shared pole point gets one copy per polygon.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CutPeriodicSeamsInV" command="SetCutPeriodicSeamsInV" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>The same cut in v.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TangentsWithHandedness" command="SetTangentsWithHandedness" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Emit 4-component tangents (xyz + handedness w = +/-1, glTF style) instead of 3.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeBinormals" command="SetComputeBinormals" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Emit the Binormals array (not needed with 4-component tangents).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RepairCountsInFieldData" command="SetRepairCountsInFieldData" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the repair counts to the output's field data, one array each (TangentSpaceSkippedTriangles, ...).</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="SkippedTriangles" command="GetNumberOfSkippedTriangles" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Triangles without usable uv or area, or with NaN/Inf (last execution, this process).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="NonFiniteTriangles" command="GetNumberOfNonFiniteTriangles" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Triangles with a NaN/Inf position, normal or uv.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="PointsRepairedFromNeighbors" command="GetNumberOfPointsRepairedFromNeighbors" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Points whose tangent was taken from their neighbours (the poles of a uv sphere).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="PointsWithDefaultTangent" command="GetNumberOfPointsWithDefaultTangent" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Points left with a default perpendicular to the normal.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="RepairedNormals" command="GetNumberOfRepairedNormals" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Input normals that were unusable and replaced.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="SplitPoints" command="GetNumberOfSplitPoints" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Points added by splitting mirrored vertices.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="WeldedPoints" command="GetNumberOfWeldedPoints" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Points whose frame was shared across a seam.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="SeamCells" command="GetNumberOfSeamCells" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Polygons that crossed a periodic seam.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="SeamPoints" command="GetNumberOfSeamPoints" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Points added to cut the seams.</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="PolePoints" command="GetNumberOfPolePoints" information_only="1">
+        <SimpleIdTypeInformationHelper/>
+        <Documentation>Points added at shared poles.</Documentation>
+      </IdTypeVectorProperty>
+      <Hints>
+        <ShowInMenu category="PlanetShading"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+  <ProxyGroup name="representations">
+    <RepresentationProxy name="PlanetRepresentation"
+                         class="vtkPlanetRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="SurfaceRepresentation">
+      <Documentation>
+        Draws the surface with PlanetShading's layered planet shading
+        (vtkCompositePlanetMapper): day colour, city lights on the night side,
+        clouds with density and shadows, a tangent-space normal map, ocean
+        glint, planetary photometry and aerial perspective. The mesh needs
+        point texture coordinates (equirectangular for the bundled maps), or
+        Spherical Texture Coordinates on; a normal map needs the Tangent Space
+        filter's frames.
+      </Documentation>
+      <ProxyProperty name="PlanetDayTexture" command="SetDayTexture" null_on_empty="1" panel_widget="texture_selector">
+        <ProxyGroupDomain name="groups">
+          <Group name="textures"/>
+        </ProxyGroupDomain>
+        <Documentation>Day colour (sRGB): the surface lit by the sun. Pick or load an image in the texture list.</Documentation>
+      </ProxyProperty>
+      <ProxyProperty name="PlanetNightTexture" command="SetNightTexture" null_on_empty="1" panel_widget="texture_selector">
+        <ProxyGroupDomain name="groups">
+          <Group name="textures"/>
+        </ProxyGroupDomain>
+        <Documentation>City lights (sRGB), emissive on the night side only.</Documentation>
+      </ProxyProperty>
+      <ProxyProperty name="PlanetCloudTexture" command="SetCloudTexture" null_on_empty="1" panel_widget="texture_selector">
+        <ProxyGroupDomain name="groups">
+          <Group name="textures"/>
+        </ProxyGroupDomain>
+        <Documentation>Cloud colour (sRGB), lit by the geometric normal.</Documentation>
+      </ProxyProperty>
+      <ProxyProperty name="PlanetCloudMaskTexture" command="SetCloudMaskTexture" null_on_empty="1" panel_widget="texture_selector">
+        <ProxyGroupDomain name="groups">
+          <Group name="textures"/>
+        </ProxyGroupDomain>
+        <Documentation>Cloud density (linear, red channel, 0..1). Without it: the cloud texture's alpha or luminance.</Documentation>
+      </ProxyProperty>
+      <ProxyProperty name="PlanetNormalMapTexture" command="SetNormalMapTexture" null_on_empty="1" panel_widget="texture_selector">
+        <ProxyGroupDomain name="groups">
+          <Group name="textures"/>
+        </ProxyGroupDomain>
+        <Documentation>Tangent-space normal map (linear); needs the Tangent Space filter's frames (or spherical texture coordinates).</Documentation>
+      </ProxyProperty>
+      <ProxyProperty name="PlanetWaterMaskTexture" command="SetWaterMaskTexture" null_on_empty="1" panel_widget="texture_selector">
+        <ProxyGroupDomain name="groups">
+          <Group name="textures"/>
+        </ProxyGroupDomain>
+        <Documentation>Water mask (linear, red channel): 1 water, 0 land; the ocean glint shows only on water.</Documentation>
+      </ProxyProperty>
+      <DoubleVectorProperty name="NightLightGain" command="SetNightLightGain" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Brightness of the city lights.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TwilightWidth" command="SetTwilightWidth" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
+        <Documentation>Width of the band in which city lights fade in, as the cosine of the sun's elevation below the horizon (0.1 is about 6 degrees).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="NormalMapStrength" command="SetNormalMapStrength" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Scale of the normal map's tangential components (0 = flat).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NormalMapGreenUp" command="SetNormalMapGreenUp" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Green channel convention of the normal map: on for OpenGL maps (green = +v), off for DirectX maps (green = -v).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GlintColor" command="SetGlintColor" number_of_elements="3" default_values="0.5 0.44 0.4" panel_widget="color_selector">
+        <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
+        <Documentation>Colour of the ocean glint (linear; Celestia's Earth: 0.50, 0.44, 0.40).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="GlintPower" command="SetGlintPower" number_of_elements="1" default_values="120">
+        <DoubleRangeDomain name="range" min="1"/>
+        <Documentation>Specular power of the ocean glint (Celestia's Earth: 120).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GlintFromDayAlpha" command="SetGlintFromDayAlpha" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Take the water mask from the day image's alpha (4-component day images).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CloudShadowStrength" command="SetCloudShadowStrength" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>How much a cloud of density 1 darkens the sunlit surface under it (0: no shadows, no shadow code).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CloudHeight" command="SetCloudHeight" number_of_elements="1" default_values="7" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Height of the cloud shell, in the unit of Planet Radius (km on the Earth).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="PlanetRadius" command="SetPlanetRadius" number_of_elements="1" default_values="6371" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1e-30"/>
+        <Documentation>Physical radius of the planet, in the unit of Cloud Height; only their ratio is used.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Photometry" command="SetPhotometry" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Lambert"/>
+          <Entry value="1" text="Lunar-Lambert"/>
+          <Entry value="2" text="Lommel-Seeliger"/>
+        </EnumerationDomain>
+        <Documentation>How the surface scatters light: Lambert (the Earth), Lunar-Lambert (McEwen; the Moon and Mars), Lommel-Seeliger.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SphericalTextureCoordinates" command="SetSphericalTextureCoordinates" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Compute equirectangular texture coordinates per pixel from the direction to the model's centre (any closed mesh around the centre, no seam); the normal map then needs no tangent frames.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PackPlanetLayers" command="SetPackLayers" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Pack each mask into its colour layer's alpha when lossless (fewer texture reads).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PlanetAtmosphere" command="SetAtmosphere" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="None"/>
+          <Entry value="1" text="Earth"/>
+          <Entry value="2" text="Mars"/>
+        </EnumerationDomain>
+        <Documentation>Aerial perspective: the surface seen through the air, and the sun reaching it through the air (vtkPlanetAtmosphere's presets). The sun is the first light that is on.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AtmosphereModelRadius" command="SetAtmosphereModelRadius" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-30"/>
+        <Documentation>The mesh's radius in model units (the air is scaled to it).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AtmosphereExposure" command="SetAtmosphereExposure" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Exposure of the atmosphere's tone curve.</Documentation>
+      </DoubleVectorProperty>
+    </RepresentationProxy>
+    <Extension name="GeometryRepresentation">
+      <Documentation>Adds "Planet" to the representation types.</Documentation>
+      <RepresentationType subproxy="PlanetRepresentation" text="Planet"/>
+      <SubProxy>
+        <Proxy name="PlanetRepresentation" proxygroup="representations" proxyname="PlanetRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation"/>
+        <ExposedProperties>
+          <PropertyGroup label="Planet">
+            <Property name="PlanetDayTexture"/>
+            <Property name="PlanetNightTexture"/>
+            <Property name="PlanetCloudTexture"/>
+            <Property name="PlanetCloudMaskTexture"/>
+            <Property name="PlanetNormalMapTexture"/>
+            <Property name="PlanetWaterMaskTexture"/>
+            <Property name="NightLightGain"/>
+            <Property name="TwilightWidth"/>
+            <Property name="NormalMapStrength"/>
+            <Property name="NormalMapGreenUp"/>
+            <Property name="GlintColor"/>
+            <Property name="GlintPower"/>
+            <Property name="GlintFromDayAlpha"/>
+            <Property name="CloudShadowStrength"/>
+            <Property name="CloudHeight"/>
+            <Property name="PlanetRadius"/>
+            <Property name="Photometry"/>
+            <Property name="SphericalTextureCoordinates"/>
+            <Property name="PackPlanetLayers"/>
+            <Property name="PlanetAtmosphere"/>
+            <Property name="AtmosphereModelRadius"/>
+            <Property name="AtmosphereExposure"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Planet"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+  </ProxyGroup>
+</ServerManagerConfiguration>

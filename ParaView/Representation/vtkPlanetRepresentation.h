@@ -1,0 +1,101 @@
+/**
+ * @class   vtkPlanetRepresentation
+ * @brief   ParaView's "Planet" representation: a surface drawn with the planet shading
+ *
+ * A vtkGeometryRepresentationWithFaces (the Surface representation's class) whose full and level-of-detail mappers are
+ * vtkCompositePlanetMapper sharing one vtkPlanetMapper's settings, so the
+ * blocks ParaView's geometry filter hands over (one per piece or dataset) are
+ * drawn with the layers set here: each layer is a texture of ParaView's
+ * texture list (an ImageTexture proxy, i.e. an image file), put on the
+ * actor's property under vtkPlanetMapper's name. The parameters forward to
+ * the settings, as the server-manager XML documents them. Everything else
+ * (colouring, opacity, block visibility, selection, the Surface
+ * representation's properties) is ParaView's.
+ *
+ * The atmosphere is the aerial perspective over the surface only (the sky
+ * shell around the limb, vtkPlanetAtmosphereMapper, is not drawn here: it is
+ * translucent geometry that ParaView would composite per rank).
+ */
+
+#ifndef vtkPlanetRepresentation_h
+#define vtkPlanetRepresentation_h
+
+#include "PlanetParaViewModule.h" // for export macro
+#include "vtkGeometryRepresentationWithFaces.h"
+#include "vtkNew.h" // for vtkNew
+
+class vtkPlanetAtmosphere;
+class vtkPlanetMapper;
+class vtkTexture;
+
+class PLANETPARAVIEW_EXPORT vtkPlanetRepresentation : public vtkGeometryRepresentationWithFaces
+{
+public:
+  static vtkPlanetRepresentation* New();
+  vtkTypeMacro(vtkPlanetRepresentation, vtkGeometryRepresentationWithFaces);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The layers (null removes one); see vtkPlanetMapper's table.
+  void SetDayTexture(vtkTexture* texture);
+  void SetNightTexture(vtkTexture* texture);
+  void SetCloudTexture(vtkTexture* texture);
+  void SetCloudMaskTexture(vtkTexture* texture);
+  void SetNormalMapTexture(vtkTexture* texture);
+  void SetWaterMaskTexture(vtkTexture* texture);
+  ///@}
+
+  ///@{
+  /// Forwarded to the shared vtkPlanetMapper settings.
+  void SetNightLightGain(double gain);
+  void SetTwilightWidth(double width);
+  void SetNormalMapStrength(double strength);
+  void SetNormalMapGreenUp(int up);
+  void SetGlintColor(double r, double g, double b);
+  void SetGlintPower(double power);
+  void SetGlintFromDayAlpha(int fromAlpha);
+  void SetCloudShadowStrength(double strength);
+  void SetCloudHeight(double height);
+  void SetPlanetRadius(double radius);
+  void SetPhotometry(int model);
+  void SetSphericalTextureCoordinates(int spherical);
+  void SetPackLayers(int pack);
+  ///@}
+
+  /// Atmosphere presets for SetAtmosphere.
+  enum AtmospherePresets
+  {
+    NO_ATMOSPHERE = 0,
+    EARTH_ATMOSPHERE = 1,
+    MARS_ATMOSPHERE = 2
+  };
+
+  ///@{
+  /**
+   * The aerial perspective over the surface: none (default), the Earth's or
+   * Mars's air (vtkPlanetAtmosphere's presets), with the mesh's radius in
+   * model units and the exposure.
+   */
+  void SetAtmosphere(int preset);
+  void SetAtmosphereModelRadius(double radius);
+  void SetAtmosphereExposure(double exposure);
+  ///@}
+
+  /// The settings both mappers draw with.
+  vtkPlanetMapper* GetPlanetMapper();
+
+protected:
+  vtkPlanetRepresentation();
+  ~vtkPlanetRepresentation() override;
+
+  void SetLayer(int layer, vtkTexture* texture);
+
+  vtkNew<vtkPlanetAtmosphere> Air;
+  int AtmospherePreset = NO_ATMOSPHERE;
+
+private:
+  vtkPlanetRepresentation(const vtkPlanetRepresentation&) = delete;
+  void operator=(const vtkPlanetRepresentation&) = delete;
+};
+
+#endif

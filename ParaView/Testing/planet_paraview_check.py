@@ -1,0 +1,79 @@
+"""Checks of the plugin's test runs (Debian's /usr/bin/python3 with VTK 9.1):
+
+    planet_paraview_check.py BASELINE SERIAL_PNG SERIAL_TXT [NAME PNG TXT RANKS]...
+
+- the serial image matches the baseline (VTK's regression metric, as the main
+  suite's image tests; a missing baseline fails);
+- each other run's image matches the serial image the same way;
+- each other run's data was split across RANKS ranks (every rank computed
+  points), its owned (non-ghost) points cover the serial run's, and every one
+  has the serial run's frame (matched by position and texture coordinates)
+  within 1e-6 per component.
+"""
+import os
+import sys
+import tempfile
+
+import numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+from vtkmodules.vtkTestingRendering import vtkTesting
+
+THRESHOLD = 0.15  # the main suite's (Testing/Cxx/PlanetRegressionTest.h)
+failures = 0
+
+
+def check(ok, what):
+    global failures
+    print(("ok: " if ok else "FAILED: ") + what)
+    failures += 0 if ok else 1
+
+
+def images_match(test_png, valid_png):
+    reader = vtkPNGReader()
+    reader.SetFileName(test_png)
+    testing = vtkTesting()
+    for arg in ("-V", os.path.abspath(valid_png), "-T", tempfile.mkdtemp()):
+        testing.AddArgument(arg)
+    return testing.RegressionTest(reader, THRESHOLD) == vtkTesting.PASSED
+
+
+def frames_by_key(table):
+    keys = numpy.round(table[:, :5] * 1e7).astype(numpy.int64)
+    return {tuple(k): row for k, row in zip(keys, table[:, 5:14])}
+
+
+def main(argv):
+    baseline, serial_png, serial_txt = argv[1:4]
+    check(images_match(serial_png, baseline), "1 rank: the image matches the baseline")
+    serial = frames_by_key(numpy.loadtxt(serial_txt))
+    runs = argv[4:]
+    for i in range(0, len(runs), 4):
+        name, png, txt, ranks = runs[i], runs[i + 1], runs[i + 2], int(runs[i + 3])
+        gathered = numpy.loadtxt(txt)
+        table = gathered[gathered[:, 15] == 1]  # each point from the rank that owns it
+        print(f"{name}: {len(gathered) - len(table)} ghost points left out")
+        per_rank = [int(numpy.sum(table[:, 14] == r)) for r in range(ranks)]
+        print(f"{name}: {len(table)} points gathered, per rank {per_rank}")
+        check(all(n > 0 for n in per_rank) and sum(per_rank) == len(table),
+              f"{name}: the data is split across the {ranks} ranks")
+        keys = numpy.round(table[:, :5] * 1e7).astype(numpy.int64)
+        missing, worst = 0, 0.0
+        for key, frame in zip(keys, table[:, 5:14]):
+            reference = serial.get(tuple(key))
+            if reference is None:
+                missing += 1
+                continue
+            worst = max(worst, float(numpy.max(numpy.abs(frame - reference))))
+        print(f"{name}: {missing} points without a serial counterpart, "
+              f"largest frame difference {worst:.3g}")
+        covered = len({tuple(k) for k in keys})
+        print(f"{name}: the owned points cover {covered} of the serial run's {len(serial)} keys")
+        check(covered == len(serial), f"{name}: every serial point is owned by one of the ranks")
+        check(missing == 0 and worst <= 1e-6,
+              f"{name}: every gathered frame equals the serial run's within 1e-6")
+        check(images_match(png, serial_png), f"{name}: the image matches the 1-rank image")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv))

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The ParaView plugin's test stage (CI runs it; it also runs on a developer
+# machine): builds the plugin next to VTK 9.1 (scripts/setup-paraview.sh),
+# then renders the Earth and gathers the tangent frames with pvbatch on 1 rank,
+# with `mpiexec -np 2 pvbatch`, and with a pvpython client on a 2-rank
+# pvserver over localhost, and checks them (ParaView/Testing/*check.py).
+# Prints the stage's time. PLANETSHADING_PV_OUT keeps the outputs somewhere.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+start=$(date +%s)
+scripts/setup-paraview.sh
+
+bin="$PWD/build-paraview/dist/usr/bin"
+plugin="$PWD/build-paraview/plugin/lib/paraview-5.11/plugins/PlanetShadingPlugin/PlanetShadingPlugin.so"
+out="${PLANETSHADING_PV_OUT:-$PWD/build-paraview/test}"
+mkdir -p "$out"
+run="$PWD/ParaView/Testing/planet_paraview_run.py"
+# mpiexec as root (CI) needs Open MPI's consent.
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+xvfb=(xvfb-run -a -s "-screen 0 1024x768x24 -noreset")
+
+echo "== pvbatch, 1 rank"
+"${xvfb[@]}" "$bin/pvbatch3.11" "$run" --plugin "$plugin" --image "$out/serial.png" --table "$out/serial.txt"
+echo "== mpiexec -np 2 pvbatch"
+"${xvfb[@]}" mpiexec -np 2 "$bin/pvbatch3.11" "$run" --plugin "$plugin" \
+  --image "$out/mpi2.png" --table "$out/mpi2.txt"
+echo "== pvserver on 2 ranks + pvpython client"
+port=$((20000 + RANDOM % 20000))
+"${xvfb[@]}" bash -c "mpiexec -np 2 '$bin/pvserver' --server-port=$port --force-offscreen-rendering &
+  server=\$!
+  for i in \$(seq 60); do (exec 3<>/dev/tcp/localhost/$port) 2>/dev/null && break; sleep 0.5; done
+  '$bin/pvpython3.11' '$run' --plugin '$plugin' --server localhost:$port \
+    --image '$out/client-server.png' --table '$out/client-server.txt'
+  status=\$?
+  kill \$server 2>/dev/null; wait \$server 2>/dev/null
+  exit \$status"
+
+echo "== checks"
+/usr/bin/python3 ParaView/Testing/planet_paraview_check.py ParaView/Testing/Baseline/PlanetParaView.png \
+  "$out/serial.png" "$out/serial.txt" \
+  "mpiexec-2" "$out/mpi2.png" "$out/mpi2.txt" 2 \
+  "client-server-2" "$out/client-server.png" "$out/client-server.txt" 2
+echo "ParaView stage: $(( $(date +%s) - start )) s"
