@@ -83,5 +83,23 @@ atmosphere = abs(earth_top - (1.0 + 100e3 / 6371e3)) < 1e-12 and mars_red and cl
 print(("ok: " if atmosphere else "FAILED: ") + "vtkPlanetAtmosphere from Python: S %s, reference %s"
       % (["%.4f" % v for v in alg_s], ["%.4f" % v for v in ref_s]))
 failures += not atmosphere
-print("%d passed, %d failed" % (6 - failures, failures))
+
+# The composite mapper and the field-data counts from Python: one settings
+# object, shared; the counts travel with the data.
+from planetshading import vtkCompositePlanetMapper, vtkPlanetMapper  # noqa: E402
+
+composite = vtkCompositePlanetMapper()
+settings = vtkPlanetMapper()
+settings.SetNightLightGain(2.5)
+composite.SetPlanetMapper(settings)
+frames.RepairCountsInFieldDataOn()
+frames.Update()
+counts = frames.GetOutput().GetFieldData().GetArray("TangentSpacePointsRepairedFromNeighbors")
+shared = (composite.GetPlanetMapper().GetNightLightGain() == 2.5 and counts is not None
+          and counts.GetValue(0) == frames.GetNumberOfPointsRepairedFromNeighbors())
+composite.SetPlanetMapper(None)  # a fresh default, never null
+shared = shared and composite.GetPlanetMapper().GetNightLightGain() == 1.0
+print(("ok: " if shared else "FAILED: ") + "vtkCompositePlanetMapper settings and field-data counts")
+failures += not shared
+print("%d passed, %d failed" % (7 - failures, failures))
 sys.exit(1 if failures else 0)
