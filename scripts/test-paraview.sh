@@ -2,8 +2,9 @@
 # The ParaView plugin's test stage (CI runs it; it also runs on a developer
 # machine): builds the plugin next to VTK 9.1 (scripts/setup-paraview.sh),
 # then renders the Earth and gathers the tangent frames with pvbatch on 1 rank,
-# with `mpiexec -np 2 pvbatch`, and with a pvpython client on a 2-rank
-# pvserver over localhost, and checks them (ParaView/Testing/*check.py).
+# with `mpiexec -np 2 pvbatch`, with a pvpython client on a 2-rank pvserver
+# over localhost, and in ParaView's GUI, and checks them
+# (ParaView/Testing/planet_paraview_check.py).
 # Prints the stage's time. PLANETSHADING_PV_OUT keeps the outputs somewhere.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,9 +36,17 @@ port=$((20000 + RANDOM % 20000))
   kill \$server 2>/dev/null; wait \$server 2>/dev/null
   exit \$status"
 
+echo "== the GUI (paraview --script)"
+rm -f "$out/gui.png"
+PLANETSHADING_PLUGIN="$plugin" PLANETSHADING_IMAGE="$out/gui.png" PLANETSHADING_TABLE="$out/gui.txt" \
+  PLANETSHADING_TESTING_DIR="$PWD/ParaView/Testing" \
+  QT_QPA_PLATFORM=xcb XDG_RUNTIME_DIR="$(mktemp -d)" \
+  "${xvfb[@]}" "$bin/paraview" --script="$PWD/ParaView/Testing/planet_paraview_gui.py" --exit
+
 echo "== checks"
 /usr/bin/python3 ParaView/Testing/planet_paraview_check.py ParaView/Testing/Baseline/PlanetParaView.png \
   "$out/serial.png" "$out/serial.txt" \
   "mpiexec-2" "$out/mpi2.png" "$out/mpi2.txt" 2 \
-  "client-server-2" "$out/client-server.png" "$out/client-server.txt" 2
+  "client-server-2" "$out/client-server.png" "$out/client-server.txt" 2 \
+  "gui" "$out/gui.png" "$out/gui.txt" 1
 echo "ParaView stage: $(( $(date +%s) - start )) s"

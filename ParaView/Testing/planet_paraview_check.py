@@ -49,6 +49,10 @@ def main(argv):
     runs = argv[4:]
     for i in range(0, len(runs), 4):
         name, png, txt, ranks = runs[i], runs[i + 1], runs[i + 2], int(runs[i + 3])
+        written = os.path.exists(png) and os.path.exists(txt)
+        check(written, f"{name}: the run wrote its image and table")
+        if not written:
+            continue
         gathered = numpy.loadtxt(txt)
         table = gathered[gathered[:, 15] == 1]  # each point from the rank that owns it
         print(f"{name}: {len(gathered) - len(table)} ghost points left out")

@@ -1,5 +1,5 @@
-"""One run of the plugin's test (pvbatch, mpiexec pvbatch, or pvpython
-against a pvserver): the Earth of Examples/paraview_planet.py rendered to a
+"""One run of the plugin's test (pvbatch, mpiexec pvbatch, pvpython
+against a pvserver, or the GUI through planet_paraview_gui.py): the Earth of Examples/paraview_planet.py rendered to a
 PNG, and the frames gathered on the client with the rank that computed each
 point, written as a text table for planet_paraview_check.py.
 
@@ -9,7 +9,7 @@ import argparse
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
+HERE = os.environ.get("PLANETSHADING_TESTING_DIR") or os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "Examples"))
 import paraview_planet as planet  # noqa: E402
 from paraview import servermanager, simple  # noqa: E402
@@ -35,6 +35,25 @@ def gather_frames(frames):
     return numpy.hstack([numpy.asarray(c, dtype=numpy.float64) for c in columns])
 
 
+def run(plugin, image, table, server=None):
+    """The whole run; returns the Planet display."""
+    if server:
+        host, port = server.rsplit(":", 1)
+        simple.Connect(host, int(port))
+    planet.load_plugin(plugin, remote=bool(server))
+    _, frames = planet.build_earth(resolution=64)
+    view = simple.GetActiveViewOrCreate("RenderView")
+    display = planet.show_planet(frames, view)
+    planet.set_sun_and_camera(view, 400, 300)
+    simple.Render(view)
+    simple.SaveScreenshot(image, view, ImageResolution=[400, 300])
+    rows = gather_frames(frames)
+    numpy.savetxt(table, rows, fmt="%.9g", header="x y z u v Tx Ty Tz Bx By Bz Nx Ny Nz rank owned")
+    print("ranks:", servermanager.ActiveConnection.GetNumberOfDataPartitions(),
+          "points:", len(rows), "image:", image)
+    return display
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--plugin", required=True)
@@ -42,21 +61,7 @@ def main():
     parser.add_argument("--table", required=True)
     parser.add_argument("--server")
     args = parser.parse_args()
-    if args.server:
-        host, port = args.server.rsplit(":", 1)
-        simple.Connect(host, int(port))
-    planet.load_plugin(args.plugin, remote=bool(args.server))
-    _, frames = planet.build_earth(resolution=64)
-    view = simple.GetActiveViewOrCreate("RenderView")
-    planet.show_planet(frames, view)
-    planet.set_sun_and_camera(view, 400, 300)
-    simple.Render(view)
-    simple.SaveScreenshot(args.image, view, ImageResolution=[400, 300])
-    table = gather_frames(frames)
-    numpy.savetxt(args.table, table, fmt="%.9g",
-                  header="x y z u v Tx Ty Tz Bx By Bz Nx Ny Nz rank owned")
-    print("ranks:", servermanager.ActiveConnection.GetNumberOfDataPartitions(),
-          "points:", len(table), "image:", args.image)
+    run(args.plugin, args.image, args.table, args.server)
 
 
 if __name__ == "__main__":
