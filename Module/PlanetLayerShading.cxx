@@ -1,6 +1,7 @@
 #include "PlanetLayerShading.h"
 
 #include "PlanetAtmosphereUniforms.h"
+#include "PlanetDensityMap.h"
 #include "PlanetLayerPack.h"
 
 #include "vtkActor.h"
@@ -260,6 +261,7 @@ bool IsColourLayer(int layer)
 struct LayerShading::Packs
 {
   LayerPack Day, Clouds;
+  DensityMap Shadow;
 };
 
 LayerShading::LayerShading()
@@ -355,6 +357,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
   this->LastWarning = warning;
 
   this->UpdatePacks(settings->GetPackLayers(), textures);
+  this->UpdateShadowMap(settings, textures);
   if (this->PackedDay)
   {
     waterInDayAlpha = true; // the water mask now rides in the day texture's alpha
@@ -392,6 +395,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
                                               : cloudDensity);
   c->SetPhotometry(settings->GetPhotometry());
   c->SetCloudShadows(settings->GetCloudShadowStrength() > 0.0); // off: no code at all
+  c->SetShadowDensityMap(this->ShadowMap != nullptr);
   c->SetSphericalTextureCoordinates(spherical);
   c->SetAtmosphere(settings->GetAtmosphere() != nullptr);
 
@@ -441,6 +445,25 @@ void LayerShading::UpdatePacks(bool pack, vtkTexture* textures[])
 }
 
 //------------------------------------------------------------------------------
+void LayerShading::UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textures[])
+{
+  const bool* used = this->LayerUsed;
+  this->ShadowMap = nullptr;
+  if (!settings->GetPackLayers() || settings->GetCloudShadowStrength() <= 0.0 ||
+      !used[Layers::CLOUDS])
+  {
+    return;
+  }
+  // The density the shader would read: the mask, else the clouds' alpha, else their luminance.
+  vtkTexture* source = used[Layers::CLOUD_MASK] ? textures[Layers::CLOUD_MASK] : textures[Layers::CLOUDS];
+  const int components = source->GetInput()->GetNumberOfScalarComponents();
+  const DensityMap::Source where = used[Layers::CLOUD_MASK] ? DensityMap::FIRST_CHANNEL
+    : components == 4                                       ? DensityMap::ALPHA
+                                                            : DensityMap::LUMINANCE;
+  this->ShadowMap = this->Packed->Shadow.Update(source, where);
+}
+
+//------------------------------------------------------------------------------
 std::string LayerShading::UsedLayerNames() const
 {
   std::string names;
@@ -458,7 +481,7 @@ std::string LayerShading::UsedLayerNames() const
 //------------------------------------------------------------------------------
 void LayerShading::RenderPacks(vtkRenderer* renderer)
 {
-  for (vtkTexture* pack : { this->PackedDay, this->PackedClouds })
+  for (vtkTexture* pack : { this->PackedDay, this->PackedClouds, this->ShadowMap })
   {
     if (pack)
     {
@@ -469,7 +492,7 @@ void LayerShading::RenderPacks(vtkRenderer* renderer)
 
 void LayerShading::PostRenderPacks(vtkRenderer* renderer)
 {
-  for (vtkTexture* pack : { this->PackedDay, this->PackedClouds })
+  for (vtkTexture* pack : { this->PackedDay, this->PackedClouds, this->ShadowMap })
   {
     if (pack)
     {
@@ -507,6 +530,10 @@ void LayerShading::FilterTextures(std::vector<std::pair<vtkTexture*, std::string
   };
   swap(this->PackedDay, Layers::DAY, Layers::SPECULAR_MASK);
   swap(this->PackedClouds, Layers::CLOUDS, Layers::CLOUD_MASK);
+  if (this->ShadowMap)
+  {
+    textures.emplace_back(this->ShadowMap, "planetShadowMap");
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -674,6 +701,7 @@ void LayerShading::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Packed->Day.ReleaseGraphicsResources(window);
   this->Packed->Clouds.ReleaseGraphicsResources(window);
+  this->Packed->Shadow.ReleaseGraphicsResources(window);
 }
 
 std::string LayerShading::GetKey() const

@@ -109,6 +109,8 @@ private:
                                         const std::vector<vtkPolyData*>& meshes,
                                         bool& withHandedness);
   void UpdatePacks(bool pack, vtkTexture* textures[]);
+  /// The one-channel density for the cloud shadows' read, when packing and shadows are on.
+  void UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textures[]);
   std::string UsedLayerNames() const;
   bool ProgramCompiles(std::map<vtkShader::Type, vtkShader*>& shaders, const std::string& layers,
                        vtkObject* reporter);
@@ -117,6 +119,7 @@ private:
   std::unique_ptr<Packs> Packed;
   vtkTexture* PackedDay = nullptr; // this render's packs (owned by Packed)
   vtkTexture* PackedClouds = nullptr;
+  vtkTexture* ShadowMap = nullptr; // this render's shadow density (owned by Packed)
   vtkNew<vtkPlanetShaderComposer> Composer;
   bool LayerUsed[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
   std::string LastWarning;

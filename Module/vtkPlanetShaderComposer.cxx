@@ -99,13 +99,21 @@ std::string vtkPlanetShaderComposer::GetVertexDeclarations() const
   {
     code += Section(planet_model_position, "VSDec");
   }
+  if (this->UsesVertexLights())
+  {
+    code += this->PerLight(this->LightSnippet(), "VSPerLightDec");
+  }
   if (this->UsesTangentFrames())
   {
     code += Section(planet_normal_map, "VSDec") +
       Section(planet_normal_map,
               this->TangentsWithHandedness ? "VSDecHandedness" : "VSDecBinormal") +
-      this->PerLight(this->LightSnippet(), "VSPerLightDec") +
       this->PerLight(planet_normal_map, "VSPerLightDec");
+  }
+  if (this->UsesCloudShadows())
+  {
+    code += Section(planet_cloud_shadows, "VSDec") +
+      this->PerLight(planet_cloud_shadows, "VSPerLightDec");
   }
   return code;
 }
@@ -118,14 +126,21 @@ std::string vtkPlanetShaderComposer::GetVertexImplementation() const
   {
     code += Section(planet_model_position, "VSImpl");
   }
+  if (this->UsesVertexLights())
+  {
+    code += this->PerLight(this->LightSnippet(), "VSPerLight");
+  }
   if (this->UsesTangentFrames())
   {
     code += Section(planet_normal_map, "VSImpl") +
       Section(planet_normal_map,
               this->TangentsWithHandedness ? "VSImplHandedness" : "VSImplBinormal") +
       Section(planet_normal_map, "VSImplTransform") +
-      this->PerLight(this->LightSnippet(), "VSPerLight") +
       this->PerLight(planet_normal_map, "VSPerLightTransform");
+  }
+  if (this->UsesCloudShadows())
+  {
+    code += this->PerLight(planet_cloud_shadows, "VSPerLight");
   }
   return code;
 }
@@ -161,11 +176,13 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   }
   if (this->UsesCloudShadows())
   {
-    const char* density = this->CloudMaskLayer         ? "FSDensityMask"
+    const char* density = this->ShadowDensityMap       ? "FSDensityMap"
+      : this->CloudMaskLayer                           ? "FSDensityMask"
       : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "FSDensityAlpha"
       : this->DecodesClouds()                          ? "FSDensityLuminanceUndecoded"
                                                        : "FSDensityLuminance";
-    code += Section(planet_cloud_shadows, "FSDec") + Section(planet_cloud_shadows, density);
+    code += Section(planet_cloud_shadows, "FSDec") + Section(planet_cloud_shadows, density) +
+      this->PerLight(planet_cloud_shadows, "FSPerLightDec");
   }
   if (this->UsesTangentFrames())
   {
@@ -220,7 +237,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
     {
       code += Section(
         planet_cloud_shadows,
-        this->CloudMaskLayer ? "FSPerLightShadowFromMask" : "FSPerLightShadowFromClouds", i);
+        this->ShadowDensityMap ? "FSPerLightShadowFromMap"
+          : this->CloudMaskLayer ? "FSPerLightShadowFromMask"
+                                 : "FSPerLightShadowFromClouds",
+        i);
     }
     code += this->PerLightShade(i) + Section(planet_lighting, "FSPerLightSunFacing", i);
     if (this->UsesGlint())
@@ -319,7 +339,7 @@ std::string vtkPlanetShaderComposer::GetKey() const
   }
   if (this->UsesCloudShadows())
   {
-    key << "|cloud shadows";
+    key << (this->ShadowDensityMap ? "|cloud shadows(map)" : "|cloud shadows");
   }
   if (this->SphericalTextureCoordinates && this->ReadsTextures())
   {

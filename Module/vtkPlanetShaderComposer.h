@@ -136,12 +136,17 @@ public:
   ///@{
   /**
    * Cloud shadows on the surface (needs the cloud layer and light; default
-   * off). Adds the model-space position to the vertex shader and one cloud
-   * density read per light.
+   * off). Adds each light's shadow offset to the vertex shader and one cloud
+   * density read per light. With ShadowDensityMap on, that read is of the
+   * one-channel texture "planetShadowMap" (the mapper makes it from the
+   * density's source) instead of the cloud texture or mask.
    */
   vtkSetMacro(CloudShadows, bool);
   vtkGetMacro(CloudShadows, bool);
   vtkBooleanMacro(CloudShadows, bool);
+  vtkSetMacro(ShadowDensityMap, bool);
+  vtkGetMacro(ShadowDensityMap, bool);
+  vtkBooleanMacro(ShadowDensityMap, bool);
   ///@}
 
   ///@{
@@ -216,6 +221,7 @@ protected:
   int NumberOfLights = 1;
   int Photometry = LAMBERT;
   bool CloudShadows = false;
+  bool ShadowDensityMap = false;
   bool SpecularMaskLayer = false;
   bool GlintFromDayAlpha = false;
   bool SphericalTextureCoordinates = false;
@@ -240,9 +246,11 @@ private:
   }
   bool UsesModelPosition() const
   {
-    return this->UsesCloudShadows() || this->UsesAtmosphere() ||
-      (this->SphericalTextureCoordinates && this->ReadsTextures());
+    return this->UsesAtmosphere() || (this->SphericalTextureCoordinates && this->ReadsTextures());
   }
+  /// The lights' directions in the vertex shader: for the normal map's tangent
+  /// space and for the cloud shadows' offsets.
+  bool UsesVertexLights() const { return this->UsesTangentFrames() || this->UsesCloudShadows(); }
   const char* LightSnippet() const;
   // Photometry needs light, and Lambert needs no code of its own.
   bool UsesPhotometry() const { return this->Photometry != LAMBERT && this->LightsInCode() > 0; }

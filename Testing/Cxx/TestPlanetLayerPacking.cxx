@@ -1,7 +1,8 @@
 // Packing the masks into their colour layers' alpha (vtkPlanetMapper's
 // PackLayers, on by default): the packed Earth draws the pixels of the
 // unpacked one (within 1 level) with two texture reads fewer, a source image
-// changed after the first render changes the picture, and layers that cannot
+// changed after the first render changes the picture, the cloud shadows'
+// one-channel density map draws as the mask it is made of, and layers that cannot
 // be packed without loss (different sizes, 16-bit masks, a colour image with
 // its own alpha) stay separate.
 #include "PlanetTestScene.h"
@@ -92,7 +93,25 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   Expect(planet_test::MaxDifference(changed, changedUnpacked, 1) <= 1,
          "the repacked mask draws as the unpacked one");
 
-  // 3. What cannot be packed without loss stays separate.
+  // 3. The cloud shadows' density from its one-channel map (packed) draws as
+  //    the shadows read from the mask (unpacked).
+  earth.Mapper->SetCloudShadowStrength(0.8);
+  auto shadowsUnpacked = earth.Draw(false);
+  const std::string shadowsUnpackedKey = earth.Mapper->GetLayerKey();
+  auto shadowsPacked = earth.Draw(true);
+  const std::string shadowsPackedKey = earth.Mapper->GetLayerKey();
+  const int shadowWorst = planet_test::MaxDifference(shadowsPacked, shadowsUnpacked, 1);
+  std::cout << "  shadows unpacked: " << shadowsUnpackedKey << "\n  shadows packed:   "
+            << shadowsPackedKey << "\n  largest difference " << shadowWorst << " levels\n";
+  Expect(Has(shadowsPackedKey, "cloud shadows(map)") &&
+           !Has(shadowsUnpackedKey, "cloud shadows(map)"),
+         "packed: the shadows read their own one-channel density map");
+  Expect(shadowWorst <= 1, "shadows from the density map = shadows from the mask, within 1 level");
+  Expect(planet_test::MaxDifference(shadowsPacked, changed, 8) > 8,
+         "the shadows show (the picture differs from the one without them)");
+  earth.Mapper->SetCloudShadowStrength(0.0);
+
+  // 4. What cannot be packed without loss stays separate.
   auto smallMask =
     planet_test::MakeImage(512, 256, 1, [](double, double, unsigned char* p) { p[0] = 200; });
   earth.SetLayer(vtkPlanetMapper::CLOUD_MASK, smallMask);

@@ -178,8 +178,9 @@ int TestPlanetShaderComposer(int, char*[])
            "back to Lambert: the same code and key");
   }
 
-  // Cloud shadows: one shadowed and restored light colour per light, the
-  // model-space position in the vertex shader; nothing without clouds or light.
+  // Cloud shadows: one shadowed and restored light colour per light, each
+  // light's offset computed in the vertex shader (with the lights' directions
+  // there) and read per fragment; nothing without clouds or light.
   {
     vtkNew<vtkPlanetShaderComposer> c;
     c->DayLayerOn();
@@ -190,12 +191,29 @@ int TestPlanetShaderComposer(int, char*[])
     const std::string plainVS = c->GetVertexDeclarations();
     c->CloudShadowsOn();
     const std::string fs = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
-    Expect(Count(fs, "planetCloudShadowUV(planetLightVC") == 2 &&
+    const std::string vs = c->GetVertexDeclarations() + c->GetVertexImplementation();
+    Expect(Count(fs, "planetTexCoord + planetShadowOffset") == 2 &&
+             Count(fs, "in vec2 planetShadowOffset") == 2 &&
              Count(fs, "= planetUnshadowed") == 2 && Has(fs, "texture(mask, uv).r") &&
-             Has(c->GetVertexImplementation(), "planetPositionMC = vertexMC.xyz;") &&
-             plainVS.empty(),
-           "cloud shadows: per light, from the mask, with the model-space position");
+             !Has(fs, "atan(") && Count(vs, "planetShadowOffset1 = planetCloudShadowOffset") == 1 &&
+             Count(vs, "vec3 planetLightVC0 =") == 1 && Count(vs, "out vec2 planetShadowOffset") == 2 &&
+             !Has(vs, "planetPositionMC") && plainVS.empty(),
+           "cloud shadows: per light, offsets from the vertex shader, from the mask");
     Expect(Has(c->GetKey(), "|cloud shadows"), "cloud shadows: a key of their own");
+    c->ShadowDensityMapOn(); // the mapper's one-channel density texture
+    const std::string mapFS = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+    Expect(Count(mapFS, "planetShadowDensity(\n    planetShadowMap,") == 2 &&
+             Has(mapFS, "texture(map, uv).r") && !Has(mapFS, "planetCloudMask, planetTexCoord +") &&
+             Has(c->GetKey(), "|cloud shadows(map)"),
+           "cloud shadows from the density map: its own sampler, its own key");
+    c->ShadowDensityMapOff();
+    c->NormalMapLayerOn(); // the normal map needs the vertex lights too: declared once
+    const std::string both = c->GetVertexDeclarations() + c->GetVertexImplementation();
+    Expect(Count(both, "uniform vec3 lightDirectionVC0;") == 1 &&
+             Count(both, "vec3 planetLightVC1 =") == 1 && Has(both, "planetTangentMC") &&
+             Count(both, "planetShadowOffset0 = ") == 1,
+           "cloud shadows with a normal map: the vertex lights once, for both");
+    c->NormalMapLayerOff();
     c->CloudMaskLayerOff();
     Expect(Has(c->GetFragmentImplementation(), "planetShadowDensity(\n    planetClouds") &&
              Has(c->GetFragmentDeclarations(), "planetLinearToSRGB(texture(clouds, uv).rgb)"),
