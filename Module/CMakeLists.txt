@@ -48,11 +48,11 @@ endif ()
 vtk_module_add_module(PlanetShading::PlanetShading ${planetshading_force_static}
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereModel.cxx PlanetAtmosphereUniforms.cxx
-                  PlanetDensityMap.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetSeamCutter.cxx
+                  PlanetCoincidentPoints.cxx PlanetDensityMap.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetSeamCutter.cxx
                   PlanetTriangleList.cxx
                   PlanetZeroedMemory.cxx
   PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereModel.h PlanetAtmosphereUniforms.h
-                  PlanetDensityMap.h PlanetLayerPack.h PlanetLayerShading.h PlanetSeamCutter.h
+                  PlanetCoincidentPoints.h PlanetDensityMap.h PlanetLayerPack.h PlanetLayerShading.h PlanetSeamCutter.h
                   PlanetTangentMath.h
                   PlanetTriangleList.h
                   PlanetZeroedMemory.h)

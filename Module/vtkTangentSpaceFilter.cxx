@@ -1,5 +1,6 @@
 #include "vtkTangentSpaceFilter.h"
 
+#include "PlanetCoincidentPoints.h"
 #include "PlanetSeamCutter.h"
 #include "PlanetTangentMath.h"
 #include "PlanetTriangleList.h"
@@ -210,7 +211,6 @@ private:
   TriangleFrame FrameOf(vtkIdType t, bool withTangents) const;
   void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
                        const dvec2& d2, double det, double nn) const;
-  dvec3 CellOrigin(vtkIdType v, std::int64_t q[3]) const;
 
   const PT* P;
   const UT* UV;
@@ -248,8 +248,6 @@ private:
   ZeroedArray<dvec3> N;
   ZeroedArray<std::uint8_t> Flags;
   std::vector<std::vector<vtkIdType>> Coincident; // groups of >= 2 points
-  double CellSize = 0;
-  dvec3 GridOrigin{ 0.0 };
   Counts C;
 };
 
@@ -490,145 +488,8 @@ void TangentSpaceBuilder<PT, UT, NT>::SumFaceNormals()
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
 {
-  // Quantise positions on a grid of kWeldPositionRelative * diagonal, whose
-  // origin is offset by an irrational fraction of a cell so that symmetric
-  // coordinates such as 0 do not sit on cell boundaries; then find equal cells
-  // with an open-addressing hash table, in point order (deterministic).
-  dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  for (vtkIdType i = 0; i < NumInputPoints; ++i)
-  {
-    const dvec3 p = Position(i);
-    if (IsFinite(p))
-    {
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
-  }
-  if (!(hi.x >= lo.x))
-  {
-    return;
-  }
-  CellSize = kWeldPositionRelative * glm::length(hi - lo);
-  if (!std::isfinite(CellSize) || !(CellSize > 0))
-  {
-    return;
-  }
-  GridOrigin = lo - CellSize * dvec3(0.6180339887, 0.4142135624, 0.7320508076);
-  const vtkIdType n = NumberOfOutputPoints();
-  std::size_t size = 1;
-  while (size < static_cast<std::size_t>(2 * n))
-  {
-    size <<= 1;
-  }
-  // Slots hold a tag (high hash bits) and point + 1 (0 = empty), in huge
-  // pages: the table is larger than the caches, and the tag avoids reading the
-  // stored point's position on most collisions.
-  struct Slot
-  {
-    std::uint32_t Tag;
-    std::uint32_t Point1;
-  };
-  const bool small = n < (vtkIdType(1) << 32) - 1;
-  ZeroedArray<Slot> slots(small ? size : 0);
-  std::vector<vtkIdType> wide(small ? 0 : size, -1);  // more than 4G points
-  std::vector<std::pair<vtkIdType, vtkIdType>> pairs; // (first point there, other point)
-  // The cells' hashes in parallel (0 marks a point that is not finite); the
-  // insertion below is sequential, in point order, so the groups are the same
-  // whatever the number of threads.
-  ZeroedArray<std::uint64_t> hashes(n);
-  vtkSMPTools::For(0, n,
-                   [&](vtkIdType begin, vtkIdType end)
-                   {
-                     for (vtkIdType v = begin; v < end; ++v)
-                     {
-                       std::int64_t q[3];
-                       if (IsFinite(CellOrigin(v, q)))
-                       {
-                         std::uint64_t h =
-                           static_cast<std::uint64_t>(q[0]) * 0x9E3779B97F4A7C15ull ^
-                           static_cast<std::uint64_t>(q[1]) * 0xC2B2AE3D27D4EB4Full ^
-                           static_cast<std::uint64_t>(q[2]) * 0x165667B19E3779F9ull;
-                         h ^= h >> 29;
-                         hashes[v] = h | 1; // never 0
-                       }
-                     }
-                   });
-  // The table is larger than the caches: fetch the slot a few points ahead.
-  constexpr vtkIdType kPrefetchDistance = 16;
-  for (vtkIdType v = 0; v < n; ++v)
-  {
-#if defined(__GNUC__) || defined(__clang__)
-    if (small && v + kPrefetchDistance < n)
-    {
-      __builtin_prefetch(&slots[(hashes[v + kPrefetchDistance] >> 1) & (size - 1)], 1);
-    }
-#endif
-    const std::uint64_t h = hashes[v];
-    if (h == 0)
-    {
-      continue;
-    }
-    const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
-    for (std::size_t i = (h >> 1) & (size - 1);; i = (i + 1) & (size - 1))
-    {
-      vtkIdType other;
-      if (small)
-      {
-        if (slots[i].Point1 == 0)
-        {
-          slots[i] = { tag, static_cast<std::uint32_t>(v + 1) };
-          break;
-        }
-        if (slots[i].Tag != tag)
-        {
-          continue;
-        }
-        other = static_cast<vtkIdType>(slots[i].Point1) - 1;
-      }
-      else
-      {
-        if (wide[i] < 0)
-        {
-          wide[i] = v;
-          break;
-        }
-        other = wide[i];
-      }
-      std::int64_t q[3], o[3];
-      CellOrigin(v, q);
-      CellOrigin(other, o);
-      if (o[0] == q[0] && o[1] == q[1] && o[2] == q[2])
-      {
-        pairs.emplace_back(other, v);
-        break;
-      }
-    }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  for (std::size_t i = 0; i < pairs.size(); ++i)
-  {
-    if (i == 0 || pairs[i].first != pairs[i - 1].first)
-    {
-      Coincident.push_back({ pairs[i].first });
-    }
-    Coincident.back().push_back(pairs[i].second);
-  }
-}
-
-/// The grid cell of output point v (q), and its position (NaN when not finite).
-template <typename PT, typename UT, typename NT>
-dvec3 TangentSpaceBuilder<PT, UT, NT>::CellOrigin(vtkIdType v, std::int64_t q[3]) const
-{
-  const dvec3 p = Position(SourceOf(v));
-  if (!IsFinite(p))
-  {
-    return p;
-  }
-  const dvec3 c = glm::floor((p - GridOrigin) / CellSize);
-  q[0] = static_cast<std::int64_t>(c.x);
-  q[1] = static_cast<std::int64_t>(c.y);
-  q[2] = static_cast<std::int64_t>(c.z);
-  return p;
+  Coincident = planetshading::FindCoincidentPoints(P, NumInputPoints, SplitSource,
+                                                   kWeldPositionRelative);
 }
 
 // A seam point sees the faces of one side only: share the face normals of

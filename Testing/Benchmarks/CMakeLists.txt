@@ -1,7 +1,12 @@
 # Benchmark programs: they print numbers, they are not tests.
-add_executable(TangentBenchmark TangentBenchmark.cxx)
+# The coincident-point search is compared on its own with VTK's point locator:
+# its private unit is compiled in (the module does not export it).
+add_executable(TangentBenchmark TangentBenchmark.cxx
+  ../../Module/PlanetCoincidentPoints.cxx ../../Module/PlanetZeroedMemory.cxx)
+target_include_directories(TangentBenchmark PRIVATE ../../Module)
 target_link_libraries(TangentBenchmark PRIVATE
-  PlanetShading::PlanetShading VTK::FiltersCore VTK::FiltersSources VTK::CommonCore)
+  PlanetShading::PlanetShading VTK::FiltersCore VTK::FiltersSources VTK::CommonCore
+  VTK::CommonDataModel glm::glm)
 vtk_module_autoinit(TARGETS TangentBenchmark
   MODULES PlanetShading::PlanetShading VTK::FiltersCore VTK::FiltersSources)
 

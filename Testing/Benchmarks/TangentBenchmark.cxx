@@ -7,7 +7,11 @@
 // Usage: TangentBenchmark [--quick]   (--quick: small spheres, few repeats)
 //        TangentBenchmark --fresh [PAIRS]  (first runs in fresh processes, paired
 //        with vtkPolyDataTangents: what a pipeline sees once per mesh; default 8)
+//        TangentBenchmark --coincident [REPEATS]  (the seam weld's coincident-point
+//        search against vtkStaticPointLocator::MergePoints; default 7)
 #include "vtkTangentSpaceFilter.h"
+
+#include "PlanetCoincidentPoints.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -21,6 +25,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataTangents.h"
 #include "vtkSMPTools.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkTexturedSphereSource.h"
 
 #include <algorithm>
@@ -423,8 +428,87 @@ int FreshProcesses(const char* self, int pairs)
   return 0;
 }
 
+/// The seam weld's coincident-point search (the filter's own, a grid hash)
+/// against vtkStaticPointLocator (BuildLocator + MergePoints, threaded in VTK
+/// 9.1) at the filter's tolerance, on the points of uv spheres: median times and
+/// how many points each merges into an earlier one.
+int CompareCoincidentSearch(int repeats)
+{
+  constexpr double kRelative = 1e-7; // vtkTangentSpaceFilter's kWeldPositionRelative
+  std::printf("| sphere | points | method | threads | median ms | points merged |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (int theta : { 1024, 2048 })
+  {
+    auto mesh = Sphere(theta, theta / 2);
+    vtkPoints* points = mesh->GetPoints();
+    const vtkIdType n = points->GetNumberOfPoints();
+    const float* xyz = vtkFloatArray::SafeDownCast(points->GetData())->GetPointer(0);
+    const double tol = kRelative * mesh->GetLength(); // the bounding-box diagonal
+    for (int threads : { 1, 2 })
+    {
+      vtkSMPTools::Initialize(threads);
+      auto time = [repeats](const std::function<vtkIdType()>& run, vtkIdType& merged)
+      {
+        std::vector<double> ms;
+        for (int r = 0; r < repeats; ++r)
+        {
+          const auto t0 = std::chrono::steady_clock::now();
+          merged = run();
+          ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+              .count());
+        }
+        std::sort(ms.begin(), ms.end());
+        return ms[ms.size() / 2];
+      };
+      vtkIdType oursMerged = 0, vtkMerged = 0;
+      const double ours = time(
+        [&]
+        {
+          vtkIdType merged = 0;
+          for (const auto& group :
+               planetshading::FindCoincidentPoints(xyz, n, std::vector<vtkIdType>(), kRelative))
+          {
+            merged += static_cast<vtkIdType>(group.size()) - 1;
+          }
+          return merged;
+        },
+        oursMerged);
+      const double vtk = time(
+        [&]
+        {
+          vtkNew<vtkStaticPointLocator> locator;
+          locator->SetDataSet(mesh);
+          locator->BuildLocator();
+          std::vector<vtkIdType> map(n);
+          locator->MergePoints(tol, map.data());
+          vtkIdType merged = 0;
+          for (vtkIdType i = 0; i < n; ++i)
+          {
+            merged += map[i] != i;
+          }
+          return merged;
+        },
+        vtkMerged);
+      const std::string name = std::to_string(theta) + "x" + std::to_string(theta / 2);
+      std::printf("| %s | %lld | ours: grid hash | %d | %.1f | %lld |\n", name.c_str(),
+                  static_cast<long long>(n), threads, ours, static_cast<long long>(oursMerged));
+      std::printf("| %s | %lld | vtkStaticPointLocator::MergePoints | %d | %.1f | %lld |\n",
+                  name.c_str(), static_cast<long long>(n), threads, vtk,
+                  static_cast<long long>(vtkMerged));
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
 int main(int argc, char* argv[])
 {
+  if (argc >= 2 && std::strcmp(argv[1], "--coincident") == 0)
+  {
+    vtkObject::GlobalWarningDisplayOff();
+    return CompareCoincidentSearch(argc >= 3 ? std::max(1, std::atoi(argv[2])) : 7);
+  }
   if (argc == 6 && std::strcmp(argv[1], "--one-run") == 0)
   {
     return OneRun(argv[2], std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));

@@ -1,0 +1,226 @@
+#include "PlanetCoincidentPoints.h"
+
+#include "PlanetTangentMath.h"
+#include "PlanetZeroedMemory.h"
+
+#include "vtkSMPTools.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+namespace planetshading
+{
+namespace
+{
+using glm::dvec3;
+
+template <typename PT>
+class Grid
+{
+public:
+  Grid(const PT* xyz, vtkIdType numInput, const std::vector<vtkIdType>& copies)
+    : XYZ(xyz)
+    , NumInput(numInput)
+    , Copies(copies)
+  {
+  }
+
+  vtkIdType Size() const { return NumInput + static_cast<vtkIdType>(Copies.size()); }
+
+  dvec3 Position(vtkIdType v) const
+  {
+    const vtkIdType s = v < NumInput ? v : Copies[v - NumInput];
+    return dvec3(XYZ[3 * s], XYZ[3 * s + 1], XYZ[3 * s + 2]);
+  }
+
+  /// Sets the cell size and origin from the bounding box; false when there is no finite extent.
+  bool Fit(double relativeCell)
+  {
+    dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+    for (vtkIdType i = 0; i < NumInput; ++i)
+    {
+      const dvec3 p = Position(i);
+      if (IsFinite(p))
+      {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
+    }
+    if (!(hi.x >= lo.x))
+    {
+      return false;
+    }
+    CellSize = relativeCell * glm::length(hi - lo);
+    if (!std::isfinite(CellSize) || !(CellSize > 0))
+    {
+      return false;
+    }
+    Origin = lo - CellSize * dvec3(0.6180339887, 0.4142135624, 0.7320508076);
+    return true;
+  }
+
+  /// The grid cell of point v (q); false when its position is not finite.
+  bool Cell(vtkIdType v, std::int64_t q[3]) const
+  {
+    const dvec3 p = Position(v);
+    if (!IsFinite(p))
+    {
+      return false;
+    }
+    const dvec3 c = glm::floor((p - Origin) / CellSize);
+    q[0] = static_cast<std::int64_t>(c.x);
+    q[1] = static_cast<std::int64_t>(c.y);
+    q[2] = static_cast<std::int64_t>(c.z);
+    return true;
+  }
+
+  /// The cell's hash, never 0; 0 for a point that is not finite.
+  std::uint64_t Hash(vtkIdType v) const
+  {
+    std::int64_t q[3];
+    if (!Cell(v, q))
+    {
+      return 0;
+    }
+    std::uint64_t h = static_cast<std::uint64_t>(q[0]) * 0x9E3779B97F4A7C15ull ^
+      static_cast<std::uint64_t>(q[1]) * 0xC2B2AE3D27D4EB4Full ^
+      static_cast<std::uint64_t>(q[2]) * 0x165667B19E3779F9ull;
+    h ^= h >> 29;
+    return h | 1;
+  }
+
+  bool SameCell(vtkIdType a, vtkIdType b) const
+  {
+    std::int64_t qa[3], qb[3];
+    Cell(a, qa);
+    Cell(b, qb);
+    return qa[0] == qb[0] && qa[1] == qb[1] && qa[2] == qb[2];
+  }
+
+private:
+  const PT* XYZ;
+  vtkIdType NumInput;
+  const std::vector<vtkIdType>& Copies;
+  double CellSize = 0;
+  dvec3 Origin{ 0.0 };
+};
+
+/// (first point of the cell, later point) for every point that finds its cell taken.
+template <typename PT>
+std::vector<std::pair<vtkIdType, vtkIdType>> SameCellPairs(const Grid<PT>& grid)
+{
+  const vtkIdType n = grid.Size();
+  std::size_t size = 1;
+  while (size < static_cast<std::size_t>(2 * n))
+  {
+    size <<= 1;
+  }
+  // Slots hold a tag (high hash bits) and point + 1 (0 = empty), in huge
+  // pages: the table is larger than the caches, and the tag avoids reading the
+  // stored point's position on most collisions.
+  struct Slot
+  {
+    std::uint32_t Tag;
+    std::uint32_t Point1;
+  };
+  const bool small = n < (vtkIdType(1) << 32) - 1;
+  ZeroedArray<Slot> slots(small ? size : 0);
+  std::vector<vtkIdType> wide(small ? 0 : size, -1); // more than 4G points
+  std::vector<std::pair<vtkIdType, vtkIdType>> pairs;
+  // The hashes in parallel; the insertion sequential, in point order.
+  ZeroedArray<std::uint64_t> hashes(n);
+  vtkSMPTools::For(0, n,
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     for (vtkIdType v = begin; v < end; ++v)
+                     {
+                       hashes[v] = grid.Hash(v);
+                     }
+                   });
+  // The table is larger than the caches: fetch the slot a few points ahead.
+  constexpr vtkIdType kPrefetchDistance = 16;
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    if (small && v + kPrefetchDistance < n)
+    {
+      __builtin_prefetch(&slots[(hashes[v + kPrefetchDistance] >> 1) & (size - 1)], 1);
+    }
+#endif
+    const std::uint64_t h = hashes[v];
+    if (h == 0)
+    {
+      continue;
+    }
+    const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
+    for (std::size_t i = (h >> 1) & (size - 1);; i = (i + 1) & (size - 1))
+    {
+      vtkIdType other;
+      if (small)
+      {
+        if (slots[i].Point1 == 0)
+        {
+          slots[i] = { tag, static_cast<std::uint32_t>(v + 1) };
+          break;
+        }
+        if (slots[i].Tag != tag)
+        {
+          continue;
+        }
+        other = static_cast<vtkIdType>(slots[i].Point1) - 1;
+      }
+      else
+      {
+        if (wide[i] < 0)
+        {
+          wide[i] = v;
+          break;
+        }
+        other = wide[i];
+      }
+      if (grid.SameCell(v, other))
+      {
+        pairs.emplace_back(other, v);
+        break;
+      }
+    }
+  }
+  return pairs;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+template <typename PT>
+std::vector<std::vector<vtkIdType>> FindCoincidentPoints(const PT* xyz, vtkIdType numInput,
+                                                         const std::vector<vtkIdType>& copies,
+                                                         double relativeCell)
+{
+  std::vector<std::vector<vtkIdType>> groups;
+  Grid<PT> grid(xyz, numInput, copies);
+  if (!grid.Fit(relativeCell))
+  {
+    return groups;
+  }
+  std::vector<std::pair<vtkIdType, vtkIdType>> pairs = SameCellPairs(grid);
+  std::sort(pairs.begin(), pairs.end());
+  for (std::size_t i = 0; i < pairs.size(); ++i)
+  {
+    if (i == 0 || pairs[i].first != pairs[i - 1].first)
+    {
+      groups.push_back({ pairs[i].first });
+    }
+    groups.back().push_back(pairs[i].second);
+  }
+  return groups;
+}
+
+template std::vector<std::vector<vtkIdType>> FindCoincidentPoints<float>(
+  const float*, vtkIdType, const std::vector<vtkIdType>&, double);
+template std::vector<std::vector<vtkIdType>> FindCoincidentPoints<double>(
+  const double*, vtkIdType, const std::vector<vtkIdType>&, double);
+} // namespace planetshading
