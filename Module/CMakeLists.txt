@@ -48,18 +48,19 @@ endif ()
 vtk_module_add_module(PlanetShading::PlanetShading ${planetshading_force_static}
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereModel.cxx PlanetAtmosphereUniforms.cxx
-                  PlanetCoincidentPoints.cxx PlanetDensityMap.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetSeamCutter.cxx
-                  PlanetTriangleList.cxx
-                  PlanetZeroedMemory.cxx
+                  PlanetCoincidentPoints.cxx PlanetDensityMap.cxx PlanetFrameBuilder.cxx
+                  PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetMirrorSplit.cxx
+                  PlanetSeamCutter.cxx PlanetSeamWeld.cxx PlanetTangentRepair.cxx
+                  PlanetTriangleList.cxx PlanetZeroedMemory.cxx
   PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereModel.h PlanetAtmosphereUniforms.h
-                  PlanetCoincidentPoints.h PlanetDensityMap.h PlanetLayerPack.h PlanetLayerShading.h PlanetSeamCutter.h
-                  PlanetTangentMath.h
-                  PlanetTriangleList.h
-                  PlanetZeroedMemory.h)
+                  PlanetCoincidentPoints.h PlanetDensityMap.h PlanetFrameBuilder.h
+                  PlanetLayerPack.h PlanetLayerShading.h PlanetSeamCutter.h PlanetTangentMath.h
+                  PlanetTriangleList.h PlanetZeroedMemory.h)
 
 # sqrt() as one instruction in the tangent maths (errno is never read).
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(vtkTangentSpaceFilter.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+  set_source_files_properties(vtkTangentSpaceFilter.cxx PlanetFrameBuilder.cxx PlanetMirrorSplit.cxx
+    PlanetSeamWeld.cxx PlanetTangentRepair.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 endif ()
 
 # GLM is header-only and used only inside the .cxx files.

@@ -1,0 +1,348 @@
+// vtkTangentSpaceFilter's frame builder: one execution's per-point sums,
+// normals, tangents and repairs, for points, texture coordinates and normals
+// of value type float or double (a private unit of the module).
+//
+// The class is declared here with the per-triangle maths and the per-point
+// output, which the hot loops inline; its steps are defined by concern in
+// PlanetFrameBuilder.cxx (the sums, normals and tangents),
+// PlanetMirrorSplit.cxx (points whose triangles disagree on handedness),
+// PlanetSeamWeld.cxx (one frame across a seam) and PlanetTangentRepair.cxx
+// (points left without a tangent), each instantiated for the eight type
+// combinations of PLANET_FOR_EACH_FRAME_BUILDER.
+#ifndef PlanetFrameBuilder_h
+#define PlanetFrameBuilder_h
+
+#include "PlanetTangentMath.h"
+#include "PlanetTriangleList.h"
+#include "PlanetZeroedMemory.h"
+
+#include "vtkTangentSpaceFilter.h" // for the weighting modes
+#include "vtkType.h"
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace planetshading
+{
+// Relative tolerances: every test compares a quantity with the magnitudes it
+// was computed from, so the result does not depend on the mesh's scale.
+constexpr double kDegenerateRelative = 1e-10;
+// Seam welding: normals within 30 degrees, tangents within 45 degrees.
+const double kWeldNormalCos = std::cos(30.0 * M_PI / 180.0);
+const double kWeldTangentCos = std::cos(45.0 * M_PI / 180.0);
+// Positions closer than this fraction of the bounding-box diagonal coincide.
+constexpr double kWeldPositionRelative = 1e-7;
+
+// Per output point flags (Flags): what had to be repaired.
+enum RepairFlags : std::uint8_t
+{
+  NORMAL_REPAIRED = 1,
+  TANGENT_FROM_NEIGHBORS = 2,
+  TANGENT_DEFAULT = 4,
+  // No usable tangent after the sums: to be repaired.
+  TANGENT_MISSING = 32
+};
+
+// Signs of the used triangles a point has seen (Frame::Seen): both = mirrored
+// uv there.
+enum SeenSigns : std::uint32_t
+{
+  SEEN_POSITIVE = 1,
+  SEEN_NEGATIVE = 2
+};
+
+/// What one triangle contributes to its corners.
+struct TriangleFrame
+{
+  enum Status : std::uint8_t
+  {
+    USED,
+    DEGENERATE,
+    NON_FINITE
+  };
+  dvec3 T, FaceNormal; // FaceNormal = E1 x E2 (twice the area)
+  double CornerWeight[3];
+  double TanLength; // |T| before the corner weights
+  int Sign;         // handedness relative to the vertex normals, 0 when not USED
+  Status State;
+};
+
+/// Counts of one execution.
+struct Counts
+{
+  vtkIdType Skipped = 0, NonFinite = 0, FromNeighbors = 0, Default = 0, RepairedNormals = 0,
+            Split = 0, Welded = 0;
+};
+
+/// One execution, for points, texture coordinates and normals of value types
+/// PT, UT and NT (float or double).
+template <typename PT, typename UT, typename NT>
+class TangentSpaceBuilder
+{
+public:
+  TangentSpaceBuilder(const PT* p, const UT* uv, int uvStride, const NT* normals,
+                      vtkIdType numPoints, const TriangleList& tris, int weighting)
+    : P(p)
+    , UV(uv)
+    , UVStride(uvStride)
+    , InN(normals)
+    , NumInputPoints(numPoints)
+    , Tris(tris)
+    , Weighting(weighting)
+  {
+  }
+
+  void SplitMirroredPoints();
+  void Accumulate();
+  bool HasMirroredPoints() const
+  {
+    for (std::size_t v = 0; v < F.size(); ++v)
+    {
+      if (F[v].Seen == (SEEN_POSITIVE | SEEN_NEGATIVE))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+  void FindCoincidentPoints();
+  void WeldNormals();
+  void ComputeNormals();
+  void WeldTangents();
+  /// Where the frames go: Binormals and Normals may be null (not wanted).
+  struct Output
+  {
+    float* Tangents;
+    int TangentComponents;
+    float* Binormals;
+    float* Normals;
+  };
+  void ComputeTangents(const Output& out);
+  void RepairTangents(const Output& out);
+
+  vtkIdType NumberOfOutputPoints() const
+  {
+    return NumInputPoints + static_cast<vtkIdType>(SplitSource.size());
+  }
+  vtkIdType SourceOf(vtkIdType v) const
+  {
+    return v < NumInputPoints ? v : SplitSource[v - NumInputPoints];
+  }
+  bool IsMirroredFace(vtkIdType face) const { return !FaceSide.empty() && FaceSide[face] < 0; }
+  vtkIdType CopyOf(vtkIdType v) const { return SplitCopy.empty() ? -1 : SplitCopy[v]; }
+  vtkIdType UsedTriangles() const { return Tris.Count - C.Skipped; }
+  const Counts& GetCounts() const { return C; }
+  vtkIdType CountRepairedNormals() const
+  {
+    vtkIdType n = 0;
+    for (std::size_t v = 0; v < Flags.size(); ++v)
+    {
+      n += (Flags[v] & NORMAL_REPAIRED) != 0;
+    }
+    return n;
+  }
+
+private:
+  dvec3 Position(vtkIdType i) const { return dvec3(P[3 * i], P[3 * i + 1], P[3 * i + 2]); }
+  dvec2 TCoord(vtkIdType i) const { return dvec2(UV[UVStride * i], UV[UVStride * i + 1]); }
+  dvec3 InputNormal(vtkIdType i) const { return dvec3(InN[3 * i], InN[3 * i + 1], InN[3 * i + 2]); }
+  vtkIdType Corner(vtkIdType t, int k) const
+  {
+    const vtkIdType v = Tris.Corners[3 * t + k];
+    if (!SplitCopy.empty() && SplitCopy[v] >= 0 && FaceSide[Tris.FaceOf(t)] < 0)
+    {
+      return SplitCopy[v];
+    }
+    return v;
+  }
+  TriangleFrame FrameOf(vtkIdType t, bool withTangents) const;
+  void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
+                       const dvec2& d2, double det, double nn) const;
+
+  const PT* P;
+  const UT* UV;
+  int UVStride;
+  const NT* InN; // null without input normals
+  vtkIdType NumInputPoints;
+  const TriangleList& Tris;
+  int Weighting;
+
+  std::vector<std::int8_t> FaceSide;  // per face: -1 mirrored, +1 (only when splitting)
+  std::vector<vtkIdType> SplitCopy;   // per input point: its mirrored copy, or -1
+  std::vector<vtkIdType> SplitSource; // per copy: the input point it copies
+  /// The unit normal of output point v (the input's, or the repaired one).
+  dvec3 NormalOf(vtkIdType v) const
+  {
+    return N.size() ? N[v] : SafeNormalize(InputNormal(SourceOf(v)));
+  }
+  void SumFaceNormals();
+  void WritePoint(vtkIdType v, const dvec3& nv, const Output& out) const;
+
+  // Per output point: the weighted tangent sum, later the unit tangent. 40
+  // bytes: these arrays are larger than the caches, and on a virtual machine
+  // zeroing fresh pages costs as much as the maths.
+  struct Frame
+  {
+    dvec3 T;
+    double TanLength;   // sum of |contribution|: detects cancellation
+    float SignSum;      // handedness of the triangles, weighted
+    std::uint32_t Seen; // SeenSigns, next to the sums: the triangle loop
+                        // writes one cache line per corner
+  };
+  ZeroedArray<Frame> F;
+  // Per output point: face-normal sums, then unit normals. Empty while the
+  // input's normals are all usable (NormalOf reads them directly).
+  ZeroedArray<dvec3> N;
+  ZeroedArray<std::uint8_t> Flags;
+  std::vector<std::vector<vtkIdType>> Coincident; // groups of >= 2 points
+  Counts C;
+};
+
+template <typename PT, typename UT, typename NT>
+PLANET_INLINE TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t,
+                                                                     bool withTangents) const
+{
+  TriangleFrame f{ dvec3(0.0), dvec3(0.0), { 1.0, 1.0, 1.0 }, 0.0, 0, TriangleFrame::NON_FINITE };
+  const vtkIdType* c = Tris.Corners + 3 * t;
+  const dvec3 p0 = Position(c[0]), p1 = Position(c[1]), p2 = Position(c[2]);
+  const dvec2 t0 = TCoord(c[0]), t1 = TCoord(c[1]), t2 = TCoord(c[2]);
+  // x - x is 0 for finite x and NaN for NaN or Inf: one test for all inputs.
+  const dvec3 pz = (p0 - p0) + (p1 - p1) + (p2 - p2);
+  const dvec2 tz = (t0 - t0) + (t1 - t1) + (t2 - t2);
+  if (!std::isfinite(pz.x + pz.y + pz.z + tz.x + tz.y))
+  {
+    return f;
+  }
+  const dvec3 e1 = p1 - p0, e2 = p2 - p0;
+  const dvec3 n = glm::cross(e1, e2);
+  if (!IsFinite(n))
+  {
+    return f; // finite coordinates near DBL_MAX can still overflow
+  }
+  double facing = 1.0;
+  if (InN)
+  {
+    const dvec3 normalSum = InputNormal(c[0]) + InputNormal(c[1]) + InputNormal(c[2]);
+    if (!IsFinite(normalSum))
+    {
+      return f;
+    }
+    facing = glm::dot(normalSum, n);
+  }
+  f.State = TriangleFrame::DEGENERATE;
+  // |n| > r |e1| |e2|, squared: no square root for the Uniform weights.
+  const double nn = glm::dot(n, n);
+  if (!(nn > kDegenerateRelative * kDegenerateRelative * (glm::dot(e1, e1) * glm::dot(e2, e2))))
+  {
+    return f; // zero area: collinear or repeated points
+  }
+  f.FaceNormal = n;
+  const dvec2 d1 = t1 - t0, d2 = t2 - t0;
+  const double det = d1.x * d2.y - d1.y * d2.x;
+  const double detScale = std::abs(d1.x * d2.y) + std::abs(d1.y * d2.x);
+  if (!(std::abs(det) > kDegenerateRelative * detScale))
+  {
+    return f; // collinear or repeated uv
+  }
+  // T x B = (E1 x E2) / det: the frame is mirrored relative to the winding when
+  // det < 0, and relative to the vertex normals when they point the other way.
+  f.Sign = (det > 0) == (facing >= 0) ? 1 : -1;
+  f.State = TriangleFrame::USED;
+  if (!withTangents)
+  {
+    return f;
+  }
+  WeightedTangent(f, e1, e2, d1, d2, det, nn);
+  return f;
+}
+
+/// The triangle's tangent with its weights (f is USED), or NON_FINITE when
+/// the tangent overflows.
+template <typename PT, typename UT, typename NT>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WeightedTangent(
+  TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1, const dvec2& d2, double det,
+  double nn) const
+{
+  // Only T is summed: the binormal's direction follows from N, T and the
+  // handedness (Sign), so B = (d1.x E2 - d2.x E1) / det is never formed.
+  dvec3 tan = (d2.y * e1 - d1.y * e2) * (1.0 / det);
+  if (!IsFinite(tan))
+  {
+    f.State = TriangleFrame::NON_FINITE;
+    f.Sign = 0;
+    return;
+  }
+  switch (Weighting)
+  {
+    case vtkTangentSpaceFilter::UNIFORM:
+      f.TanLength = std::sqrt(glm::dot(tan, tan));
+      break;
+    case vtkTangentSpaceFilter::AREA:
+      f.TanLength = 0.5 * std::sqrt(nn);
+      tan = SafeNormalize(tan) * f.TanLength;
+      break;
+    default:
+    {
+      const double area2 = std::sqrt(nn);
+      tan = SafeNormalize(tan);
+      f.TanLength = 1.0;
+      // The angle between edges a and b is atan2(|a x b|, a.b), and |a x b| is
+      // twice the area for every pair of the triangle's edges.
+      // The third angle is what the other two leave of pi.
+      const dvec3 e12 = e2 - e1;
+      f.CornerWeight[0] = AngleFromSinCos(area2, glm::dot(e1, e2));
+      f.CornerWeight[1] = AngleFromSinCos(area2, -glm::dot(e1, e12));
+      f.CornerWeight[2] = std::max(0.0, M_PI - f.CornerWeight[0] - f.CornerWeight[1]);
+      break;
+    }
+  }
+  f.T = tan;
+}
+
+template <typename PT, typename UT, typename NT>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WritePoint(vtkIdType v, const dvec3& nv,
+                                                               const Output& out) const
+{
+  const dvec3& t = F[v].T;
+  // Handedness: the weighted vote of the triangles' signs (one sign after
+  // splitting mirrored points).
+  const double w = F[v].SignSum < 0 ? -1.0 : 1.0;
+  float* tangent = out.Tangents + v * out.TangentComponents;
+  tangent[0] = static_cast<float>(t.x);
+  tangent[1] = static_cast<float>(t.y);
+  tangent[2] = static_cast<float>(t.z);
+  if (out.TangentComponents == 4)
+  {
+    tangent[3] = static_cast<float>(w);
+  }
+  if (out.Binormals)
+  {
+    const dvec3 b = w * glm::cross(nv, t);
+    out.Binormals[3 * v] = static_cast<float>(b.x);
+    out.Binormals[3 * v + 1] = static_cast<float>(b.y);
+    out.Binormals[3 * v + 2] = static_cast<float>(b.z);
+  }
+  if (out.Normals)
+  {
+    out.Normals[3 * v] = static_cast<float>(nv.x);
+    out.Normals[3 * v + 1] = static_cast<float>(nv.y);
+    out.Normals[3 * v + 2] = static_cast<float>(nv.z);
+  }
+}
+
+/// The builders the filter uses: X(points, texture coordinates, normals).
+#define PLANET_FOR_EACH_FRAME_BUILDER(X)                                                            \
+  X(float, float, float)                                                                           \
+  X(float, float, double)                                                                          \
+  X(float, double, float)                                                                          \
+  X(float, double, double)                                                                         \
+  X(double, float, float)                                                                          \
+  X(double, float, double)                                                                         \
+  X(double, double, float)                                                                         \
+  X(double, double, double)
+} // namespace planetshading
+
+#endif

@@ -1,0 +1,74 @@
+// Points left without a tangent take their neighbours' mean tangent on
+// their own tangent plane, else a default perpendicular (PlanetFrameBuilder.h).
+#include "PlanetFrameBuilder.h"
+
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace planetshading
+{
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::RepairTangents(const Output& out)
+{
+  const vtkIdType n = NumberOfOutputPoints();
+  std::vector<vtkIdType> missing; // in point order: binary search finds a slot
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    if (Flags[v] & TANGENT_MISSING)
+    {
+      missing.push_back(v);
+    }
+  }
+  if (missing.empty())
+  {
+    return;
+  }
+  auto slotOf = [&](vtkIdType v)
+  { return std::lower_bound(missing.begin(), missing.end(), v) - missing.begin(); };
+  // Every triangle, skipped ones included, links its corners as neighbours.
+  std::vector<dvec3> fromNeighbors(missing.size(), dvec3(0.0));
+  for (vtkIdType t = 0; t < Tris.Count; ++t)
+  {
+    const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
+    if (!((Flags[c[0]] | Flags[c[1]] | Flags[c[2]]) & TANGENT_MISSING))
+    {
+      continue;
+    }
+    const dvec3 sum = F[c[0]].T + F[c[1]].T + F[c[2]].T; // missing ones are 0
+    for (int k = 0; k < 3; ++k)
+    {
+      if (Flags[c[k]] & TANGENT_MISSING)
+      {
+        fromNeighbors[slotOf(c[k])] += sum;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < missing.size(); ++i)
+  {
+    const vtkIdType v = missing[i];
+    const dvec3 nv = NormalOf(v);
+    F[v].T = OrthogonalTangent(fromNeighbors[i], nv);
+    if (F[v].T != dvec3(0.0))
+    {
+      Flags[v] |= TANGENT_FROM_NEIGHBORS;
+      ++C.FromNeighbors;
+    }
+    else
+    {
+      F[v].T = PerpendicularTo(nv);
+      Flags[v] |= TANGENT_DEFAULT;
+      ++C.Default;
+    }
+    WritePoint(v, nv, out);
+  }
+}
+
+#define PLANET_INSTANTIATE(P, U, N) \
+  template void TangentSpaceBuilder<P, U, N>::RepairTangents(const Output&);
+PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
+#undef PLANET_INSTANTIATE
+} // namespace planetshading
