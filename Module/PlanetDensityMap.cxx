@@ -1,5 +1,7 @@
 #include "PlanetDensityMap.h"
 
+#include "PlanetLayerPack.h" // CopySampling
+
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindow.h"
@@ -35,11 +37,7 @@ vtkTexture* DensityMap::Update(vtkTexture* texture, Source source)
   }
   // Linear data, sampled as the source is.
   this->Map->SetUseSRGBColorSpace(false);
-  this->Map->SetInterpolate(texture->GetInterpolate());
-  this->Map->SetMipmap(texture->GetMipmap());
-  this->Map->SetRepeat(texture->GetRepeat());
-  this->Map->SetEdgeClamp(texture->GetEdgeClamp());
-  this->Map->SetMaximumAnisotropicFiltering(texture->GetMaximumAnisotropicFiltering());
+  CopySampling(texture, this->Map);
   this->BuiltAt = this->Map->GetMTime();
   return this->Map;
 }

@@ -25,6 +25,16 @@ vtkMTimeType ChangedAt(vtkTexture* texture)
 } // namespace
 
 //------------------------------------------------------------------------------
+void CopySampling(vtkTexture* from, vtkTexture* to)
+{
+  to->SetInterpolate(from->GetInterpolate());
+  to->SetMipmap(from->GetMipmap());
+  to->SetRepeat(from->GetRepeat());
+  to->SetEdgeClamp(from->GetEdgeClamp());
+  to->SetMaximumAnisotropicFiltering(from->GetMaximumAnisotropicFiltering());
+}
+
+//------------------------------------------------------------------------------
 vtkTexture* LayerPack::Update(vtkTexture* colour, vtkTexture* mask, std::string& why)
 {
   vtkImageData* c = colour ? colour->GetInput() : nullptr;
@@ -73,11 +83,7 @@ vtkTexture* LayerPack::Update(vtkTexture* colour, vtkTexture* mask, std::string&
   }
   // Sampled as the colour layer is (sRGB colour, linear alpha).
   this->Packed->SetUseSRGBColorSpace(colour->GetUseSRGBColorSpace());
-  this->Packed->SetInterpolate(colour->GetInterpolate());
-  this->Packed->SetMipmap(colour->GetMipmap());
-  this->Packed->SetRepeat(colour->GetRepeat());
-  this->Packed->SetEdgeClamp(colour->GetEdgeClamp());
-  this->Packed->SetMaximumAnisotropicFiltering(colour->GetMaximumAnisotropicFiltering());
+  CopySampling(colour, this->Packed);
   this->BuiltAt = this->Packed->GetMTime();
   return this->Packed;
 }

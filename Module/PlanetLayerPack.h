@@ -23,6 +23,10 @@ class vtkWindow;
 
 namespace planetshading
 {
+/// Gives `to` the sampling of `from` (interpolation, mipmaps, wrapping,
+/// anisotropy), for a texture made from another's image.
+void CopySampling(vtkTexture* from, vtkTexture* to);
+
 class LayerPack
 {
 public:

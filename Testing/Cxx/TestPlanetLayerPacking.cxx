@@ -109,6 +109,13 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   Expect(shadowWorst <= 1, "shadows from the density map = shadows from the mask, within 1 level");
   Expect(planet_test::MaxDifference(shadowsPacked, changed, 8) > 8,
          "the shadows show (the picture differs from the one without them)");
+  std::fill(m, m + dims[0] * dims[1], 255); // the mask changed again: the map is remade
+  earth.Mask->Modified();
+  auto denseUnpacked = earth.Draw(false);
+  auto densePacked = earth.Draw(true);
+  Expect(planet_test::MaxDifference(densePacked, shadowsPacked, 8) > 8 &&
+           planet_test::MaxDifference(densePacked, denseUnpacked, 1) <= 1,
+         "a changed mask remakes the shadows' density map (as unpacked draws it)");
   earth.Mapper->SetCloudShadowStrength(0.0);
 
   // 4. What cannot be packed without loss stays separate.
