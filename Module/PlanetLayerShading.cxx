@@ -117,18 +117,11 @@ std::string FirstProblem(const std::vector<vtkPolyData*>& meshes, Check check)
   return first.empty() ? first : first + BlockCount(failing, meshes.size());
 }
 
-/// The warning when the meshes' radius is not the atmosphere's ModelRadius (or empty).
-std::string CheckAtmosphereRadius(vtkPlanetAtmosphere* atmosphere,
-                                  const std::vector<vtkPolyData*>& meshes)
+/// The warning when the planet's radius (half the largest extent of its
+/// bounds) is not the atmosphere's ModelRadius (or empty).
+std::string CheckAtmosphereRadius(vtkPlanetAtmosphere* atmosphere, const double bounds[6])
 {
-  vtkBoundingBox box;
-  for (vtkPolyData* mesh : meshes)
-  {
-    if (mesh->GetNumberOfPoints() > 0)
-    {
-      box.AddBounds(mesh->GetBounds());
-    }
-  }
+  const vtkBoundingBox box(bounds);
   if (!atmosphere || !box.IsValid())
   {
     return std::string();
@@ -273,7 +266,8 @@ LayerShading::~LayerShading() = default;
 
 //------------------------------------------------------------------------------
 int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
-                         const std::vector<vtkPolyData*>& meshes, vtkObject* reporter)
+                         const std::vector<vtkPolyData*>& meshes, const double bounds[6],
+                         vtkObject* reporter)
 {
   vtkTexture* textures[kLayers];
   std::string warning;
@@ -345,7 +339,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
       ": the vertex normal is used. Run vtkTangentSpaceFilter on the mesh first.";
     used[Layers::NORMAL_MAP] = false;
   }
-  const std::string radiusWarning = CheckAtmosphereRadius(settings->GetAtmosphere(), meshes);
+  const std::string radiusWarning = CheckAtmosphereRadius(settings->GetAtmosphere(), bounds);
   if (!radiusWarning.empty())
   {
     warning = radiusWarning;

@@ -48,12 +48,14 @@ public:
   /**
    * Finds this render's layers from the property's textures and the meshes
    * to be drawn (all must have what a layer needs), sets the textures' colour
-   * space, packs masks, and sets up the composer. Warns through `reporter`,
-   * once per distinct warning. Returns the tangent attributes the meshes
-   * should upload: 0 none, 3 tangents + binormals, 4 tangents with handedness.
+   * space, packs masks, and sets up the composer. `bounds` are the whole
+   * planet's (for the atmosphere's radius check: a composite's blocks may be
+   * drawn by several helpers). Warns through `reporter`, once per distinct
+   * warning. Returns the tangent attributes the meshes should upload: 0 none,
+   * 3 tangents + binormals, 4 tangents with handedness.
    */
   int Update(vtkPlanetMapper* settings, vtkProperty* property,
-             const std::vector<vtkPolyData*>& meshes, vtkObject* reporter);
+             const std::vector<vtkPolyData*>& meshes, const double bounds[6], vtkObject* reporter);
 
   ///@{
   /// Binds / unbinds this render's packed textures (the property binds its own).

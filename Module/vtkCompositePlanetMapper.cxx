@@ -3,6 +3,8 @@
 #include "PlanetLayerShading.h"
 
 #include "vtkActor.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
@@ -46,10 +48,27 @@ protected:
     return meshes;
   }
 
+  /// The bounds of all the parent's blocks: the whole planet, whatever group this helper draws.
+  void GetPlanetBounds(double bounds[6]) const
+  {
+    vtkMath::UninitializeBounds(bounds);
+    vtkDataObject* input = this->Parent->GetInputDataObject(0, 0);
+    if (auto* composite = vtkCompositeDataSet::SafeDownCast(input))
+    {
+      composite->GetBounds(bounds);
+    }
+    else if (auto* mesh = vtkPolyData::SafeDownCast(input))
+    {
+      mesh->GetBounds(bounds);
+    }
+  }
+
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override
   {
-    const int frames =
-      this->Shading.Update(this->GetSettings(), act->GetProperty(), this->GetMeshes(), this->Parent);
+    double bounds[6];
+    this->GetPlanetBounds(bounds);
+    const int frames = this->Shading.Update(this->GetSettings(), act->GetProperty(),
+                                            this->GetMeshes(), bounds, this->Parent);
     if (frames != this->Frames)
     {
       this->Frames = frames;

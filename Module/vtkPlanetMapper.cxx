@@ -4,6 +4,7 @@
 
 #include "vtkActor.h"
 #include "vtkCompositeDataSet.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkPlanetAtmosphere.h"
@@ -252,11 +253,15 @@ void vtkPlanetMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
   vtkPolyData* input = this->GetInput();
   std::vector<vtkPolyData*> meshes;
+  double bounds[6];
+  vtkMath::UninitializeBounds(bounds);
   if (input)
   {
     meshes.push_back(input);
+    input->GetBounds(bounds);
   }
-  this->UpdateTangentAttributes(this->Shading->Update(this, act->GetProperty(), meshes, this));
+  this->UpdateTangentAttributes(
+    this->Shading->Update(this, act->GetProperty(), meshes, bounds, this));
   // The property loads and binds its own textures; the packs are ours.
   this->Shading->RenderPacks(ren);
   this->Superclass::RenderPiece(ren, act);

@@ -22,7 +22,6 @@ vtkPlanetRepresentation::vtkPlanetRepresentation()
   this->Mapper = mapper;
   this->LODMapper = lod;
   this->SetupDefaults();
-  this->Air->SetEarthPreset();
 }
 
 vtkPlanetRepresentation::~vtkPlanetRepresentation() = default;
@@ -153,9 +152,8 @@ void vtkPlanetRepresentation::SetPackLayers(int pack)
 //------------------------------------------------------------------------------
 void vtkPlanetRepresentation::SetAtmosphere(int preset)
 {
-  const double radius = this->Air->GetModelRadius();
-  const double exposure = this->Air->GetExposure();
   this->AtmospherePreset = preset;
+  // The presets set the physics only: the model radius and exposure stay.
   if (preset == MARS_ATMOSPHERE)
   {
     this->Air->SetMarsPreset();
@@ -164,8 +162,6 @@ void vtkPlanetRepresentation::SetAtmosphere(int preset)
   {
     this->Air->SetEarthPreset();
   }
-  this->Air->SetModelRadius(radius); // the presets set physics, not the scene's scale
-  this->Air->SetExposure(exposure);
   this->GetPlanetMapper()->SetAtmosphere(preset == NO_ATMOSPHERE ? nullptr : this->Air.Get());
   this->Modified();
 }

@@ -37,9 +37,13 @@ def images_match(test_png, valid_png):
     return testing.RegressionTest(reader, THRESHOLD) == vtkTesting.PASSED
 
 
+def keys_of(table):
+    """A point's position and texture coordinates, rounded to 1e-7: the same point in two runs."""
+    return [tuple(k) for k in numpy.round(table[:, :5] * 1e7).astype(numpy.int64)]
+
+
 def frames_by_key(table):
-    keys = numpy.round(table[:, :5] * 1e7).astype(numpy.int64)
-    return {tuple(k): row for k, row in zip(keys, table[:, 5:14])}
+    return dict(zip(keys_of(table), table[:, 5:14]))
 
 
 def main(argv):
@@ -60,17 +64,17 @@ def main(argv):
         print(f"{name}: {len(table)} points gathered, per rank {per_rank}")
         check(all(n > 0 for n in per_rank) and sum(per_rank) == len(table),
               f"{name}: the data is split across the {ranks} ranks")
-        keys = numpy.round(table[:, :5] * 1e7).astype(numpy.int64)
+        keys = keys_of(table)
         missing, worst = 0, 0.0
         for key, frame in zip(keys, table[:, 5:14]):
-            reference = serial.get(tuple(key))
+            reference = serial.get(key)
             if reference is None:
                 missing += 1
                 continue
             worst = max(worst, float(numpy.max(numpy.abs(frame - reference))))
         print(f"{name}: {missing} points without a serial counterpart, "
               f"largest frame difference {worst:.3g}")
-        covered = len({tuple(k) for k in keys})
+        covered = len(set(keys))
         print(f"{name}: the owned points cover {covered} of the serial run's {len(serial)} keys")
         check(covered == len(serial), f"{name}: every serial point is owned by one of the ranks")
         check(missing == 0 and worst <= 1e-6,
