@@ -110,25 +110,27 @@ private:
   dvec3 Origin{ 0.0 };
 };
 
-/// (first point of the cell, later point) for every point that finds its cell taken.
+/// (first point of the cell, later point) for every one of the points that
+/// finds its cell taken; the points are those of `among`, or all.
 template <typename PT>
-std::vector<std::pair<vtkIdType, vtkIdType>> SameCellPairs(const Grid<PT>& grid)
+std::vector<std::pair<vtkIdType, vtkIdType>> SameCellPairs(const Grid<PT>& grid,
+                                                             const std::vector<vtkIdType>* among)
 {
-  const vtkIdType n = grid.Size();
+  const vtkIdType n = among ? static_cast<vtkIdType>(among->size()) : grid.Size();
+  auto point = [among](vtkIdType i) { return among ? (*among)[i] : i; };
   std::size_t size = 1;
   while (size < static_cast<std::size_t>(2 * n))
   {
     size <<= 1;
   }
-  // Slots hold a tag (high hash bits) and point + 1 (0 = empty), in huge
-  // pages: the table is larger than the caches, and the tag avoids reading the
-  // stored point's position on most collisions.
+  // Slots hold a tag (high hash bits) and point + 1 (0 = empty): the tag
+  // avoids reading the stored point's position on most collisions.
   struct Slot
   {
     std::uint32_t Tag;
     std::uint32_t Point1;
   };
-  const bool small = n < (vtkIdType(1) << 32) - 1;
+  const bool small = grid.Size() < (vtkIdType(1) << 32) - 1;
   ZeroedArray<Slot> slots(small ? size : 0);
   std::vector<vtkIdType> wide(small ? 0 : size, -1); // more than 4G points
   std::vector<std::pair<vtkIdType, vtkIdType>> pairs;
@@ -137,51 +139,52 @@ std::vector<std::pair<vtkIdType, vtkIdType>> SameCellPairs(const Grid<PT>& grid)
   vtkSMPTools::For(0, n,
                    [&](vtkIdType begin, vtkIdType end)
                    {
-                     for (vtkIdType v = begin; v < end; ++v)
+                     for (vtkIdType i = begin; i < end; ++i)
                      {
-                       hashes[v] = grid.Hash(v);
+                       hashes[i] = grid.Hash(point(i));
                      }
                    });
   // The table is larger than the caches: fetch the slot a few points ahead.
   constexpr vtkIdType kPrefetchDistance = 16;
-  for (vtkIdType v = 0; v < n; ++v)
+  for (vtkIdType i = 0; i < n; ++i)
   {
 #if defined(__GNUC__) || defined(__clang__)
-    if (small && v + kPrefetchDistance < n)
+    if (small && i + kPrefetchDistance < n)
     {
-      __builtin_prefetch(&slots[(hashes[v + kPrefetchDistance] >> 1) & (size - 1)], 1);
+      __builtin_prefetch(&slots[(hashes[i + kPrefetchDistance] >> 1) & (size - 1)], 1);
     }
 #endif
-    const std::uint64_t h = hashes[v];
+    const std::uint64_t h = hashes[i];
     if (h == 0)
     {
       continue;
     }
+    const vtkIdType v = point(i);
     const std::uint32_t tag = static_cast<std::uint32_t>(h >> 32);
-    for (std::size_t i = (h >> 1) & (size - 1);; i = (i + 1) & (size - 1))
+    for (std::size_t s = (h >> 1) & (size - 1);; s = (s + 1) & (size - 1))
     {
       vtkIdType other;
       if (small)
       {
-        if (slots[i].Point1 == 0)
+        if (slots[s].Point1 == 0)
         {
-          slots[i] = { tag, static_cast<std::uint32_t>(v + 1) };
+          slots[s] = { tag, static_cast<std::uint32_t>(v + 1) };
           break;
         }
-        if (slots[i].Tag != tag)
+        if (slots[s].Tag != tag)
         {
           continue;
         }
-        other = static_cast<vtkIdType>(slots[i].Point1) - 1;
+        other = static_cast<vtkIdType>(slots[s].Point1) - 1;
       }
       else
       {
-        if (wide[i] < 0)
+        if (wide[s] < 0)
         {
-          wide[i] = v;
+          wide[s] = v;
           break;
         }
-        other = wide[i];
+        other = wide[s];
       }
       if (grid.SameCell(v, other))
       {
@@ -198,7 +201,8 @@ std::vector<std::pair<vtkIdType, vtkIdType>> SameCellPairs(const Grid<PT>& grid)
 template <typename PT>
 std::vector<std::vector<vtkIdType>> FindCoincidentPoints(const PT* xyz, vtkIdType numInput,
                                                          const std::vector<vtkIdType>& copies,
-                                                         double relativeCell)
+                                                         double relativeCell,
+                                                         const std::vector<vtkIdType>* among)
 {
   std::vector<std::vector<vtkIdType>> groups;
   Grid<PT> grid(xyz, numInput, copies);
@@ -206,7 +210,7 @@ std::vector<std::vector<vtkIdType>> FindCoincidentPoints(const PT* xyz, vtkIdTyp
   {
     return groups;
   }
-  std::vector<std::pair<vtkIdType, vtkIdType>> pairs = SameCellPairs(grid);
+  std::vector<std::pair<vtkIdType, vtkIdType>> pairs = SameCellPairs(grid, among);
   std::sort(pairs.begin(), pairs.end());
   for (std::size_t i = 0; i < pairs.size(); ++i)
   {
@@ -220,7 +224,7 @@ std::vector<std::vector<vtkIdType>> FindCoincidentPoints(const PT* xyz, vtkIdTyp
 }
 
 template std::vector<std::vector<vtkIdType>> FindCoincidentPoints<float>(
-  const float*, vtkIdType, const std::vector<vtkIdType>&, double);
+  const float*, vtkIdType, const std::vector<vtkIdType>&, double, const std::vector<vtkIdType>*);
 template std::vector<std::vector<vtkIdType>> FindCoincidentPoints<double>(
-  const double*, vtkIdType, const std::vector<vtkIdType>&, double);
+  const double*, vtkIdType, const std::vector<vtkIdType>&, double, const std::vector<vtkIdType>*);
 } // namespace planetshading

@@ -22,12 +22,15 @@ namespace planetshading
  * point) of coincident points among `numInput` points at `xyz` (3 values each)
  * followed by copies: point numInput + i is at the position of point
  * copies[i]. Points with a NaN or Inf coordinate coincide with nothing.
- * Instantiated for float and double positions.
+ * `among`, when given, restricts the search to those points (ascending ids);
+ * the grid still fits the bounding box of all input points, so the groups
+ * are those of the whole search restricted to them. Instantiated for float
+ * and double positions.
  */
 template <typename PT>
-std::vector<std::vector<vtkIdType>> FindCoincidentPoints(const PT* xyz, vtkIdType numInput,
-                                                         const std::vector<vtkIdType>& copies,
-                                                         double relativeCell);
+std::vector<std::vector<vtkIdType>> FindCoincidentPoints(
+  const PT* xyz, vtkIdType numInput, const std::vector<vtkIdType>& copies, double relativeCell,
+  const std::vector<vtkIdType>* among = nullptr);
 } // namespace planetshading
 
 #endif

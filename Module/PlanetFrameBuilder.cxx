@@ -29,7 +29,8 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
                      for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
                      {
                        const vtkIdType lo = n * chunk / chunks, hi = n * (chunk + 1) / chunks;
-                       Counts& counts = chunkCounts[chunk];
+                       // Counted locally: the chunks' counts share a cache line.
+                       Counts counts;
                        for (vtkIdType t = 0; t < Tris.Count; ++t)
                        {
                          const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
@@ -40,6 +41,11 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
                            continue;
                          }
                          const TriangleFrame f = FrameOf(t, true);
+                         const std::uint32_t tags[3] = { NeighborTag(c[0]), NeighborTag(c[1]),
+                                                         NeighborTag(c[2]) };
+                         const std::uint32_t sign = f.State != TriangleFrame::USED ? 0
+                           : f.Sign > 0                                           ? SEEN_POSITIVE
+                                                                                  : SEEN_NEGATIVE;
                          for (int k = 0; k < 3; ++k)
                          {
                            if (!in[k])
@@ -50,14 +56,15 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
                            {
                              N[c[k]] += f.FaceNormal;
                            }
-                           if (f.State == TriangleFrame::USED)
+                           Frame& fr = F[c[k]];
+                           // Every triangle counts for the edges, used or not.
+                           fr.Seen = (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
+                           if (sign)
                            {
-                             Frame& fr = F[c[k]];
                              const double w = f.CornerWeight[k];
                              fr.T += w * f.T;
                              fr.TanLength += w * f.TanLength;
                              fr.SignSum += static_cast<float>(w * f.Sign);
-                             fr.Seen |= f.Sign > 0 ? SEEN_POSITIVE : SEEN_NEGATIVE;
                            }
                          }
                          // Each triangle is counted by the chunk that owns its corner 0.
@@ -67,6 +74,7 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
                            counts.NonFinite += f.State == TriangleFrame::NON_FINITE;
                          }
                        }
+                       chunkCounts[chunk] = counts;
                      }
                    });
   C.Skipped = C.NonFinite = 0;

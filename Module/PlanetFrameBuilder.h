@@ -46,13 +46,25 @@ enum RepairFlags : std::uint8_t
   TANGENT_MISSING = 32
 };
 
-// Signs of the used triangles a point has seen (Frame::Seen): both = mirrored
-// uv there.
+// Signs of the used triangles a point has seen (bits 0-1 of Frame::Seen):
+// both = mirrored uv there.
 enum SeenSigns : std::uint32_t
 {
   SEEN_POSITIVE = 1,
-  SEEN_NEGATIVE = 2
+  SEEN_NEGATIVE = 2,
+  SEEN_SIGNS = 3
 };
+
+/// Bits 2-31 of Frame::Seen are the XOR, over the point's triangles, of the
+/// tags of their other two corners. A neighbour joined by an edge of two
+/// triangles cancels out, so the parity is nonzero at a point on an edge of
+/// one triangle (a boundary, such as either side of a seam). The tag is a
+/// bijection of the id's low 30 bits, so two distinct boundary neighbours
+/// never cancel (below 2^30 points).
+PLANET_INLINE std::uint32_t NeighborTag(vtkIdType id)
+{
+  return (static_cast<std::uint32_t>(id) * 0x9E3779B1u) << 2;
+}
 
 /// What one triangle contributes to its corners.
 struct TriangleFrame
@@ -101,7 +113,7 @@ public:
   {
     for (std::size_t v = 0; v < F.size(); ++v)
     {
-      if (F[v].Seen == (SEEN_POSITIVE | SEEN_NEGATIVE))
+      if ((F[v].Seen & SEEN_SIGNS) == SEEN_SIGNS)
       {
         return true;
       }
@@ -189,8 +201,9 @@ private:
     dvec3 T;
     double TanLength;   // sum of |contribution|: detects cancellation
     float SignSum;      // handedness of the triangles, weighted
-    std::uint32_t Seen; // SeenSigns, next to the sums: the triangle loop
-                        // writes one cache line per corner
+    std::uint32_t Seen; // SeenSigns and the edge parity (NeighborTag), next
+                        // to the sums: the triangle loop writes one cache
+                        // line per corner
   };
   ZeroedArray<Frame> F;
   // Per output point: face-normal sums, then unit normals. Empty while the
@@ -293,8 +306,7 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WeightedTangent(
       // twice the area for every pair of the triangle's edges.
       // The third angle is what the other two leave of pi.
       const dvec3 e12 = e2 - e1;
-      f.CornerWeight[0] = AngleFromSinCos(area2, glm::dot(e1, e2));
-      f.CornerWeight[1] = AngleFromSinCos(area2, -glm::dot(e1, e12));
+      AnglesFromSinCos(area2, glm::dot(e1, e2), -glm::dot(e1, e12), f.CornerWeight);
       f.CornerWeight[2] = std::max(0.0, M_PI - f.CornerWeight[0] - f.CornerWeight[1]);
       break;
     }

@@ -16,8 +16,20 @@ namespace planetshading
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
 {
+  // A seam's points lie on edges of one triangle (either side of the cut):
+  // only points with a nonzero edge parity, and those no used triangle
+  // reached (unused, or all their triangles degenerate: welding can give
+  // them a tangent), are searched.
+  std::vector<vtkIdType> candidates;
+  for (std::size_t v = 0; v < F.size(); ++v)
+  {
+    if ((F[v].Seen & ~SEEN_SIGNS) != 0 || (F[v].Seen & SEEN_SIGNS) == 0)
+    {
+      candidates.push_back(static_cast<vtkIdType>(v));
+    }
+  }
   Coincident = planetshading::FindCoincidentPoints(P, NumInputPoints, SplitSource,
-                                                   kWeldPositionRelative);
+                                                   kWeldPositionRelative, &candidates);
 }
 
 // A seam point sees the faces of one side only: share the face normals of
@@ -110,7 +122,7 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
         sum.T += F[v].T;
         sum.SignSum += F[v].SignSum;
         sum.TanLength += F[v].TanLength;
-        sum.Seen |= F[v].Seen;
+        sum.Seen |= F[v].Seen & SEEN_SIGNS;
       }
       for (vtkIdType v : members)
       {

@@ -66,30 +66,53 @@ inline dvec3 SafeNormalizeScaled(const dvec3& v)
   return s / std::sqrt(glm::dot(s, s));
 }
 
-/// atan2(y, x) for y >= 0 (an angle in [0, pi]) to about 1e-7 rad: a minimax
-/// polynomial for atan on [0, 1] (Abramowitz-Stegun style) instead of libm's
-/// atan2, which cost a fifth of the run time. Used only for angle weights,
-/// where such an error is far below what changes a tangent.
-PLANET_INLINE double AngleFromSinCos(double y, double x)
+/// atan(t) for t in [0, 1] to about 1e-7 rad: a minimax polynomial in t^2
+/// (Abramowitz-Stegun style), evaluated by Estrin's scheme (pairs, then pairs
+/// of pairs), which leaves the processor independent products instead of one
+/// long chain of them.
+template <typename T>
+PLANET_INLINE T AtanUnit(T t)
 {
-  const double ax = std::abs(x);
-  const bool steep = y > ax;
-  const double t = steep ? ax / y : (ax > 0 ? y / ax : 0.0);
-  const double t2 = t * t;
-  double a = t *
-    (0.99999932 +
-     t2 *
-       (-0.33329856 +
-        t2 *
-          (0.19946536 +
-           t2 *
-             (-0.13908534 +
-              t2 * (0.09642004 + t2 * (-0.05590988 + t2 * (0.02186123 - t2 * 0.00405404)))))));
-  if (steep)
+  const T t2 = t * t;
+  const T t4 = t2 * t2;
+  const T t8 = t4 * t4;
+  const T p01 = 0.99999932 + t2 * -0.33329856;
+  const T p23 = 0.19946536 + t2 * -0.13908534;
+  const T p45 = 0.09642004 + t2 * -0.05590988;
+  const T p67 = 0.02186123 + t2 * -0.00405404;
+  return t * ((p01 + t4 * p23) + t8 * (p45 + t4 * p67));
+}
+
+/// The angles atan2(y, x0) and atan2(y, x1) for y > 0 (angles in [0, pi]),
+/// to about 1e-7 rad, instead of libm's atan2, which cost a fifth of the run
+/// time: the two corner angles of a triangle share y (twice its area). Used
+/// only for angle weights, where such an error is far below what changes a
+/// tangent. Two lanes of one vector where the compiler has vector types.
+PLANET_INLINE void AnglesFromSinCos(double y, double x0, double x1, double angles[2])
+{
+#if defined(__GNUC__) || defined(__clang__)
+  typedef double Pair __attribute__((vector_size(16)));
+  const Pair x = { x0, x1 };
+  const Pair ax = { std::abs(x0), std::abs(x1) };
+  const Pair yy = { y, y };
+  const auto steep = yy > ax;
+  // y > 0, so the divisor (the larger of y and |x|) is never 0.
+  Pair a = AtanUnit((steep ? ax : yy) / (steep ? yy : ax));
+  a = steep ? 0.5 * M_PI - a : a;
+  a = x < 0.0 ? M_PI - a : a;
+  angles[0] = a[0];
+  angles[1] = a[1];
+#else
+  const double xs[2] = { x0, x1 };
+  for (int i = 0; i < 2; ++i)
   {
-    a = 0.5 * M_PI - a;
+    const double ax = std::abs(xs[i]);
+    const bool steep = y > ax;
+    double a = AtanUnit(steep ? ax / y : y / ax);
+    a = steep ? 0.5 * M_PI - a : a;
+    angles[i] = xs[i] < 0.0 ? M_PI - a : a;
   }
-  return x < 0 ? M_PI - a : a;
+#endif
 }
 
 /// Deterministic unit vector perpendicular to a unit n.

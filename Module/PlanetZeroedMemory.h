@@ -1,12 +1,16 @@
 // Zeroed memory for vtkTangentSpaceFilter's large per-point buffers (a
 // private unit of the module).
 //
-// Large blocks come straight from mmap, zeroed by the kernel and 2 MiB-aligned
-// with transparent huge pages requested: on a virtual machine first-touch page
-// faults otherwise cost more than the tangent maths. Small ones use calloc
-// (recycled by malloc). A 64-byte header records how the block was made, so
-// the memory can be handed to a vtkFloatArray with a free function that only
-// gets the pointer.
+// malloc, then zeroed on all threads: malloc recycles blocks below its mmap
+// threshold (which grows to 32 MiB as large blocks are freed) without page
+// faults, and a fresh page that is written before it is read takes one page
+// fault. (calloc leaves fresh pages unwritten; the sums read them first, so
+// each page was faulted in as the shared zero page, then copied on the first
+// write, with a TLB flush that interrupts every other core of the process:
+// with two threads on a virtual machine that doubled the run time.
+// Transparent huge pages were tried too: a fresh process paid several times
+// more for its first huge pages than for small ones.) The blocks can be
+// handed to a vtkFloatArray with FreeZeroed as its free function.
 #ifndef PlanetZeroedMemory_h
 #define PlanetZeroedMemory_h
 

@@ -131,7 +131,10 @@ public:
    * carry different texture coordinates, such as the seam column of a uv
    * sphere, one tangent frame when their handedness agrees and their own
    * tangents agree within 45 degrees (so the parameter singularity at a pole is
-   * not welded). Default on.
+   * not welded). Default on. A seam's points lie on the mesh's boundary
+   * (edges of one triangle, on either side of the cut), so only boundary
+   * points, and points no usable triangle reaches, are searched: two closed
+   * surfaces that touch at a vertex are not welded there.
    */
   vtkSetMacro(WeldSeams, bool);
   vtkGetMacro(WeldSeams, bool);

@@ -9,11 +9,15 @@
 // - CutPeriodicSeams off: today's behaviour (the seam column split as mirrored);
 // - on a plane whose one quad spans the texture, nothing is cut;
 // - a torus that wraps in u and in v: both seams cut with CutPeriodicSeamsInV;
-// - triangle strips across a seam: not cut, a warning counts them.
+// - triangle strips across a seam: not cut, a warning counts them;
+// - the weld searches boundary points only: a triangle soup (every corner a
+//   point of its own, all on edges of one triangle) gets the shared mesh's
+//   frames, and two coincident closed tori weld only their seams.
 #include "TangentTestUtilities.h"
 #include "vtkIcosphereSource.h"
 #include "vtkTangentSpaceFilter.h"
 
+#include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkSphereSource.h"
@@ -146,6 +150,98 @@ double WidestCell(vtkPolyData* out)
   return widest;
 }
 
+/// MakeTorus with its analytic normals.
+vtkSmartPointer<vtkPolyData> TorusWithNormals(int nu, int nv)
+{
+  auto torus = MakeTorus(nu, nv);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(torus->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < torus->GetNumberOfPoints(); ++i)
+  {
+    const double* p = torus->GetPoint(i);
+    const double a = std::atan2(p[1], p[0]);
+    const Vec ring{ p[0] - std::cos(a), p[1] - std::sin(a), p[2] }; // from the tube's centre
+    const double r = Norm(ring);
+    normals->SetTuple3(i, ring.x / r, ring.y / r, ring.z / r);
+  }
+  torus->GetPointData()->SetNormals(normals);
+  return torus;
+}
+
+/// Every triangle with three points of its own (positions, uv and normals
+/// copied); source[i] is the mesh point that soup point i copies.
+vtkSmartPointer<vtkPolyData> TriangleSoup(vtkPolyData* mesh, std::vector<vtkIdType>& source)
+{
+  auto soup = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  vtkNew<vtkCellArray> polys;
+  soup->GetPointData()->CopyAllocate(mesh->GetPointData());
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    it->GetCurrentCell(npts, ids);
+    vtkIdType own[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      own[k] = pts->InsertNextPoint(mesh->GetPoint(ids[k]));
+      soup->GetPointData()->CopyData(mesh->GetPointData(), ids[k], own[k]);
+      source.push_back(ids[k]);
+    }
+    polys->InsertNextCell(3, own);
+  }
+  soup->SetPoints(pts);
+  soup->SetPolys(polys);
+  return soup;
+}
+
+void CheckWeldSearch()
+{
+  // A soup: every point is on two edges of one triangle.
+  auto torus = TorusWithNormals(48, 24);
+  std::vector<vtkIdType> source;
+  auto soup = TriangleSoup(torus, source);
+  vtkNew<vtkTangentSpaceFilter> shared, separate;
+  shared->SetInputData(torus);
+  shared->Update();
+  separate->SetInputData(soup);
+  separate->Update();
+  double worst = 0.0;
+  vtkDataArray* ts = separate->GetOutput()->GetPointData()->GetTangents();
+  vtkDataArray* tm = shared->GetOutput()->GetPointData()->GetTangents();
+  for (vtkIdType i = 0; i < soup->GetNumberOfPoints(); ++i)
+  {
+    worst = std::max(worst, AngleDeg(Tuple(ts, i), Tuple(tm, source[i])));
+  }
+  std::cout << "  triangle soup of a torus: " << separate->GetNumberOfWeldedPoints() << " of "
+            << soup->GetNumberOfPoints() << " points welded, worst difference from the shared "
+            << "mesh " << worst << " deg\n";
+  tangent_test::Check(separate->GetNumberOfWeldedPoints() == soup->GetNumberOfPoints() &&
+                        worst < 1e-4,
+                      "a triangle soup: every corner welded, the shared mesh's frames");
+
+  // Two coincident closed tori: their interior points touch but are no seam.
+  vtkNew<vtkTangentSpaceFilter> one, two;
+  one->CutPeriodicSeamsInVOn();
+  one->SetInputData(WrappedTorus(48, 24));
+  one->Update();
+  vtkNew<vtkAppendPolyData> both;
+  both->AddInputData(WrappedTorus(48, 24));
+  both->AddInputData(WrappedTorus(48, 24));
+  two->CutPeriodicSeamsInVOn();
+  two->SetInputConnection(both->GetOutputPort());
+  two->Update();
+  std::cout << "  one closed torus: " << one->GetNumberOfWeldedPoints()
+            << " welded points (its cut seams); two coincident ones: "
+            << two->GetNumberOfWeldedPoints() << " of " << two->GetOutput()->GetNumberOfPoints()
+            << "\n";
+  tangent_test::Check(one->GetNumberOfWeldedPoints() > 0 &&
+                        two->GetNumberOfWeldedPoints() == 2 * one->GetNumberOfWeldedPoints(),
+                      "two coincident closed tori: only their seams welded");
+}
+
 void Check(const char* what, vtkPolyData* mesh, double tolerance, bool expectPoles)
 {
   vtkNew<vtkTangentSpaceFilter> f;
@@ -246,5 +342,6 @@ int TestTangentSpaceSeams(int, char*[])
                           f->GetOutput()->GetNumberOfPoints() == 4,
                         "a quad that spans the texture: nothing cut");
   }
+  CheckWeldSearch();
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
