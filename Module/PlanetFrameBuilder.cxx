@@ -113,7 +113,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
                      {
                        for (vtkIdType v = begin; v < end; ++v)
                        {
-                         if (SafeNormalize(InputNormal(SourceOf(v))) == dvec3(0.0))
+                         if (!HasDirection(InputNormal(SourceOf(v))))
                          {
                            anyUnusable = true;
                            return;

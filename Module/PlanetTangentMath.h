@@ -51,6 +51,13 @@ PLANET_INLINE dvec3 SafeNormalize(const dvec3& v)
   return SafeNormalizeScaled(v);
 }
 
+/// Whether SafeNormalize(v) is nonzero, without its square root and division.
+PLANET_INLINE bool HasDirection(const dvec3& v)
+{
+  const double l2 = glm::dot(v, v);
+  return (l2 > 1e-280 && l2 < 1e280) || SafeNormalizeScaled(v) != dvec3(0.0);
+}
+
 inline dvec3 SafeNormalizeScaled(const dvec3& v)
 {
   if (!IsFinite(v))
