@@ -9,10 +9,13 @@
 //        with vtkPolyDataTangents: what a pipeline sees once per mesh; default 8)
 //        TangentBenchmark --coincident [REPEATS]  (the seam weld's coincident-point
 //        search against vtkStaticPointLocator::MergePoints; default 7)
+//        TangentBenchmark --phases [RUNS]  (the default mode's time per phase, from
+//        the filter's progress events, in fresh processes; default 5)
 #include "vtkTangentSpaceFilter.h"
 
 #include "PlanetCoincidentPoints.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
@@ -428,6 +431,132 @@ int FreshProcesses(const char* self, int pairs)
   return 0;
 }
 
+/// The default mode's phases, as its progress events divide them
+/// (vtkTangentSpaceFilter.cxx reports 0.05 after the seam cut, 0.1 after the
+/// triangle list, 0.6 after the sums, 0.75 after the weld search and normals,
+/// 0.95 after the tangents and repairs, 1 at the end).
+const char* const kPhaseNames[] = { "seam cut", "triangle list", "triangle sums",
+                                    "weld search + normals", "tangents + repairs",
+                                    "output + report" };
+constexpr int kPhases = 6;
+const double kPhaseEnds[kPhases] = { 0.05, 0.1, 0.6, 0.75, 0.95, 1.0 };
+
+/// One default-mode run in this process: prints the phases' ms, then the
+/// total, on one line.
+int OnePhasedRun(int threads, int theta, int phi)
+{
+  vtkObject::GlobalWarningDisplayOff();
+  vtkSMPTools::Initialize(threads);
+  auto mesh = Sphere(theta, phi);
+  struct Clock
+  {
+    std::chrono::steady_clock::time_point Start, At[kPhases];
+    bool Seen[kPhases] = {};
+  } clock;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(&clock);
+  progress->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void* call)
+    {
+      auto* c = static_cast<Clock*>(data);
+      const double p = *static_cast<double*>(call);
+      for (int i = 0; i < kPhases; ++i)
+      {
+        if (!c->Seen[i] && std::abs(p - kPhaseEnds[i]) < 1e-9)
+        {
+          c->Seen[i] = true;
+          c->At[i] = std::chrono::steady_clock::now();
+        }
+      }
+    });
+  vtkNew<vtkTangentSpaceFilter> f;
+  f->AddObserver(vtkCommand::ProgressEvent, progress);
+  f->SetInputData(mesh);
+  clock.Start = std::chrono::steady_clock::now();
+  f->Update();
+  const auto end = std::chrono::steady_clock::now();
+  auto last = clock.Start;
+  for (int i = 0; i < kPhases; ++i)
+  {
+    if (!clock.Seen[i])
+    {
+      std::fprintf(stderr, "no progress event at %g\n", kPhaseEnds[i]);
+      return 1;
+    }
+    std::printf("%.3f ", std::chrono::duration<double, std::milli>(clock.At[i] - last).count());
+    last = clock.At[i];
+  }
+  std::printf("%.3f\n", std::chrono::duration<double, std::milli>(end - clock.Start).count());
+  return 0;
+}
+
+/// Medians of the phases over `runs` fresh processes, with VTK's filter's
+/// fresh run for scale.
+int PhasesInFreshProcesses(const char* self, int runs)
+{
+  std::printf("The default mode's phases (fresh processes, %d runs, medians, ms)\n\n", runs);
+  std::printf("| sphere | threads |");
+  for (const char* name : kPhaseNames)
+  {
+    std::printf(" %s |", name);
+  }
+  std::printf(" total | vtkPolyDataTangents |\n|---|---|");
+  for (int i = 0; i <= kPhases + 1; ++i)
+  {
+    std::printf("---|");
+  }
+  std::printf("\n");
+  auto read = [self](const std::string& args, int values, std::vector<double>& out)
+  {
+    FILE* pipe = popen((std::string("'") + self + "' " + args).c_str(), "r");
+    out.assign(values, -1.0);
+    bool ok = pipe != nullptr;
+    for (int i = 0; ok && i < values; ++i)
+    {
+      ok = std::fscanf(pipe, "%lf", &out[i]) == 1;
+    }
+    if (pipe)
+    {
+      ok = pclose(pipe) == 0 && ok;
+    }
+    return ok;
+  };
+  const int sizes[2][2] = { { 1024, 512 }, { 2048, 1024 } };
+  for (const auto& size : sizes)
+  {
+    for (int threads : { 1, 2 })
+    {
+      const std::string where =
+        std::to_string(threads) + " " + std::to_string(size[0]) + " " + std::to_string(size[1]);
+      std::vector<std::vector<double>> columns(kPhases + 2);
+      for (int r = 0; r < runs; ++r)
+      {
+        std::vector<double> phases, vtk;
+        if (!read("--one-phased-run " + where, kPhases + 1, phases) ||
+            !read("--one-run 'vtkPolyDataTangents' " + where, 1, vtk))
+        {
+          std::fprintf(stderr, "FAILED: a fresh run did not report its times\n");
+          return 1;
+        }
+        for (int i = 0; i <= kPhases; ++i)
+        {
+          columns[i].push_back(phases[i]);
+        }
+        columns[kPhases + 1].push_back(vtk[0]);
+      }
+      std::printf("| %dx%d | %d |", size[0], size[1], threads);
+      for (auto& column : columns)
+      {
+        std::sort(column.begin(), column.end());
+        std::printf(" %.1f |", column[column.size() / 2]);
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
 /// The seam weld's coincident-point search (the filter's own, a grid hash)
 /// against vtkStaticPointLocator (BuildLocator + MergePoints, threaded in VTK
 /// 9.1) at the filter's tolerance, on the points of uv spheres: median times and
@@ -512,6 +641,14 @@ int main(int argc, char* argv[])
   if (argc == 6 && std::strcmp(argv[1], "--one-run") == 0)
   {
     return OneRun(argv[2], std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));
+  }
+  if (argc == 5 && std::strcmp(argv[1], "--one-phased-run") == 0)
+  {
+    return OnePhasedRun(std::atoi(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]));
+  }
+  if (argc >= 2 && std::strcmp(argv[1], "--phases") == 0)
+  {
+    return PhasesInFreshProcesses(argv[0], argc >= 3 ? std::max(1, std::atoi(argv[2])) : 5);
   }
   if (argc >= 2 && std::strcmp(argv[1], "--fresh") == 0)
   {
