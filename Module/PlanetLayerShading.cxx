@@ -267,7 +267,7 @@ LayerShading::~LayerShading() = default;
 //------------------------------------------------------------------------------
 int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
                          const std::vector<vtkPolyData*>& meshes, const double bounds[6],
-                         vtkObject* reporter)
+                         vtkObject* reporter, std::set<std::string>* reportedThisRender)
 {
   vtkTexture* textures[kLayers];
   std::string warning;
@@ -344,7 +344,8 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
   {
     warning = radiusWarning;
   }
-  if (!warning.empty() && warning != this->LastWarning)
+  if (!warning.empty() && warning != this->LastWarning &&
+      (!reportedThisRender || reportedThisRender->insert(warning).second))
   {
     vtkWarningWithObjectMacro(reporter, << warning);
   }

@@ -21,6 +21,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,11 +52,14 @@ public:
    * space, packs masks, and sets up the composer. `bounds` are the whole
    * planet's (for the atmosphere's radius check: a composite's blocks may be
    * drawn by several helpers). Warns through `reporter`, once per distinct
-   * warning. Returns the tangent attributes the meshes should upload: 0 none,
-   * 3 tangents + binormals, 4 tangents with handedness.
+   * warning, and not when `reportedThisRender` (the warnings other shadings
+   * of the same mapper gave in this render) has it. Returns the tangent
+   * attributes the meshes should upload: 0 none, 3 tangents + binormals, 4
+   * tangents with handedness.
    */
   int Update(vtkPlanetMapper* settings, vtkProperty* property,
-             const std::vector<vtkPolyData*>& meshes, const double bounds[6], vtkObject* reporter);
+             const std::vector<vtkPolyData*>& meshes, const double bounds[6], vtkObject* reporter,
+             std::set<std::string>* reportedThisRender = nullptr);
 
   ///@{
   /// Binds / unbinds this render's packed textures (the property binds its own).

@@ -14,6 +14,8 @@
 #include "vtkProperty.h"
 
 #include <algorithm>
+#include <set>
+#include <string>
 
 // After vtk_glew.h: the helper's header uses GLenum.
 #include "vtk_glew.h"
@@ -21,6 +23,11 @@
 
 /// Draws one group of blocks with the planet shading (as VTK's composite
 /// mapper draws its groups); the settings are the parent's vtkPlanetMapper.
+struct vtkCompositePlanetMapper::vtkInternals
+{
+  std::set<std::string> ReportedThisRender; // by any block group
+};
+
 class vtkCompositePlanetMapperHelper : public vtkCompositeMapperHelper2
 {
 public:
@@ -67,8 +74,10 @@ protected:
   {
     double bounds[6];
     this->GetPlanetBounds(bounds);
-    const int frames = this->Shading.Update(this->GetSettings(), act->GetProperty(),
-                                            this->GetMeshes(), bounds, this->Parent);
+    auto* parent = static_cast<vtkCompositePlanetMapper*>(this->Parent);
+    const int frames =
+      this->Shading.Update(this->GetSettings(), act->GetProperty(), this->GetMeshes(), bounds,
+                           this->Parent, &parent->Internals->ReportedThisRender);
     if (frames != this->Frames)
     {
       this->Frames = frames;
@@ -160,6 +169,7 @@ vtkStandardNewMacro(vtkCompositePlanetMapper);
 
 vtkCompositePlanetMapper::vtkCompositePlanetMapper()
   : PlanetMapper(vtkSmartPointer<vtkPlanetMapper>::New())
+  , Internals(new vtkInternals)
 {
 }
 
@@ -183,6 +193,13 @@ void vtkCompositePlanetMapper::SetPlanetMapper(vtkPlanetMapper* settings)
   {
     next->Delete(); // the smart pointer holds it
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkCompositePlanetMapper::Render(vtkRenderer* ren, vtkActor* act)
+{
+  this->Internals->ReportedThisRender.clear();
+  this->Superclass::Render(ren, act);
 }
 
 //------------------------------------------------------------------------------

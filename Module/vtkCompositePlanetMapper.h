@@ -22,7 +22,8 @@
  * normals and texture coordinates); within a group every block must have
  * what a layer needs (texture coordinates, tangent frames for the normal
  * map), else the layer is ignored with one warning that counts the blocks
- * lacking it. Block colours replace the property's diffuse colour and so
+ * lacking it. A warning that several groups give in one render (the
+ * atmosphere's radius check, say) is reported once. Block colours replace the property's diffuse colour and so
  * tint the day layer, as scalar colours do on vtkPlanetMapper.
  *
  * @sa vtkPlanetMapper vtkTangentSpaceFilter vtkCompositePolyDataMapper2
@@ -35,6 +36,7 @@
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <memory> // for std::unique_ptr
 #include <string> // for std::string
 
 class vtkPlanetMapper;
@@ -67,6 +69,9 @@ public:
   /// Includes the settings' time (their array names decide what is uploaded).
   vtkMTimeType GetMTime() override;
 
+  /// Draws the blocks (each group's warnings reported once per render).
+  void Render(vtkRenderer* ren, vtkActor* act) override;
+
 protected:
   vtkCompositePlanetMapper();
   ~vtkCompositePlanetMapper() override;
@@ -76,6 +81,10 @@ protected:
   vtkSmartPointer<vtkPlanetMapper> PlanetMapper;
 
 private:
+  friend class vtkCompositePlanetMapperHelper;
+  struct vtkInternals; // this render's warnings
+  std::unique_ptr<vtkInternals> Internals;
+
   vtkCompositePlanetMapper(const vtkCompositePlanetMapper&) = delete;
   void operator=(const vtkCompositePlanetMapper&) = delete;
 };

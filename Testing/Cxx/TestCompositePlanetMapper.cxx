@@ -4,13 +4,15 @@
 // cloud shadows), a single vtkPolyData input too; the settings object's
 // parameters reach the blocks; block visibility hides a block; a block
 // without tangent frames turns the normal map off with one warning that
-// counts the blocks; and vtkPlanetMapper's error for a composite input names
-// the composite mapper.
+// counts the blocks; a warning that two block groups give in one render is
+// reported once; and vtkPlanetMapper's error for a composite input names the
+// composite mapper.
 #include "PlanetTestScene.h"
 
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePlanetMapper.h"
 #include "vtkMultiBlockDataSet.h"
+#include "vtkPlanetAtmosphere.h"
 #include "vtkTestErrorObserver.h"
 
 namespace
@@ -158,7 +160,32 @@ int TestCompositePlanetMapper(int argc, char* argv[])
   Expect(!earth.Composite->GetLayerUsed(vtkPlanetMapper::NORMAL_MAP),
          "the normal map is off on that block group");
 
-  // 6. vtkPlanetMapper's error for a composite input names this mapper.
+  // 6. Two block groups (VTK groups blocks by their arrays: one without
+  // normals) with the same warning, the atmosphere's radius check: once.
+  vtkNew<vtkPolyData> noNormals;
+  noNormals->DeepCopy(earth.Blocks->GetBlock(0));
+  noNormals->GetPointData()->SetNormals(nullptr);
+  earth.Blocks->SetBlock(0, noNormals);
+  vtkNew<vtkPlanetAtmosphere> air;
+  air->SetModelRadius(3.0); // the blocks' radius is 1
+  earth.Mapper->SetAtmosphere(air);
+  vtkNew<vtkTest::ErrorObserver> groupWarnings;
+  earth.Composite->AddObserver(vtkCommand::WarningEvent, groupWarnings);
+  earth.DrawWith(earth.Composite);
+  const std::string both = groupWarnings->GetWarningMessage();
+  const std::string keys = earth.Composite->GetLayerKey();
+  std::size_t radiusWarnings = 0;
+  for (std::size_t at = both.find("The mesh's radius"); at != std::string::npos;
+       at = both.find("The mesh's radius", at + 1))
+  {
+    ++radiusWarnings;
+  }
+  std::cout << "  two groups (" << keys << "): " << radiusWarnings << " radius warning(s)\n";
+  Expect(keys.find("; ") != std::string::npos, "the blocks are drawn by two groups");
+  Expect(radiusWarnings == 1, "a warning both groups give is reported once");
+  earth.Mapper->SetAtmosphere(nullptr);
+
+  // 7. vtkPlanetMapper's error for a composite input names this mapper.
   vtkNew<vtkPlanetMapper> wrong;
   wrong->SetInputDataObject(earth.Blocks);
   vtkNew<vtkTest::ErrorObserver> errors;
