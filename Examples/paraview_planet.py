@@ -2,12 +2,14 @@
 
     pvbatch Examples/paraview_planet.py --plugin build-paraview/plugin/lib/paraview-5.11/plugins/PlanetShadingPlugin/PlanetShadingPlugin.so
     mpiexec -np 4 pvbatch Examples/paraview_planet.py --plugin ... --output earth.png
+    pvbatch Examples/paraview_planet.py --plugin ... --utc 2026-12-14T12:00:00Z
 
 A sphere (split across the MPI ranks, each rank makes its piece), texture
 coordinates by longitude and latitude, one level of ghost cells, the plugin's
 Tangent Space filter, and the Planet representation with the bundled Earth
 layers (day, night lights, clouds, water glint, cloud shadows), lit by one
-sun. With --server HOST:PORT the pipeline runs on a pvserver (start it with
+sun (with --utc, where the sun stood at that instant, from the plugin's
+SunEphemeris proxy). With --server HOST:PORT the pipeline runs on a pvserver (start it with
 `mpiexec -np N pvserver --server-port=PORT`); the plugin is loaded on both
 sides.
 """
@@ -59,8 +61,9 @@ def show_planet(frames, view, textures=TEXTURES):
 
 
 def set_sun_and_camera(view, width=800, height=600):
-    """One sun (a scene light) over Africa, the camera over the Atlantic: the
-    terminator crosses the Americas, with their city lights beyond it."""
+    """One sun (a scene light) over the central Pacific, the camera over the
+    western Pacific (u = 0, 180 degrees west, lies along +x): the terminator
+    crosses East Asia, with its city lights beyond it."""
     view.ViewSize = [width, height]
     view.OrientationAxesVisibility = 0
     view.Background = [0, 0, 0]
@@ -82,6 +85,29 @@ def set_sun_and_camera(view, width=800, height=600):
     return sun
 
 
+def sun_ephemeris(utc):
+    """The plugin's SunEphemeris proxy at a UTC instant (YYYY-MM-DDTHH:MM:SSZ),
+    its information properties up to date."""
+    from paraview import servermanager
+    pxm = servermanager.ProxyManager()
+    ephemeris = servermanager._getPyProxy(pxm.SMProxyManager.NewProxy("misc", "SunEphemeris"))
+    ephemeris.UTC = utc
+    ephemeris.UpdateVTKObjects()
+    ephemeris.UpdatePropertyInformation()
+    return ephemeris
+
+
+def set_sun_from_utc(sun, utc, distance=20.0):
+    """Puts the directional light `sun` where the sun stood at `utc`, for the
+    planet at the origin, unturned (u = 0 at 180 degrees west, as the bundled
+    maps); returns the subsolar (latitude, longitude)."""
+    ephemeris = sun_ephemeris(utc)
+    direction = ephemeris.GetProperty("SunDirection")
+    sun.Position = [distance * direction[i] for i in range(3)]
+    sun.FocalPoint = [0.0, 0.0, 0.0]
+    return ephemeris.GetProperty("SubsolarLatitude")[0], ephemeris.GetProperty("SubsolarLongitude")[0]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--plugin", required=True, help="PlanetShadingPlugin.so")
@@ -89,6 +115,7 @@ def main():
     parser.add_argument("--server", help="HOST:PORT of a running pvserver")
     parser.add_argument("--textures", default=TEXTURES, help="folder of the Earth layers")
     parser.add_argument("--no-ghost-cells", action="store_true", help="skip the ghost cells")
+    parser.add_argument("--utc", help="light the Earth as at this UTC instant, YYYY-MM-DDTHH:MM:SSZ")
     args = parser.parse_args()
     if args.server:
         host, port = args.server.rsplit(":", 1)
@@ -97,7 +124,10 @@ def main():
     _, frames = build_earth(args.textures, ghost_cells=not args.no_ghost_cells)
     view = simple.GetActiveViewOrCreate("RenderView")
     show_planet(frames, view, args.textures)
-    set_sun_and_camera(view)
+    sun = set_sun_and_camera(view)
+    if args.utc:
+        lat, lon = set_sun_from_utc(sun, args.utc)
+        print("sun overhead at %.2f N %.2f E (%s)" % (lat, lon, args.utc))
     simple.Render(view)
     simple.SaveScreenshot(args.output, view, ImageResolution=[800, 600])
     print("wrote", args.output)

@@ -215,6 +215,13 @@ void vtkSunEphemeris::GetSunDirection(double direction[3]) const
 }
 
 //------------------------------------------------------------------------------
+double* vtkSunEphemeris::GetSunDirection()
+{
+  this->GetSunDirection(this->SunDirection);
+  return this->SunDirection;
+}
+
+//------------------------------------------------------------------------------
 void vtkSunEphemeris::GetSunDirectionInertial(double direction[3]) const
 {
   Direction(this->GetRightAscension() - this->TextureLongitudeOrigin, this->GetDeclination(),

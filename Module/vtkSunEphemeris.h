@@ -108,8 +108,15 @@ public:
   vtkGetMacro(TextureLongitudeOrigin, double);
   ///@}
 
-  /// Unit vector from the planet's centre to the sun, in the planet's model frame.
+  ///@{
+  /**
+   * Unit vector from the planet's centre to the sun, in the planet's model
+   * frame. The pointer form (for wrappers: ParaView's SunEphemeris proxy)
+   * points into this object and changes with the next call.
+   */
   void GetSunDirection(double direction[3]) const;
+  double* GetSunDirection() VTK_SIZEHINT(3);
+  ///@}
 
   /**
    * Unit vector to the sun in a frame fixed to the stars: +z north, +x the
@@ -139,6 +146,7 @@ protected:
 
   double JulianDate = 2451545.0;
   double TextureLongitudeOrigin = -180.0;
+  double SunDirection[3] = { 0.0, 0.0, 0.0 }; // GetSunDirection()'s result
 
 private:
   vtkSunEphemeris(const vtkSunEphemeris&) = delete;

@@ -4,7 +4,8 @@
 # then renders the Earth and gathers the tangent frames with pvbatch on 1 rank,
 # with `mpiexec -np 2 pvbatch`, with a pvpython client on a 2-rank pvserver
 # over localhost, and in ParaView's GUI, and checks them
-# (ParaView/Testing/planet_paraview_check.py).
+# (ParaView/Testing/planet_paraview_check.py); and the SunEphemeris proxy
+# (ParaView/Testing/planet_paraview_sun.py).
 # Prints the stage's time. PLANETSHADING_PV_OUT keeps the outputs somewhere.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,6 +23,9 @@ xvfb=(xvfb-run -a -s "-screen 0 1024x768x24 -noreset")
 
 echo "== pvbatch, 1 rank"
 "${xvfb[@]}" "$bin/pvbatch3.11" "$run" --plugin "$plugin" --image "$out/serial.png" --table "$out/serial.txt"
+echo "== pvbatch: the SunEphemeris proxy (a UTC instant's sun)"
+"${xvfb[@]}" "$bin/pvbatch3.11" "$PWD/ParaView/Testing/planet_paraview_sun.py" --plugin "$plugin" \
+  --image-dir "$out"
 echo "== mpiexec -np 2 pvbatch"
 "${xvfb[@]}" mpiexec -np 2 "$bin/pvbatch3.11" "$run" --plugin "$plugin" \
   --image "$out/mpi2.png" --table "$out/mpi2.txt"

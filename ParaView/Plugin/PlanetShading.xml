@@ -268,4 +268,40 @@
       </SubProxy>
     </Extension>
   </ProxyGroup>
+  <ProxyGroup name="misc">
+    <Proxy name="SunEphemeris" class="vtkSunEphemeris">
+      <Documentation>
+        Where the sun stands over the Earth at a UTC instant (vtkSunEphemeris:
+        the Astronomical Almanac's low-precision solar coordinates and the
+        Greenwich mean sidereal time). Set UTC, then read SunDirection (the
+        planet's model frame, for a directional scene light's position) or the
+        subsolar point. Examples/paraview_planet.py --utc uses it.
+      </Documentation>
+      <StringVectorProperty name="UTC" command="SetUTC" number_of_elements="1"
+                            default_values="2000-01-01T12:00:00Z">
+        <Documentation>The instant, ISO 8601 in UTC: YYYY-MM-DDTHH:MM:SSZ.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TextureLongitudeOrigin" command="SetTextureLongitudeOrigin"
+                            number_of_elements="1" default_values="-180">
+        <Documentation>
+          Longitude (degrees east) at texture u = 0; -180 for the bundled maps.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SunDirection" command="GetSunDirection" number_of_elements="3"
+                            default_values="1 0 0" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Unit vector to the sun in the planet's model frame.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SubsolarLatitude" command="GetSubsolarLatitude"
+                            number_of_elements="1" default_values="0" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Latitude where the sun is overhead, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SubsolarLongitude" command="GetSubsolarLongitude"
+                            number_of_elements="1" default_values="0" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>Longitude (east) where the sun is overhead, degrees.</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

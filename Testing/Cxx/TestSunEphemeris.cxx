@@ -138,6 +138,13 @@ void RoundTrips()
          "the light: directional, a scene light, aimed at the planet's centre");
   Expect(std::abs(lightLat - lat) < 1e-9 && AngleDifference(lightLon, lon) < 1e-9,
          "the light in the planet's frame points at the subsolar point");
+  double direction[3];
+  sun->GetSunDirection(direction);
+  const double* pointer = sun->GetSunDirection(); // the wrappers' form
+  LatLon(pointer, sun->GetTextureLongitudeOrigin(), lightLat, lightLon);
+  Expect(pointer[0] == direction[0] && pointer[1] == direction[1] && pointer[2] == direction[2] &&
+           std::abs(lightLat - lat) < 1e-9 && AngleDifference(lightLon, lon) < 1e-9,
+         "GetSunDirection() (for wrappers) = GetSunDirection(double[3])");
 
   // A planet turned by the sidereal time under the sun fixed to the stars:
   // the same point under the sun.
