@@ -2,7 +2,7 @@
 
     pvbatch Examples/paraview_planet.py --plugin build-paraview/plugin/lib/paraview-5.11/plugins/PlanetShadingPlugin/PlanetShadingPlugin.so
     mpiexec -np 4 pvbatch Examples/paraview_planet.py --plugin ... --output earth.png
-    pvbatch Examples/paraview_planet.py --plugin ... --utc 2026-12-14T12:00:00Z
+    pvbatch Examples/paraview_planet.py --plugin ... --utc 2026-12-14T12:00:00Z --atmosphere
 
 A sphere (split across the MPI ranks, each rank makes its piece), texture
 coordinates by longitude and latitude, one level of ghost cells, the plugin's
@@ -116,6 +116,9 @@ def main():
     parser.add_argument("--textures", default=TEXTURES, help="folder of the Earth layers")
     parser.add_argument("--no-ghost-cells", action="store_true", help="skip the ghost cells")
     parser.add_argument("--utc", help="light the Earth as at this UTC instant, YYYY-MM-DDTHH:MM:SSZ")
+    parser.add_argument("--atmosphere", action="store_true",
+                        help="the Earth's air: aerial perspective, and the glow around the limb "
+                             "when one process renders")
     args = parser.parse_args()
     if args.server:
         host, port = args.server.rsplit(":", 1)
@@ -123,7 +126,10 @@ def main():
     load_plugin(args.plugin, remote=bool(args.server))
     _, frames = build_earth(args.textures, ghost_cells=not args.no_ghost_cells)
     view = simple.GetActiveViewOrCreate("RenderView")
-    show_planet(frames, view, args.textures)
+    display = show_planet(frames, view, args.textures)
+    if args.atmosphere:
+        display.PlanetAtmosphere = 1  # the Earth's
+        display.AtmosphereModelRadius = 1.0  # the sphere's radius
     sun = set_sun_and_camera(view)
     if args.utc:
         lat, lon = set_sun_from_utc(sun, args.utc)

@@ -229,6 +229,14 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Exposure of the atmosphere's tone curve.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SkyShell" command="SetSkyShell" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          With an atmosphere, draw the glow around the limb (the sky shell) too.
+          Drawn only when one process renders the view; with more ranks it is
+          left out with a warning (the aerial perspective is still drawn).
+        </Documentation>
+      </IntVectorProperty>
     </RepresentationProxy>
     <Extension name="GeometryRepresentation">
       <Documentation>Adds "Planet" to the representation types.</Documentation>
@@ -260,6 +268,7 @@
             <Property name="PlanetAtmosphere"/>
             <Property name="AtmosphereModelRadius"/>
             <Property name="AtmosphereExposure"/>
+            <Property name="SkyShell"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Planet"/>
             </Hints>

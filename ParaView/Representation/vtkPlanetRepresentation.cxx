@@ -1,10 +1,16 @@
 #include "vtkPlanetRepresentation.h"
 
 #include "vtkCompositePlanetMapper.h"
+#include "vtkInformation.h"
+#include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLODActor.h"
+#include "vtkPVRenderView.h"
 #include "vtkPlanetAtmosphere.h"
 #include "vtkPlanetMapper.h"
 #include "vtkProperty.h"
+#include "vtkRenderer.h"
 #include "vtkTexture.h"
 
 vtkStandardNewMacro(vtkPlanetRepresentation);
@@ -22,6 +28,10 @@ vtkPlanetRepresentation::vtkPlanetRepresentation()
   this->Mapper = mapper;
   this->LODMapper = lod;
   this->SetupDefaults();
+  this->SkyMapper->SetAtmosphere(this->Air);
+  this->SkyActor->SetMapper(this->SkyMapper);
+  this->SkyActor->PickableOff();
+  this->SkyActor->VisibilityOff();
 }
 
 vtkPlanetRepresentation::~vtkPlanetRepresentation() = default;
@@ -163,7 +173,70 @@ void vtkPlanetRepresentation::SetAtmosphere(int preset)
     this->Air->SetEarthPreset();
   }
   this->GetPlanetMapper()->SetAtmosphere(preset == NO_ATMOSPHERE ? nullptr : this->Air.Get());
+  this->UpdateSky();
   this->Modified();
+}
+
+void vtkPlanetRepresentation::SetSkyShell(int on)
+{
+  this->SkyShell = on != 0;
+  this->UpdateSky();
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPlanetRepresentation::AddToView(vtkView* view)
+{
+  if (auto* rview = vtkPVRenderView::SafeDownCast(view))
+  {
+    rview->GetRenderer()->AddActor(this->SkyActor);
+  }
+  return this->Superclass::AddToView(view);
+}
+
+bool vtkPlanetRepresentation::RemoveFromView(vtkView* view)
+{
+  if (auto* rview = vtkPVRenderView::SafeDownCast(view))
+  {
+    rview->GetRenderer()->RemoveActor(this->SkyActor);
+  }
+  return this->Superclass::RemoveFromView(view);
+}
+
+void vtkPlanetRepresentation::SetVisibility(bool visible)
+{
+  this->Superclass::SetVisibility(visible);
+  this->UpdateSky();
+}
+
+int vtkPlanetRepresentation::ProcessViewRequest(vtkInformationRequestKey* request,
+                                                vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (request == vtkPVView::REQUEST_RENDER())
+  {
+    // Where the surface is (ParaView's Position, Scale, Orientation, Transform).
+    this->SkyActor->SetUserMatrix(this->Actor->GetMatrix());
+  }
+  return this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
+}
+
+void vtkPlanetRepresentation::UpdateSky()
+{
+  const bool wanted =
+    this->SkyShell && this->AtmospherePreset != NO_ATMOSPHERE && this->GetVisibility();
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  if (wanted && ranks > 1 && !this->ReportedSkyLeftOut)
+  {
+    this->ReportedSkyLeftOut = true;
+    if (controller->GetLocalProcessId() == 0) // said once, by the first rank
+    {
+      vtkWarningMacro("The sky shell (the glow around the limb) is drawn only when one process "
+                      "renders the view; this one has "
+                      << ranks << ". The aerial perspective over the surface is drawn.");
+    }
+  }
+  this->SkyActor->SetVisibility(wanted && ranks == 1);
 }
 
 void vtkPlanetRepresentation::SetAtmosphereModelRadius(double radius)
@@ -184,6 +257,7 @@ void vtkPlanetRepresentation::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   const char* presets[] = { "none", "Earth", "Mars" };
   os << indent << "Atmosphere: " << presets[this->AtmospherePreset] << "\n";
+  os << indent << "SkyShell: " << (this->SkyShell ? "On" : "Off") << "\n";
   os << indent << "PlanetMapper (settings):\n";
   this->GetPlanetMapper()->PrintSelf(os, indent.GetNextIndent());
 }

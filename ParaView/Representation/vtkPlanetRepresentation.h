@@ -12,9 +12,14 @@
  * (colouring, opacity, block visibility, selection, the Surface
  * representation's properties) is ParaView's.
  *
- * The atmosphere is the aerial perspective over the surface only (the sky
- * shell around the limb, vtkPlanetAtmosphereMapper, is not drawn here: it is
- * translucent geometry that ParaView would composite per rank).
+ * The atmosphere is the aerial perspective over the surface and, with
+ * SkyShell on (default), the glow around the limb: vtkPlanetAtmosphereMapper's
+ * shell, an actor of its own that follows the representation's actor. The
+ * shell is drawn only when one process renders the view (pvpython, pvbatch
+ * or a pvserver on one rank, the GUI): it is translucent geometry of no
+ * piece of the data, which IceT's compositing of several ranks would not
+ * blend over the other ranks' pixels; with more ranks it is left out with
+ * one warning, and the aerial perspective is still drawn.
  */
 
 #ifndef vtkPlanetRepresentation_h
@@ -22,7 +27,9 @@
 
 #include "PlanetParaViewModule.h" // for export macro
 #include "vtkGeometryRepresentationWithFaces.h"
-#include "vtkNew.h" // for vtkNew
+#include "vtkActor.h"                   // for vtkNew<vtkActor>
+#include "vtkNew.h"                     // for vtkNew
+#include "vtkPlanetAtmosphereMapper.h" // for vtkNew<vtkPlanetAtmosphereMapper>
 
 class vtkPlanetAtmosphere;
 class vtkPlanetMapper;
@@ -81,6 +88,19 @@ public:
   void SetAtmosphereExposure(double exposure);
   ///@}
 
+  ///@{
+  /// The glow around the limb with an atmosphere (default on; one process only).
+  void SetSkyShell(int on);
+  int GetSkyShell() const { return this->SkyShell; }
+  ///@}
+
+  ///@{
+  /// The sky shell's actor joins and leaves the view with the surface's.
+  void SetVisibility(bool visible) override;
+  int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo,
+                         vtkInformation* outInfo) override;
+  ///@}
+
   /// The settings both mappers draw with.
   vtkPlanetMapper* GetPlanetMapper();
 
@@ -89,9 +109,17 @@ protected:
   ~vtkPlanetRepresentation() override;
 
   void SetLayer(int layer, vtkTexture* texture);
+  bool AddToView(vtkView* view) override;
+  bool RemoveFromView(vtkView* view) override;
+  /// Shows the shell when it is wanted and one process renders.
+  void UpdateSky();
 
   vtkNew<vtkPlanetAtmosphere> Air;
   int AtmospherePreset = NO_ATMOSPHERE;
+  int SkyShell = 1;
+  vtkNew<vtkActor> SkyActor;
+  vtkNew<vtkPlanetAtmosphereMapper> SkyMapper;
+  bool ReportedSkyLeftOut = false;
 
 private:
   vtkPlanetRepresentation(const vtkPlanetRepresentation&) = delete;

@@ -1,7 +1,9 @@
 """The plugin's SunEphemeris proxy in pvbatch: the subsolar point of a UTC
 instant against the almanac, its direction against the subsolar point, and
 the Earth lit from it: seen from the sun's side the disc's centre is day,
-from the other side night.
+from the other side night. Then the Planet representation's sky shell: the
+day limb seen close up glows blue just outside the planet with SkyShell on,
+and is black there with it off.
 
     pvbatch planet_paraview_sun.py --plugin P [--image-dir D]
 """
@@ -82,12 +84,69 @@ def check_lighting(plugin, image_dir):
            "lit from the UTC instant's sun: day under it, night opposite")
 
 
+def central_rows(path):
+    """Mean red, green and blue of each image row (from the bottom), over the middle half of the columns."""
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    rgb = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
+    return rgb[:, w // 4:3 * w // 4].astype(float).mean(axis=1)
+
+
+def check_sky_shell(image_dir):
+    """The day limb, close up: the camera on the sun's side, aimed at the
+    limb's tangent point, the sky upwards in the image."""
+    view = simple.GetActiveView()
+    display = simple.GetDisplayProperties(simple.GetActiveSource(), view)
+    display.PlanetAtmosphere = 1  # the Earth's air
+    display.AtmosphereModelRadius = 1.0  # the mesh's radius
+    sun = planet.sun_ephemeris("2026-12-14T12:00:00Z").GetProperty("SunDirection")
+    sun = [sun[i] for i in range(3)]  # check_lighting's sun
+    # u: a unit vector perpendicular to the sun; the tangent point seen from 6 radii.
+    up = [0.0, 0.0, 1.0]
+    dot = sum(a * b for a, b in zip(up, sun))
+    u = [a - dot * b for a, b in zip(up, sun)]
+    n = math.sqrt(sum(a * a for a in u))
+    u = [a / n for a in u]
+    distance = 6.0
+    theta = math.acos(1.0 / distance)
+    tangent = [math.cos(theta) * s + math.sin(theta) * v for s, v in zip(sun, u)]
+    camera = [distance * s for s in sun]
+    ray = [t - c for t, c in zip(tangent, camera)]
+    r = math.sqrt(sum(a * a for a in ray))
+    ray = [a / r for a in ray]
+    along = sum(t * d for t, d in zip(tangent, ray))
+    outward = [t - along * d for t, d in zip(tangent, ray)]
+    view.CameraPosition = camera
+    view.CameraFocalPoint = tangent
+    view.CameraViewUp = outward
+    view.CameraViewAngle = 1.5  # the glow is tens of kilometres thick
+    rows = {}
+    for sky in (1, 0):
+        display.SkyShell = sky
+        path = os.path.join(image_dir, "sky-%s.png" % ("on" if sky else "off"))
+        simple.SaveScreenshot(path, view, ImageResolution=[300, 300])
+        rows[sky] = central_rows(path)
+    # The limb: the highest row the planet lights without the shell.
+    lit = [r for r in range(len(rows[0])) if rows[0][r].sum() > 15.0]
+    limb = max(lit) if lit else len(rows[0]) // 2
+    on = rows[1][limb + 2:limb + 8].mean(axis=0)
+    off = rows[0][limb + 2:limb + 8].mean(axis=0)
+    print("the limb at row %d; 2-8 rows above it, mean RGB with the shell %.1f %.1f %.1f, "
+          "without %.1f %.1f %.1f" % ((limb,) + tuple(on) + tuple(off)))
+    expect(bool(lit) and on[2] > 20.0 and on[2] > on[0] and off.max() < 2.0,
+           "SkyShell: blue glow above the day limb (blue > red), black without it")
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--image-dir", default=".")
     args = parser.parse_args()
     check_lighting(args.plugin, args.image_dir)
+    check_sky_shell(args.image_dir)
     check_almanac()
     if failures:
         sys.exit("%d check(s) failed" % len(failures))
