@@ -55,7 +55,7 @@ vtk_module_add_module(PlanetShading::PlanetShading ${planetshading_force_static}
   PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereModel.h PlanetAtmosphereUniforms.h
                   PlanetCoincidentPoints.h PlanetDensityMap.h PlanetFrameBuilder.h
                   PlanetLayerPack.h PlanetLayerShading.h PlanetSeamCutter.h PlanetTangentMath.h
-                  PlanetTriangleList.h PlanetZeroedMemory.h)
+                  PlanetTriangleList.h PlanetVertexModel.h PlanetZeroedMemory.h)
 
 # sqrt() as one instruction in the tangent maths (errno is never read).
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

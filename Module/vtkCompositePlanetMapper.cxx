@@ -1,6 +1,7 @@
 #include "vtkCompositePlanetMapper.h"
 
 #include "PlanetLayerShading.h"
+#include "PlanetVertexModel.h"
 
 #include "vtkActor.h"
 #include "vtkCompositeDataSet.h"
@@ -119,6 +120,7 @@ protected:
   {
     this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
     this->Shading.SetUniforms(cellBO.Program, this->GetSettings(), ren, act);
+    planetshading::SetVertexModelUniforms(cellBO.Program, this->VBOs);
   }
 
   /// VTK's buffers of one block, from the view the shading wants, plus the

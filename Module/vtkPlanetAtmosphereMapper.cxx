@@ -1,6 +1,7 @@
 #include "vtkPlanetAtmosphereMapper.h"
 
 #include "PlanetAtmosphereUniforms.h"
+#include "PlanetVertexModel.h"
 
 #include "vtkActor.h"
 #include "vtkCellArray.h"
@@ -183,6 +184,7 @@ void vtkPlanetAtmosphereMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellB
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   planetshading::SetAtmosphereUniforms(cellBO.Program, this->Atmosphere, ren, act);
+  planetshading::SetVertexModelUniforms(cellBO.Program, this->VBOs);
   cellBO.Program->SetUniformi("planetSkyPremultiplied", this->Premultiplied ? 1 : 0);
 }
 

@@ -1,6 +1,7 @@
 #include "vtkPlanetMapper.h"
 
 #include "PlanetLayerShading.h"
+#include "PlanetVertexModel.h"
 
 #include "vtkActor.h"
 #include "vtkCompositeDataSet.h"
@@ -320,6 +321,7 @@ void vtkPlanetMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRend
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   this->Shading->SetUniforms(cellBO.Program, this, ren, act);
+  planetshading::SetVertexModelUniforms(cellBO.Program, this->VBOs);
 }
 
 //------------------------------------------------------------------------------

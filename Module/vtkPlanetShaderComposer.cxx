@@ -95,6 +95,10 @@ std::string vtkPlanetShaderComposer::PerLightShade(int light) const
 std::string vtkPlanetShaderComposer::GetVertexDeclarations() const
 {
   std::string code;
+  if (this->UsesModelPosition() || this->UsesCloudShadows())
+  {
+    code += Section(planet_model_position, "VSDecModel");
+  }
   if (this->UsesModelPosition())
   {
     code += Section(planet_model_position, "VSDec");
@@ -355,7 +359,7 @@ std::string vtkPlanetShaderComposer::GetKey() const
 //------------------------------------------------------------------------------
 std::string vtkPlanetShaderComposer::GetSkyVertexDeclarations()
 {
-  return Section(planet_model_position, "VSDec");
+  return Section(planet_model_position, "VSDecModel") + Section(planet_model_position, "VSDec");
 }
 
 std::string vtkPlanetShaderComposer::GetSkyVertexImplementation()

@@ -30,7 +30,7 @@ vec2 planetCloudShadowOffset(vec3 p, vec3 l)
 //@section VSPerLightDec
 out vec2 planetShadowOffset@N@;
 //@section VSPerLight
-  planetShadowOffset@N@ = planetCloudShadowOffset(normalize(vertexMC.xyz),
+  planetShadowOffset@N@ = planetCloudShadowOffset(normalize(planetVertexModel()),
     normalize(planetViewToModel * planetLightVC@N@));
 //@section FSDec
 // Cloud shadows (planet_cloud_shadows.glsl's VSDec says how). Declared before

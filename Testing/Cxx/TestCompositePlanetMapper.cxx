@@ -5,8 +5,9 @@
 // parameters reach the blocks; block visibility hides a block; a block
 // without tangent frames turns the normal map off with one warning that
 // counts the blocks; a warning that two block groups give in one render is
-// reported once; and vtkPlanetMapper's error for a composite input names the
-// composite mapper.
+// reported once; VTK's shift and scale of uploaded points changes nothing;
+// and vtkPlanetMapper's error for a composite input names the composite
+// mapper.
 #include "PlanetTestScene.h"
 
 #include "vtkCompositeDataDisplayAttributes.h"
@@ -185,7 +186,31 @@ int TestCompositePlanetMapper(int argc, char* argv[])
   Expect(radiusWarnings == 1, "a warning both groups give is reported once");
   earth.Mapper->SetAtmosphere(nullptr);
 
-  // 7. vtkPlanetMapper's error for a composite input names this mapper.
+  // 7. VTK shifts and scales the points it uploads (a composite's helpers
+  // always do, over all their blocks; a lone mapper when the points lie far
+  // from the origin for their size, as ParaView's pieces of a distributed
+  // planet): the shaders' model positions undo it, so the atmosphere, which
+  // needs true positions, is the same on two halves as on the whole.
+  vtkNew<vtkPlanetAtmosphere> air1; // ModelRadius 1, as the mesh
+  earth.Mapper->SetAtmosphere(air1);
+  auto wholeWithAir = earth.DrawWith(earth.Mapper);
+  vtkNew<vtkMultiBlockDataSet> halves;
+  halves->SetNumberOfBlocks(2);
+  halves->SetBlock(0, Half(earth.Whole, true));
+  halves->SetBlock(1, Half(earth.Whole, false));
+  vtkNew<vtkCompositePlanetMapper> halvesMapper;
+  halvesMapper->SetInputDataObject(halves);
+  halvesMapper->SetPlanetMapper(earth.Mapper);
+  auto halvesWithAir = earth.DrawWith(halvesMapper);
+  vtkIdType airOver = 0;
+  const int airWorst = planet_test::MaxDifference(wholeWithAir, halvesWithAir, 1, &airOver);
+  std::cout << "  with the atmosphere, two shifted and scaled halves against the whole: largest "
+            << "difference " << airWorst << " levels (" << airOver << " values over 1)\n";
+  Expect(airWorst <= 1, "VTK's shift and scale of the uploaded points change nothing "
+                        "(the atmosphere, within 1 level)");
+  earth.Mapper->SetAtmosphere(nullptr);
+
+  // 8. vtkPlanetMapper's error for a composite input names this mapper.
   vtkNew<vtkPlanetMapper> wrong;
   wrong->SetInputDataObject(earth.Blocks);
   vtkNew<vtkTest::ErrorObserver> errors;

@@ -239,7 +239,7 @@ int TestPlanetShaderComposer(int, char*[])
     c->SphericalTextureCoordinatesOn();
     const std::string vs = c->GetVertexDeclarations() + c->GetVertexImplementation();
     const std::string fs = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
-    Expect(Has(vs, "planetPositionMC = vertexMC.xyz;") && !Has(vs, "planetTangentMC") &&
+    Expect(Has(vs, "planetPositionMC = planetVertexModel();") && !Has(vs, "planetTangentMC") &&
              !Has(fs, "tcoordVCVSOutput") && Has(fs, "uniform mat3 planetModelToView;") &&
              Has(c->GetKey(), "normalmap(sphere)") && Has(c->GetKey(), "|spherical uv"),
            "spherical coordinates: position in, no tangents, no mesh uv, the sphere's frame");
@@ -269,7 +269,7 @@ int TestPlanetShaderComposer(int, char*[])
              composite < fs.find("fragOutput0 = vec4(planetLinearToSRGB(planetColor)"),
            "atmosphere: the model, light 0 through the air, the surface through it after the "
            "night lights and before the output");
-    Expect(Has(c->GetVertexImplementation(), "planetPositionMC = vertexMC.xyz;"),
+    Expect(Has(c->GetVertexImplementation(), "planetPositionMC = planetVertexModel();"),
            "atmosphere: the model-space position");
     Expect(c->GetKey() == plainKey + "|atmosphere", "atmosphere: a key of its own");
     c->SetLightComplexity(0);
