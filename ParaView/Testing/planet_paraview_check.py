@@ -4,7 +4,10 @@
 
 - the serial image matches the baseline (VTK's regression metric, as the main
   suite's image tests; a missing baseline fails);
-- each other run's image matches the serial image the same way;
+- each other run's image matches the serial image the same way, and value by
+  value: at most 0.1 % of the values more than 8 levels apart (VTK's metric
+  forgives up to about 100 levels after smoothing: it would not see a rank
+  shading its piece differently);
 - each other run's data was split across RANKS ranks (every rank computed
   points), its owned (non-ghost) points cover the serial run's, and every one
   has the serial run's frame (matched by position and texture coordinates)
@@ -15,6 +18,7 @@ import sys
 import tempfile
 
 import numpy
+from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkTestingRendering import vtkTesting
 
@@ -35,6 +39,26 @@ def images_match(test_png, valid_png):
     for arg in ("-V", os.path.abspath(valid_png), "-T", tempfile.mkdtemp()):
         testing.AddArgument(arg)
     return testing.RegressionTest(reader, THRESHOLD) == vtkTesting.PASSED
+
+
+def pixel_values(png):
+    reader = vtkPNGReader()
+    reader.SetFileName(png)
+    reader.Update()
+    return vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars()).astype(int)
+
+
+def values_match(test_png, valid_png, levels=8, fraction=0.001):
+    """At most `fraction` of the values more than `levels` apart; prints the figures."""
+    a, b = pixel_values(test_png), pixel_values(valid_png)
+    if a.shape != b.shape:
+        print(f"  image sizes differ: {a.shape} against {b.shape}")
+        return False
+    difference = numpy.abs(a - b)
+    over = int(numpy.sum(difference > levels))
+    print(f"  {over} of {difference.size} values more than {levels} levels apart, "
+          f"largest difference {int(difference.max())}")
+    return over <= fraction * difference.size
 
 
 def keys_of(table):
@@ -80,6 +104,8 @@ def main(argv):
         check(missing == 0 and worst <= 1e-6,
               f"{name}: every gathered frame equals the serial run's within 1e-6")
         check(images_match(png, serial_png), f"{name}: the image matches the 1-rank image")
+        check(values_match(png, serial_png),
+              f"{name}: the image equals the 1-rank image value by value (0.1 % over 8 levels)")
     return 1 if failures else 0
 
 

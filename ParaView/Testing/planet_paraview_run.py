@@ -44,6 +44,12 @@ def run(plugin, image, table, server=None):
     _, frames = planet.build_earth(resolution=64)
     view = simple.GetActiveViewOrCreate("RenderView")
     display = planet.show_planet(frames, view)
+    # The aerial perspective needs true model positions, which VTK's shift and
+    # scale of each rank's piece would hide: compared across the runs. (The
+    # sky shell is drawn on one rank only: off, so the images compare.)
+    display.PlanetAtmosphere = 1
+    display.AtmosphereModelRadius = 1.0
+    display.SkyShell = 0
     planet.set_sun_and_camera(view, 400, 300)
     simple.Render(view)
     simple.SaveScreenshot(image, view, ImageResolution=[400, 300])
