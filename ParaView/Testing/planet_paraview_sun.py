@@ -51,13 +51,19 @@ def check_almanac():
            "SunDirection is the unit vector to the subsolar point")
 
 
-def centre_brightness(path, half=20):
+def read_rgb(path):
+    """The PNG's red, green and blue, rows from the bottom."""
     reader = vtkPNGReader()
     reader.SetFileName(path)
     reader.Update()
     image = reader.GetOutput()
     w, h, _ = image.GetDimensions()
-    rgb = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
+
+
+def centre_brightness(path, half=20):
+    rgb = read_rgb(path)
+    h, w, _ = rgb.shape
     return float(rgb[h // 2 - half:h // 2 + half, w // 2 - half:w // 2 + half].mean())
 
 
@@ -86,13 +92,9 @@ def check_lighting(plugin, image_dir):
 
 def central_rows(path):
     """Mean red, green and blue of each image row (from the bottom), over the middle half of the columns."""
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    rgb = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
-    return rgb[:, w // 4:3 * w // 4].astype(float).mean(axis=1)
+    rgb = read_rgb(path)
+    w = rgb.shape[1]
+    return rgb[:, w // 4:3 * w // 4].mean(axis=1)
 
 
 def check_sky_shell(image_dir):
