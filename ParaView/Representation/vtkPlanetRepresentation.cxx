@@ -173,15 +173,14 @@ void vtkPlanetRepresentation::SetAtmosphere(int preset)
     this->Air->SetEarthPreset();
   }
   this->GetPlanetMapper()->SetAtmosphere(preset == NO_ATMOSPHERE ? nullptr : this->Air.Get());
-  this->UpdateSky();
-  this->Modified();
+  this->Modified(); // the sky shell follows at the next render
+
 }
 
 void vtkPlanetRepresentation::SetSkyShell(int on)
 {
   this->SkyShell = on != 0;
-  this->UpdateSky();
-  this->Modified();
+  this->Modified(); // the sky shell follows at the next render
 }
 
 //------------------------------------------------------------------------------
@@ -206,7 +205,7 @@ bool vtkPlanetRepresentation::RemoveFromView(vtkView* view)
 void vtkPlanetRepresentation::SetVisibility(bool visible)
 {
   this->Superclass::SetVisibility(visible);
-  this->UpdateSky();
+  this->UpdateSky(false);
 }
 
 int vtkPlanetRepresentation::ProcessViewRequest(vtkInformationRequestKey* request,
@@ -216,17 +215,18 @@ int vtkPlanetRepresentation::ProcessViewRequest(vtkInformationRequestKey* reques
   {
     // Where the surface is (ParaView's Position, Scale, Orientation, Transform).
     this->SkyActor->SetUserMatrix(this->Actor->GetMatrix());
+    this->UpdateSky(true);
   }
   return this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
 }
 
-void vtkPlanetRepresentation::UpdateSky()
+void vtkPlanetRepresentation::UpdateSky(bool rendering)
 {
   const bool wanted =
     this->SkyShell && this->AtmospherePreset != NO_ATMOSPHERE && this->GetVisibility();
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
-  if (wanted && ranks > 1 && !this->ReportedSkyLeftOut)
+  if (rendering && wanted && ranks > 1 && !this->ReportedSkyLeftOut)
   {
     this->ReportedSkyLeftOut = true;
     if (controller->GetLocalProcessId() == 0) // said once, by the first rank

@@ -111,8 +111,9 @@ protected:
   void SetLayer(int layer, vtkTexture* texture);
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
-  /// Shows the shell when it is wanted and one process renders.
-  void UpdateSky();
+  /// Shows the shell when it is wanted and one process renders; when
+  /// `rendering` (a render request, the settings final), says once why not.
+  void UpdateSky(bool rendering);
 
   vtkNew<vtkPlanetAtmosphere> Air;
   int AtmospherePreset = NO_ATMOSPHERE;
