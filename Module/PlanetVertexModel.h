@@ -6,7 +6,7 @@
 // vertexMC is then (position - shift) * scale, and VTK folds the inverse into
 // its own matrices. A piece of a distributed planet is such a case, so
 // planet_model_position.glsl's planetVertexModel() undoes it with these
-// uniforms (shift 0 and scale 1 when VTK did not shift).
+// uniforms (shift 0 and inverse scale 1 when VTK did not shift).
 #ifndef PlanetVertexModel_h
 #define PlanetVertexModel_h
 
@@ -21,11 +21,12 @@ namespace planetshading
 inline void SetVertexModelUniforms(vtkShaderProgram* program,
                                    vtkOpenGLVertexBufferObjectGroup* vbos)
 {
-  if (!program->IsUniformUsed("planetVertexScale"))
+  if (!program->IsUniformUsed("planetVertexInverseScale"))
   {
     return;
   }
-  float shift[3] = { 0.0f, 0.0f, 0.0f }, scale[3] = { 1.0f, 1.0f, 1.0f };
+  // The inverse scale: a product per vertex instead of a division.
+  float shift[3] = { 0.0f, 0.0f, 0.0f }, inverseScale[3] = { 1.0f, 1.0f, 1.0f };
   vtkOpenGLVertexBufferObject* points = vbos ? vbos->GetVBO("vertexMC") : nullptr;
   if (points && points->GetCoordShiftAndScaleEnabled())
   {
@@ -34,11 +35,11 @@ inline void SetVertexModelUniforms(vtkShaderProgram* program,
     for (int i = 0; i < 3 && i < static_cast<int>(s.size()) && i < static_cast<int>(k.size()); ++i)
     {
       shift[i] = static_cast<float>(s[i]);
-      scale[i] = static_cast<float>(k[i]);
+      inverseScale[i] = static_cast<float>(1.0 / k[i]);
     }
   }
   program->SetUniform3f("planetVertexShift", shift);
-  program->SetUniform3f("planetVertexScale", scale);
+  program->SetUniform3f("planetVertexInverseScale", inverseScale);
 }
 } // namespace planetshading
 

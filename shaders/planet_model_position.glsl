@@ -3,8 +3,8 @@
 // scales points far from the origin for their size (a piece of a distributed
 // planet): vertexMC = (position - shift) * scale then (PlanetVertexModel.h).
 uniform vec3 planetVertexShift;
-uniform vec3 planetVertexScale;
-vec3 planetVertexModel() { return vertexMC.xyz / planetVertexScale + planetVertexShift; }
+uniform vec3 planetVertexInverseScale;
+vec3 planetVertexModel() { return vertexMC.xyz * planetVertexInverseScale + planetVertexShift; }
 //@section VSDec
 // The surface point in model coordinates, for code that works on the sphere
 // itself (spherical texture coordinates, the atmosphere).
