@@ -6,8 +6,8 @@
   suite's image tests; a missing baseline fails);
 - each other run's image matches the serial image the same way, and value by
   value: at most 0.1 % of the values more than 8 levels apart (VTK's metric
-  forgives up to about 100 levels after smoothing: it would not see a rank
-  shading its piece differently);
+  smooths and thresholds each pixel: it would not see a rank shading its
+  piece differently);
 - each other run's data was split across RANKS ranks (every rank computed
   points), its owned (non-ghost) points cover the serial run's, and every one
   has the serial run's frame (matched by position and texture coordinates)
