@@ -82,6 +82,9 @@ struct TriangleFrame
   Status State;
 };
 
+/// Triangles whose frames are computed together (FramesOf).
+constexpr int kFrameBlock = 8;
+
 /// Counts of one execution.
 struct Counts
 {
@@ -171,6 +174,9 @@ private:
     return v;
   }
   TriangleFrame FrameOf(vtkIdType t, bool withTangents) const;
+  /// FrameOf(t, true) for triangles first .. first + count - 1 (count at most
+  /// kFrameBlock), step by step over all of them (PlanetFrameBuilder.cxx).
+  void FramesOf(vtkIdType first, int count, TriangleFrame* frames) const;
   void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
                        const dvec2& d2, double det, double nn) const;
 
@@ -346,7 +352,7 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WritePoint(vtkIdType v, cons
 }
 
 /// The builders the filter uses: X(points, texture coordinates, normals).
-#define PLANET_FOR_EACH_FRAME_BUILDER(X)                                                            \
+#define PLANET_FOR_EACH_FRAME_BUILDER(X)                                                           \
   X(float, float, float)                                                                           \
   X(float, float, double)                                                                          \
   X(float, double, float)                                                                          \

@@ -119,10 +119,46 @@ double Extent(const UV& uv, vtkIdType npts, const vtkIdType* pts, int axis)
   return hi - lo;
 }
 
+bool AtPole(double v)
+{
+  return std::abs(v) < kPoleTolerance || std::abs(v - 1.0) < kPoleTolerance;
+}
+
 bool AtPole(const UV& uv, vtkIdType p)
 {
-  const double v = uv.At(p, 1);
-  return std::abs(v) < kPoleTolerance || std::abs(v - 1.0) < kPoleTolerance;
+  return AtPole(uv.At(p, 1));
+}
+
+/// The kinds of triangles first .. end - 1 (bit 0: wider than half the
+/// texture in u, or in v when `inV`; bit 1: a corner at v = 0 or 1), for
+/// coordinates of type T read in place.
+template <typename T>
+void ClassifyRange(const vtkIdType* ids, const T* uv, int stride, bool inV, vtkIdType begin,
+                   vtkIdType end, unsigned char* kind)
+{
+  for (vtkIdType c = begin; c < end; ++c)
+  {
+    const vtkIdType* t = ids + 3 * c;
+    const T* a = uv + stride * t[0];
+    const T* b = uv + stride * t[1];
+    const T* d = uv + stride * t[2];
+    bool wide = false;
+    for (int axis = 0; axis < (inV ? 2 : 1); ++axis)
+    {
+      const double x = a[axis], y = b[axis], z = d[axis];
+      wide = wide || std::max(x, std::max(y, z)) - std::min(x, std::min(y, z)) > 0.5;
+    }
+    // AtPole for each corner only when some corner's v is not well inside
+    // (kPoleTolerance, 1 - kPoleTolerance), or is NaN: most triangles never
+    // get there.
+    const double lo = std::min(a[1], std::min(b[1], d[1])),
+                 hi = std::max(a[1], std::max(b[1], d[1]));
+    const bool inside = lo >= kPoleTolerance && hi <= 1.0 - kPoleTolerance && a[1] == a[1] &&
+      b[1] == b[1] && d[1] == d[1];
+    const bool pole =
+      !inside && (AtPole(double(a[1])) || AtPole(double(b[1])) || AtPole(double(d[1])));
+    kind[c] = static_cast<unsigned char>(wide | (pole << 1));
+  }
 }
 
 /// Pass 1 for a mesh of triangles, on all threads: the triangles wider than
@@ -139,18 +175,13 @@ void ClassifyTriangles(vtkCellArray* polys, const UV& uv, bool inV, std::vector<
   vtkSMPTools::For(0, n,
                    [&](vtkIdType begin, vtkIdType end)
                    {
-                     for (vtkIdType c = begin; c < end; ++c)
+                     if (uv.Floats)
                      {
-                       const vtkIdType* t = ids + 3 * c;
-                       unsigned char k = 0;
-                       for (int axis = 0; axis < (inV ? 2 : 1); ++axis)
-                       {
-                         const double a = uv.At(t[0], axis), b = uv.At(t[1], axis),
-                                      d = uv.At(t[2], axis);
-                         k |= std::max(a, std::max(b, d)) - std::min(a, std::min(b, d)) > 0.5;
-                       }
-                       k |= (AtPole(uv, t[0]) || AtPole(uv, t[1]) || AtPole(uv, t[2])) << 1;
-                       kind[c] = k;
+                       ClassifyRange(ids, uv.Floats, uv.Stride, inV, begin, end, kind.data());
+                     }
+                     else
+                     {
+                       ClassifyRange(ids, uv.Doubles, uv.Stride, inV, begin, end, kind.data());
                      }
                    });
   for (vtkIdType c = 0; c < n; ++c)

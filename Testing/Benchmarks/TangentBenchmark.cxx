@@ -14,6 +14,7 @@
 #include "vtkTangentSpaceFilter.h"
 
 #include "PlanetCoincidentPoints.h"
+#include "PlanetTangentMath.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -316,6 +317,88 @@ vtkSmartPointer<vtkPolyData> RunBareSeed(vtkPolyData* in)
   return out;
 }
 
+/// The default mode's per-triangle maths done bare, as the bound for that
+/// mode: RunBareSeed's loop with the tangent normalised and weighted by the
+/// corner angles (the filter's own AnglesFromSinCos), buffers reused. No
+/// checks, no seams, no weld, no handedness.
+vtkSmartPointer<vtkPolyData> RunBareAngle(vtkPolyData* in)
+{
+  static std::vector<double> sum;
+  static vtkSmartPointer<vtkFloatArray> tangents;
+  auto* points = vtkFloatArray::SafeDownCast(in->GetPoints()->GetData());
+  auto* uv = vtkFloatArray::SafeDownCast(in->GetPointData()->GetTCoords());
+  auto* normals = vtkFloatArray::SafeDownCast(in->GetPointData()->GetNormals());
+  vtkCellArray* polys = in->GetPolys();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->ShallowCopy(in);
+  if (!points || !uv || !normals || !polys->IsStorage64Bit() || polys->IsHomogeneous() != 3)
+  {
+    return out;
+  }
+  const vtkIdType np = in->GetNumberOfPoints();
+  if (!tangents || tangents->GetNumberOfTuples() != np)
+  {
+    sum.assign(3 * np, 0.0);
+    tangents = vtkSmartPointer<vtkFloatArray>::New();
+    tangents->SetName("Tangents");
+    tangents->SetNumberOfComponents(3);
+    tangents->SetNumberOfTuples(np);
+    tangents->FillValue(0.0f);
+  }
+  std::fill(sum.begin(), sum.end(), 0.0);
+  const float* p = points->GetPointer(0);
+  const float* t = uv->GetPointer(0);
+  const float* n = normals->GetPointer(0);
+  const vtkTypeInt64* c = polys->GetConnectivityArray64()->GetPointer(0);
+  const vtkIdType nt = polys->GetNumberOfCells();
+  for (vtkIdType tri = 0; tri < nt; ++tri, c += 3)
+  {
+    const double du1 = double(t[2 * c[1]]) - t[2 * c[0]];
+    const double dv1 = double(t[2 * c[1] + 1]) - t[2 * c[0] + 1];
+    const double du2 = double(t[2 * c[2]]) - t[2 * c[0]];
+    const double dv2 = double(t[2 * c[2] + 1]) - t[2 * c[0] + 1];
+    const double sign = du1 * dv2 - dv1 * du2 < 0 ? -1.0 : 1.0;
+    double e1[3], e2[3], tk[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      e1[k] = double(p[3 * c[1] + k]) - p[3 * c[0] + k];
+      e2[k] = double(p[3 * c[2] + k]) - p[3 * c[0] + k];
+      tk[k] = (dv2 * e1[k] - dv1 * e2[k]) * sign;
+    }
+    const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
+                 cz = e1[0] * e2[1] - e1[1] * e2[0];
+    const double area2 = std::sqrt(cx * cx + cy * cy + cz * cz);
+    const double e11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+    const double e12 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+    double w[3];
+    planetshading::AnglesFromSinCos(area2, e12, e11 - e12, w);
+    w[2] = std::max(0.0, M_PI - w[0] - w[1]);
+    const double inv = 1.0 / std::sqrt(tk[0] * tk[0] + tk[1] * tk[1] + tk[2] * tk[2]);
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      const double s = w[corner] * inv;
+      for (int k = 0; k < 3; ++k)
+      {
+        sum[3 * c[corner] + k] += s * tk[k];
+      }
+    }
+  }
+  float* o = tangents->GetPointer(0);
+  for (vtkIdType v = 0; v < np; ++v)
+  {
+    const double* s = &sum[3 * v];
+    const float* nv = n + 3 * v;
+    const double d = s[0] * nv[0] + s[1] * nv[1] + s[2] * nv[2];
+    const double g[3] = { s[0] - d * nv[0], s[1] - d * nv[1], s[2] - d * nv[2] };
+    const double inv = 1.0 / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    o[3 * v] = static_cast<float>(g[0] * inv);
+    o[3 * v + 1] = static_cast<float>(g[1] * inv);
+    o[3 * v + 2] = static_cast<float>(g[2] * inv);
+  }
+  out->GetPointData()->SetTangents(tangents);
+  return out;
+}
+
 vtkSmartPointer<vtkPolyData> RunVTK(vtkPolyData* in)
 {
   vtkNew<vtkPolyDataTangents> f;
@@ -344,6 +427,8 @@ std::vector<Method> Methods()
     { "reference: plain seed formula, no checks", [](vtkPolyData* p) { return RunPlainSeed(p); } },
     { "reference: bare seed loop, raw pointers, buffers reused",
       [](vtkPolyData* p) { return RunBareSeed(p); } },
+    { "reference: bare Angle-weighted loop, raw pointers, buffers reused",
+      [](vtkPolyData* p) { return RunBareAngle(p); } },
   };
 }
 
@@ -435,9 +520,9 @@ int FreshProcesses(const char* self, int pairs)
 /// (vtkTangentSpaceFilter.cxx reports 0.05 after the seam cut, 0.1 after the
 /// triangle list, 0.6 after the sums, 0.75 after the weld search and normals,
 /// 0.95 after the tangents and repairs, 1 at the end).
-const char* const kPhaseNames[] = { "seam cut", "triangle list", "triangle sums",
-                                    "weld search + normals", "tangents + repairs",
-                                    "output + report" };
+const char* const kPhaseNames[] = { "seam cut",           "triangle list",
+                                    "triangle sums",      "weld search + normals",
+                                    "tangents + repairs", "output + report" };
 constexpr int kPhases = 6;
 const double kPhaseEnds[kPhases] = { 0.05, 0.1, 0.6, 0.75, 0.95, 1.0 };
 
