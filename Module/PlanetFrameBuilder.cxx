@@ -10,68 +10,130 @@
 
 namespace planetshading
 {
+namespace
+{
+/// One value per triangle of a block (FramesOf).
+using Lanes = double[kFrameBlock];
+
+} // namespace
+
 // One triangle's frame is a long chain of dependent operations (two square
-// roots and three divisions among them) that the processor cannot overlap
-// with the next triangle's: it runs out of room to look ahead first. Here
-// each step is a loop over a block of independent triangles instead, so the
-// chains of the block run side by side. Ordinary triangles take the same
-// operations as FrameOf in the same order, so the frames are bit-identical;
-// any triangle that FrameOf's checks might turn away, or whose magnitudes
-// need its scaled normalisation, is left to FrameOf itself.
+// roots and three divisions among them); done one triangle at a time it took
+// about 400 instructions. FramesOfBlock computes kFrameBlock triangles
+// together: their coordinates gathered one component per array, then two
+// triangles per vector (Pair), the chains of the block side by side.
+// Ordinary triangles take FrameOf's operations in FrameOf's order (GLM's
+// cross and dot written out), so the frames are bit-identical; a triangle
+// that FrameOf's checks might turn away, or whose magnitudes need its scaled
+// normalisation, is left to FrameOf.
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
                                                TriangleFrame* frames) const
 {
-  dvec3 e1[kFrameBlock], e2[kFrameBlock], n[kFrameBlock], tan[kFrameBlock];
-  dvec2 d1[kFrameBlock], d2[kFrameBlock];
-  double facing[kFrameBlock], det[kFrameBlock];
-  bool plain[kFrameBlock];
+#if defined(PLANET_HAS_PAIRS)
+  if (count == kFrameBlock)
+  {
+    FramesOfBlock(first, frames);
+    return;
+  }
+#endif
   for (int i = 0; i < count; ++i)
   {
+    frames[i] = FrameOf(first + i, true); // the last, partial block
+  }
+}
+
+#if defined(PLANET_HAS_PAIRS)
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFrame* frames) const
+{
+  Lanes e1x, e1y, e1z, e2x, e2y, e2z, d1x, d1y, d2x, d2y, sx, sy, sz;
+  for (int i = 0; i < kFrameBlock; ++i)
+  {
     const vtkIdType* c = Tris.Corners + 3 * (first + i);
-    const dvec3 p0 = Position(c[0]);
-    e1[i] = Position(c[1]) - p0;
-    e2[i] = Position(c[2]) - p0;
-    const dvec2 t0 = TCoord(c[0]);
-    d1[i] = TCoord(c[1]) - t0;
-    d2[i] = TCoord(c[2]) - t0;
-    facing[i] = InN ? 0.0 : 1.0;
+    const PT* p0 = P + 3 * c[0];
+    const PT* p1 = P + 3 * c[1];
+    const PT* p2 = P + 3 * c[2];
+    e1x[i] = double(p1[0]) - double(p0[0]);
+    e1y[i] = double(p1[1]) - double(p0[1]);
+    e1z[i] = double(p1[2]) - double(p0[2]);
+    e2x[i] = double(p2[0]) - double(p0[0]);
+    e2y[i] = double(p2[1]) - double(p0[1]);
+    e2z[i] = double(p2[2]) - double(p0[2]);
+    const UT* t0 = UV + UVStride * c[0];
+    const UT* t1 = UV + UVStride * c[1];
+    const UT* t2 = UV + UVStride * c[2];
+    d1x[i] = double(t1[0]) - double(t0[0]);
+    d1y[i] = double(t1[1]) - double(t0[1]);
+    d2x[i] = double(t2[0]) - double(t0[0]);
+    d2y[i] = double(t2[1]) - double(t0[1]);
   }
   if (InN)
   {
-    for (int i = 0; i < count; ++i)
+    for (int i = 0; i < kFrameBlock; ++i)
     {
       const vtkIdType* c = Tris.Corners + 3 * (first + i);
-      n[i] = InputNormal(c[0]) + InputNormal(c[1]) + InputNormal(c[2]); // the normals' sum, here
+      const dvec3 sum = InputNormal(c[0]) + InputNormal(c[1]) + InputNormal(c[2]);
+      sx[i] = sum.x;
+      sy[i] = sum.y;
+      sz[i] = sum.z;
     }
   }
-  for (int i = 0; i < count; ++i)
+  Lanes nx, ny, nz, facing, det, tx, ty, tz, length, inverseLength, area2, w0, w1;
+  bool plain[kFrameBlock];
+  const bool angles =
+    Weighting != vtkTangentSpaceFilter::UNIFORM && Weighting != vtkTangentSpaceFilter::AREA;
+  constexpr double r2 = kDegenerateRelative * kDegenerateRelative;
+  for (int i = 0; i < kFrameBlock; i += 2)
   {
-    const dvec3 normalSum = n[i];
-    n[i] = glm::cross(e1[i], e2[i]);
-    if (InN)
-    {
-      facing[i] = glm::dot(normalSum, n[i]);
-    }
-    const double nn = glm::dot(n[i], n[i]);
-    det[i] = d1[i].x * d2[i].y - d1[i].y * d2[i].x;
-    const double detScale = std::abs(d1[i].x * d2[i].y) + std::abs(d1[i].y * d2[i].x);
+    // Two triangles per vector (PlanetTangentMath.h), each lane IEEE
+    // arithmetic like the scalar code's.
+    const Pair ax = Load(e1x + i), ay = Load(e1y + i), az = Load(e1z + i);
+    const Pair bx = Load(e2x + i), by = Load(e2y + i), bz = Load(e2z + i);
+    const Pair ux = Load(d1x + i), uy = Load(d1y + i), vx = Load(d2x + i), vy = Load(d2y + i);
+    const Pair cx = ay * bz - by * az, cy = az * bx - bz * ax, cz = ax * by - bx * ay;
+    const Pair face =
+      InN ? Load(sx + i) * cx + Load(sy + i) * cy + Load(sz + i) * cz : Pair{ 1, 1 };
+    const Pair nn = cx * cx + cy * cy + cz * cz;
+    const Pair aa = ax * ax + ay * ay + az * az, bb = bx * bx + by * by + bz * bz;
+    const Pair d = ux * vy - uy * vx;
+    const Pair detScale = Abs(ux * vy) + Abs(uy * vx);
     // Each test fails on NaN and on infinities in the inputs, which FrameOf
     // then reports; an infinite facing is NaN after the subtraction.
-    plain[i] = nn > kDegenerateRelative * kDegenerateRelative *
-          (glm::dot(e1[i], e1[i]) * glm::dot(e2[i], e2[i])) &&
-      nn < 1e280 && std::abs(det[i]) > kDegenerateRelative * detScale &&
-      facing[i] - facing[i] == 0.0;
-  }
-  for (int i = 0; i < count; ++i)
-  {
+    const PairMask solvable = (nn > r2 * (aa * bb)) & (nn < 1e280) &
+      (Abs(d) > kDegenerateRelative * detScale) & (face - face == 0.0);
     // The division only where it is FrameOf's: no division by zero elsewhere.
-    const double inverse = 1.0 / (plain[i] ? det[i] : 1.0);
-    tan[i] = (d2[i].y * e1[i] - d1[i].y * e2[i]) * inverse;
-    const double tt = glm::dot(tan[i], tan[i]);
-    plain[i] = plain[i] && tt > 1e-280 && tt < 1e280; // finite, SafeNormalize's fast range
+    const Pair inverse = 1.0 / (solvable ? d : Pair{ 1, 1 });
+    const Pair rx = (vy * ax - uy * bx) * inverse, ry = (vy * ay - uy * by) * inverse,
+               rz = (vy * az - uy * bz) * inverse;
+    const Pair tt = rx * rx + ry * ry + rz * rz;
+    // Finite, and in SafeNormalize's fast range.
+    const PairMask ok = solvable & (tt > 1e-280) & (tt < 1e280);
+    const Pair len = Sqrt(ok ? tt : Pair{ 1, 1 });
+    const Pair root = Sqrt(ok ? nn : Pair{ 1, 1 });
+    Store(nx + i, cx);
+    Store(ny + i, cy);
+    Store(nz + i, cz);
+    Store(facing + i, face);
+    Store(det + i, d);
+    Store(tx + i, rx);
+    Store(ty + i, ry);
+    Store(tz + i, rz);
+    Store(length + i, len);
+    Store(inverseLength + i, 1.0 / len); // SafeNormalize's
+    Store(area2 + i, root);
+    plain[i] = ok[0] != 0;
+    plain[i + 1] = ok[1] != 0;
+    if (angles)
+    {
+      // AnglesFromSinCos's operations, for one corner of two triangles.
+      const Pair dot12 = ax * bx + ay * by + az * bz;
+      const Pair minusDot1 = -(ax * (bx - ax) + ay * (by - ay) + az * (bz - az));
+      Store(w0 + i, CornerAngles(root, dot12, ok));
+      Store(w1 + i, CornerAngles(root, minusDot1, ok));
+    }
   }
-  for (int i = 0; i < count; ++i)
+  for (int i = 0; i < kFrameBlock; ++i)
   {
     TriangleFrame& f = frames[i];
     if (!plain[i])
@@ -79,34 +141,29 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
       f = FrameOf(first + i, true);
       continue;
     }
-    f.FaceNormal = n[i];
+    f.FaceNormal = dvec3(nx[i], ny[i], nz[i]);
     f.Sign = (det[i] > 0) == (facing[i] >= 0) ? 1 : -1;
     f.State = TriangleFrame::USED;
-    f.CornerWeight[0] = f.CornerWeight[1] = f.CornerWeight[2] = 1.0;
-    const double nn = glm::dot(n[i], n[i]);
-    switch (Weighting)
+    const dvec3 t(tx[i], ty[i], tz[i]);
+    if (angles)
     {
-      case vtkTangentSpaceFilter::UNIFORM:
-        f.TanLength = std::sqrt(glm::dot(tan[i], tan[i]));
-        f.T = tan[i];
-        break;
-      case vtkTangentSpaceFilter::AREA:
-        f.TanLength = 0.5 * std::sqrt(nn);
-        f.T = SafeNormalize(tan[i]) * f.TanLength;
-        break;
-      default:
-      {
-        f.TanLength = 1.0;
-        f.T = SafeNormalize(tan[i]);
-        const dvec3 e12 = e2[i] - e1[i];
-        AnglesFromSinCos(std::sqrt(nn), glm::dot(e1[i], e2[i]), -glm::dot(e1[i], e12),
-                         f.CornerWeight);
-        f.CornerWeight[2] = std::max(0.0, M_PI - f.CornerWeight[0] - f.CornerWeight[1]);
-        break;
-      }
+      f.T = t * inverseLength[i];
+      f.TanLength = 1.0;
+      f.CornerWeight[0] = w0[i];
+      f.CornerWeight[1] = w1[i];
+      f.CornerWeight[2] = std::max(0.0, M_PI - w0[i] - w1[i]);
+    }
+    else
+    {
+      const bool uniform = Weighting == vtkTangentSpaceFilter::UNIFORM;
+      f.TanLength = uniform ? length[i] : 0.5 * area2[i];
+      f.T = uniform ? t : t * inverseLength[i] * f.TanLength;
+      f.CornerWeight[0] = f.CornerWeight[1] = f.CornerWeight[2] = 1.0;
     }
   }
 }
+
+#endif
 
 // Each thread owns a contiguous range of points and visits all triangles in
 // order, adding only to its own points: every point sums its triangles in
@@ -270,20 +327,36 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 {
   // One pass per point: the unit tangent, and the output of every point
   // that has one (the others are written by RepairTangents).
+  // Blocks of points, step by step, as in FramesOf: independent square roots
+  // and divisions side by side.
   vtkSMPTools::For(0, NumberOfOutputPoints(),
                    [&](vtkIdType begin, vtkIdType end)
                    {
-                     for (vtkIdType v = begin; v < end; ++v)
+                     dvec3 nv[kFrameBlock];
+                     for (vtkIdType first = begin; first < end; first += kFrameBlock)
                      {
-                       const dvec3 nv = NormalOf(v);
-                       F[v].T = FinalTangent(F[v].T, F[v].TanLength, nv);
-                       if (F[v].T == dvec3(0.0))
+                       const int count =
+                         static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
+                       for (int i = 0; i < count; ++i)
                        {
-                         Flags[v] |= TANGENT_MISSING;
+                         nv[i] = NormalOf(first + i);
                        }
-                       else
+                       for (int i = 0; i < count; ++i)
                        {
-                         WritePoint(v, nv, out);
+                         Frame& f = F[first + i];
+                         f.T = FinalTangent(f.T, f.TanLength, nv[i]);
+                       }
+                       for (int i = 0; i < count; ++i)
+                       {
+                         const vtkIdType v = first + i;
+                         if (F[v].T == dvec3(0.0))
+                         {
+                           Flags[v] |= TANGENT_MISSING;
+                         }
+                         else
+                         {
+                           WritePoint(v, nv[i], out);
+                         }
                        }
                      }
                    });

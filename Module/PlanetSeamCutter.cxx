@@ -13,6 +13,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <unordered_map>
 #include <vector>
@@ -119,22 +120,19 @@ double Extent(const UV& uv, vtkIdType npts, const vtkIdType* pts, int axis)
   return hi - lo;
 }
 
-bool AtPole(double v)
+bool AtPole(const UV& uv, vtkIdType p)
 {
+  const double v = uv.At(p, 1);
   return std::abs(v) < kPoleTolerance || std::abs(v - 1.0) < kPoleTolerance;
 }
 
-bool AtPole(const UV& uv, vtkIdType p)
-{
-  return AtPole(uv.At(p, 1));
-}
-
-/// The kinds of triangles first .. end - 1 (bit 0: wider than half the
-/// texture in u, or in v when `inV`; bit 1: a corner at v = 0 or 1), for
-/// coordinates of type T read in place.
+/// The kinds of triangles begin .. end - 1 (bit 0: wider than half the
+/// texture in u, or in v when `inV`; bit 1: a corner marked in `poles`, which
+/// is null when no point is at a pole), for coordinates of type T read in
+/// place.
 template <typename T>
-void ClassifyRange(const vtkIdType* ids, const T* uv, int stride, bool inV, vtkIdType begin,
-                   vtkIdType end, unsigned char* kind)
+void ClassifyRange(const vtkIdType* ids, const T* uv, int stride, bool inV,
+                   const unsigned char* poles, vtkIdType begin, vtkIdType end, unsigned char* kind)
 {
   for (vtkIdType c = begin; c < end; ++c)
   {
@@ -148,42 +146,60 @@ void ClassifyRange(const vtkIdType* ids, const T* uv, int stride, bool inV, vtkI
       const double x = a[axis], y = b[axis], z = d[axis];
       wide = wide || std::max(x, std::max(y, z)) - std::min(x, std::min(y, z)) > 0.5;
     }
-    // AtPole for each corner only when some corner's v is not well inside
-    // (kPoleTolerance, 1 - kPoleTolerance), or is NaN: most triangles never
-    // get there.
-    const double lo = std::min(a[1], std::min(b[1], d[1])),
-                 hi = std::max(a[1], std::max(b[1], d[1]));
-    const bool inside = lo >= kPoleTolerance && hi <= 1.0 - kPoleTolerance && a[1] == a[1] &&
-      b[1] == b[1] && d[1] == d[1];
-    const bool pole =
-      !inside && (AtPole(double(a[1])) || AtPole(double(b[1])) || AtPole(double(d[1])));
+    const bool pole = poles && (poles[t[0]] | poles[t[1]] | poles[t[2]]);
     kind[c] = static_cast<unsigned char>(wide | (pole << 1));
   }
+}
+
+/// Per point: 1 at v = 0 or 1 (AtPole); empty when no point is (most meshes
+/// but spheres). One pass over the coordinates instead of three per triangle.
+std::vector<unsigned char> MarkPoles(const UV& uv, vtkIdType numPoints)
+{
+  std::vector<unsigned char> poles(numPoints);
+  std::atomic<bool> any(false);
+  vtkSMPTools::For(0, numPoints,
+                   [&](vtkIdType begin, vtkIdType end)
+                   {
+                     bool found = false;
+                     for (vtkIdType p = begin; p < end; ++p)
+                     {
+                       poles[p] = AtPole(uv, p);
+                       found = found || poles[p];
+                     }
+                     if (found)
+                     {
+                       any = true;
+                     }
+                   });
+  return any ? poles : std::vector<unsigned char>();
 }
 
 /// Pass 1 for a mesh of triangles, on all threads: the triangles wider than
 /// half the texture and those with a corner at v = 0 or 1, in cell order,
 /// and the pole corners' use counts.
-void ClassifyTriangles(vtkCellArray* polys, const UV& uv, bool inV, std::vector<vtkIdType>& wide,
-                       std::vector<vtkIdType>& poleCells,
+void ClassifyTriangles(vtkCellArray* polys, const UV& uv, vtkIdType numPoints, bool inV,
+                       std::vector<vtkIdType>& wide, std::vector<vtkIdType>& poleCells,
                        std::unordered_map<vtkIdType, int>& poleUses)
 {
   const vtkIdType n = polys->GetNumberOfCells();
   const auto* ids =
     reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
+  const std::vector<unsigned char> poles = MarkPoles(uv, numPoints);
+  const unsigned char* marks = poles.empty() ? nullptr : poles.data();
   std::vector<unsigned char> kind(n); // bit 0: wide, bit 1: at a pole
-  vtkSMPTools::For(0, n,
-                   [&](vtkIdType begin, vtkIdType end)
-                   {
-                     if (uv.Floats)
-                     {
-                       ClassifyRange(ids, uv.Floats, uv.Stride, inV, begin, end, kind.data());
-                     }
-                     else
-                     {
-                       ClassifyRange(ids, uv.Doubles, uv.Stride, inV, begin, end, kind.data());
-                     }
-                   });
+  vtkSMPTools::For(
+    0, n,
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      if (uv.Floats)
+      {
+        ClassifyRange(ids, uv.Floats, uv.Stride, inV, marks, begin, end, kind.data());
+      }
+      else
+      {
+        ClassifyRange(ids, uv.Doubles, uv.Stride, inV, marks, begin, end, kind.data());
+      }
+    });
   for (vtkIdType c = 0; c < n; ++c)
   {
     if (kind[c] & 1)
@@ -236,7 +252,7 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
   std::unordered_map<vtkIdType, int> poleUses;
   if (homogeneous && sizeof(vtkIdType) == sizeof(vtkTypeInt64))
   {
-    ClassifyTriangles(polys, uv, inV, wide, poleCells, poleUses);
+    ClassifyTriangles(polys, uv, tcoords->GetNumberOfTuples(), inV, wide, poleCells, poleUses);
   }
   else
   {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 // The per-triangle helpers are small and hot: make sure they are inlined.
 #if defined(__GNUC__) || defined(__clang__)
@@ -90,23 +91,66 @@ PLANET_INLINE T AtanUnit(T t)
   return t * ((p01 + t4 * p23) + t8 * (p45 + t4 * p67));
 }
 
+#if defined(__GNUC__) || defined(__clang__)
+#define PLANET_HAS_PAIRS 1
+/// Two doubles in one vector register: the frame builder computes two
+/// triangles at once with them. Each lane is IEEE arithmetic, the same as
+/// scalar code's.
+typedef double Pair __attribute__((vector_size(16)));
+/// What comparing two Pairs gives: all bits set per true lane.
+typedef decltype(Pair{} < Pair{}) PairMask;
+
+PLANET_INLINE Pair Load(const double* p)
+{
+  Pair v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+PLANET_INLINE void Store(double* p, const Pair& v)
+{
+  std::memcpy(p, &v, sizeof v);
+}
+
+/// std::abs per lane (the sign bit cleared).
+PLANET_INLINE Pair Abs(Pair x)
+{
+  PairMask bits;
+  std::memcpy(&bits, &x, sizeof x);
+  bits &= 0x7fffffffffffffffLL;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+PLANET_INLINE Pair Sqrt(const Pair& x)
+{
+  return Pair{ std::sqrt(x[0]), std::sqrt(x[1]) };
+}
+
+/// atan2(y, x) per lane for y > 0 (angles in [0, pi]), to about 1e-7 rad;
+/// lanes that are not `valid` compute atan(0) instead of dividing by what
+/// may be zero.
+PLANET_INLINE Pair CornerAngles(const Pair& y, const Pair& x, const PairMask& valid)
+{
+  const Pair ax = Abs(x);
+  const PairMask steep = y > ax;
+  const Pair zero = { 0.0, 0.0 }, one = { 1.0, 1.0 };
+  Pair a = AtanUnit((valid ? (steep ? ax : y) : zero) / (valid ? (steep ? y : ax) : one));
+  a = steep ? 0.5 * M_PI - a : a;
+  return x < 0.0 ? M_PI - a : a;
+}
+#endif
+
 /// The angles atan2(y, x0) and atan2(y, x1) for y > 0 (angles in [0, pi]),
 /// to about 1e-7 rad, instead of libm's atan2, which cost a fifth of the run
 /// time: the two corner angles of a triangle share y (twice its area). Used
 /// only for angle weights, where such an error is far below what changes a
-/// tangent. Two lanes of one vector where the compiler has vector types.
+/// tangent.
 PLANET_INLINE void AnglesFromSinCos(double y, double x0, double x1, double angles[2])
 {
-#if defined(__GNUC__) || defined(__clang__)
-  typedef double Pair __attribute__((vector_size(16)));
-  const Pair x = { x0, x1 };
-  const Pair ax = { std::abs(x0), std::abs(x1) };
-  const Pair yy = { y, y };
-  const auto steep = yy > ax;
-  // y > 0, so the divisor (the larger of y and |x|) is never 0.
-  Pair a = AtanUnit((steep ? ax : yy) / (steep ? yy : ax));
-  a = steep ? 0.5 * M_PI - a : a;
-  a = x < 0.0 ? M_PI - a : a;
+#if defined(PLANET_HAS_PAIRS)
+  const PairMask all = { -1, -1 };
+  const Pair a = CornerAngles(Pair{ y, y }, Pair{ x0, x1 }, all);
   angles[0] = a[0];
   angles[1] = a[1];
 #else
