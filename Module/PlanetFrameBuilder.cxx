@@ -47,53 +47,37 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFrame* frames) const
 {
-  Lanes e1x, e1y, e1z, e2x, e2y, e2z, d1x, d1y, d2x, d2y, sx, sy, sz;
-  for (int i = 0; i < kFrameBlock; ++i)
-  {
-    const vtkIdType* c = Tris.Corners + 3 * (first + i);
-    const PT* p0 = P + 3 * c[0];
-    const PT* p1 = P + 3 * c[1];
-    const PT* p2 = P + 3 * c[2];
-    e1x[i] = double(p1[0]) - double(p0[0]);
-    e1y[i] = double(p1[1]) - double(p0[1]);
-    e1z[i] = double(p1[2]) - double(p0[2]);
-    e2x[i] = double(p2[0]) - double(p0[0]);
-    e2y[i] = double(p2[1]) - double(p0[1]);
-    e2z[i] = double(p2[2]) - double(p0[2]);
-    const UT* t0 = UV + UVStride * c[0];
-    const UT* t1 = UV + UVStride * c[1];
-    const UT* t2 = UV + UVStride * c[2];
-    d1x[i] = double(t1[0]) - double(t0[0]);
-    d1y[i] = double(t1[1]) - double(t0[1]);
-    d2x[i] = double(t2[0]) - double(t0[0]);
-    d2y[i] = double(t2[1]) - double(t0[1]);
-  }
-  if (InN)
-  {
-    for (int i = 0; i < kFrameBlock; ++i)
-    {
-      const vtkIdType* c = Tris.Corners + 3 * (first + i);
-      const dvec3 sum = InputNormal(c[0]) + InputNormal(c[1]) + InputNormal(c[2]);
-      sx[i] = sum.x;
-      sy[i] = sum.y;
-      sz[i] = sum.z;
-    }
-  }
-  Lanes nx, ny, nz, facing, det, tx, ty, tz, length, inverseLength, area2, w0, w1;
-  bool plain[kFrameBlock];
   const bool angles =
     Weighting != vtkTangentSpaceFilter::UNIFORM && Weighting != vtkTangentSpaceFilter::AREA;
   constexpr double r2 = kDegenerateRelative * kDegenerateRelative;
   for (int i = 0; i < kFrameBlock; i += 2)
   {
-    // Two triangles per vector (PlanetTangentMath.h), each lane IEEE
-    // arithmetic like the scalar code's.
-    const Pair ax = Load(e1x + i), ay = Load(e1y + i), az = Load(e1z + i);
-    const Pair bx = Load(e2x + i), by = Load(e2y + i), bz = Load(e2z + i);
-    const Pair ux = Load(d1x + i), uy = Load(d1y + i), vx = Load(d2x + i), vy = Load(d2y + i);
+    // Two triangles per vector (PlanetTangentMath.h), A in lane 0 and B in
+    // lane 1, each lane IEEE arithmetic like the scalar code's.
+    const vtkIdType* ca = Tris.Corners + 3 * (first + i);
+    const vtkIdType* cb = ca + 3;
+    auto gather = [](const auto* base, int stride, vtkIdType a, vtkIdType b, int axis) {
+      return Pair{ double(base[stride * a + axis]), double(base[stride * b + axis]) };
+    };
+    auto edge = [&](int k, int axis)
+    { return gather(P, 3, ca[k], cb[k], axis) - gather(P, 3, ca[0], cb[0], axis); };
+    auto uvEdge = [&](int k, int axis)
+    { return gather(UV, UVStride, ca[k], cb[k], axis) - gather(UV, UVStride, ca[0], cb[0], axis); };
+    const Pair ax = edge(1, 0), ay = edge(1, 1), az = edge(1, 2);
+    const Pair bx = edge(2, 0), by = edge(2, 1), bz = edge(2, 2);
+    const Pair ux = uvEdge(1, 0), uy = uvEdge(1, 1), vx = uvEdge(2, 0), vy = uvEdge(2, 1);
     const Pair cx = ay * bz - by * az, cy = az * bx - bz * ax, cz = ax * by - bx * ay;
-    const Pair face =
-      InN ? Load(sx + i) * cx + Load(sy + i) * cy + Load(sz + i) * cz : Pair{ 1, 1 };
+    Pair face = { 1.0, 1.0 };
+    if (InN)
+    {
+      // FrameOf's normal sum (n0 + n1) + n2, for both triangles.
+      auto normalSum = [&](int axis)
+      {
+        return gather(InN, 3, ca[0], cb[0], axis) + gather(InN, 3, ca[1], cb[1], axis) +
+          gather(InN, 3, ca[2], cb[2], axis);
+      };
+      face = normalSum(0) * cx + normalSum(1) * cy + normalSum(2) * cz;
+    }
     const Pair nn = cx * cx + cy * cy + cz * cz;
     const Pair aa = ax * ax + ay * ay + az * az, bb = bx * bx + by * by + bz * bz;
     const Pair d = ux * vy - uy * vx;
@@ -111,59 +95,129 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFra
     const PairMask ok = solvable & (tt > 1e-280) & (tt < 1e280);
     const Pair len = Sqrt(ok ? tt : Pair{ 1, 1 });
     const Pair root = Sqrt(ok ? nn : Pair{ 1, 1 });
-    Store(nx + i, cx);
-    Store(ny + i, cy);
-    Store(nz + i, cz);
-    Store(facing + i, face);
-    Store(det + i, d);
-    Store(tx + i, rx);
-    Store(ty + i, ry);
-    Store(tz + i, rz);
-    Store(length + i, len);
-    Store(inverseLength + i, 1.0 / len); // SafeNormalize's
-    Store(area2 + i, root);
-    plain[i] = ok[0] != 0;
-    plain[i + 1] = ok[1] != 0;
+    const Pair unitX = rx * (1.0 / len), unitY = ry * (1.0 / len), unitZ = rz * (1.0 / len);
+    const PairMask positive = (d > 0.0) == (face >= 0.0);
+    Pair w0 = { 1.0, 1.0 }, w1 = w0, w2 = w0;
+    Pair outX = rx, outY = ry, outZ = rz, tanLength = len; // UNIFORM
     if (angles)
     {
       // AnglesFromSinCos's operations, for one corner of two triangles.
       const Pair dot12 = ax * bx + ay * by + az * bz;
       const Pair minusDot1 = -(ax * (bx - ax) + ay * (by - ay) + az * (bz - az));
-      Store(w0 + i, CornerAngles(root, dot12, ok));
-      Store(w1 + i, CornerAngles(root, minusDot1, ok));
+      w0 = CornerAngles(root, dot12, ok);
+      w1 = CornerAngles(root, minusDot1, ok);
+      w2 = M_PI - w0 - w1;
+      w2 = 0.0 < w2 ? w2 : Pair{ 0.0, 0.0 }; // std::max(0.0, w2)
+      outX = unitX;
+      outY = unitY;
+      outZ = unitZ;
+      tanLength = Pair{ 1.0, 1.0 };
     }
-  }
-  for (int i = 0; i < kFrameBlock; ++i)
-  {
-    TriangleFrame& f = frames[i];
-    if (!plain[i])
+    else if (Weighting == vtkTangentSpaceFilter::AREA)
     {
-      f = FrameOf(first + i, true);
-      continue;
+      tanLength = 0.5 * root;
+      outX = unitX * tanLength;
+      outY = unitY * tanLength;
+      outZ = unitZ * tanLength;
     }
-    f.FaceNormal = dvec3(nx[i], ny[i], nz[i]);
-    f.Sign = (det[i] > 0) == (facing[i] >= 0) ? 1 : -1;
-    f.State = TriangleFrame::USED;
-    const dvec3 t(tx[i], ty[i], tz[i]);
-    if (angles)
+    for (int j = 0; j < 2; ++j)
     {
-      f.T = t * inverseLength[i];
-      f.TanLength = 1.0;
-      f.CornerWeight[0] = w0[i];
-      f.CornerWeight[1] = w1[i];
-      f.CornerWeight[2] = std::max(0.0, M_PI - w0[i] - w1[i]);
-    }
-    else
-    {
-      const bool uniform = Weighting == vtkTangentSpaceFilter::UNIFORM;
-      f.TanLength = uniform ? length[i] : 0.5 * area2[i];
-      f.T = uniform ? t : t * inverseLength[i] * f.TanLength;
-      f.CornerWeight[0] = f.CornerWeight[1] = f.CornerWeight[2] = 1.0;
+      TriangleFrame& f = frames[i + j];
+      if (!ok[j])
+      {
+        f = FrameOf(first + i + j, true);
+        continue;
+      }
+      f.T = dvec3(outX[j], outY[j], outZ[j]);
+      f.FaceNormal = dvec3(cx[j], cy[j], cz[j]);
+      f.CornerWeight[0] = w0[j];
+      f.CornerWeight[1] = w1[j];
+      f.CornerWeight[2] = w2[j];
+      f.TanLength = tanLength[j];
+      f.Sign = positive[j] ? 1 : -1;
+      f.State = TriangleFrame::USED;
     }
   }
 }
 
 #endif
+
+/// Adds every triangle's contribution to those of its corners that are
+/// points lo .. hi - 1, in triangle order; counts the skipped triangles whose
+/// corner 0 is one of them.
+template <typename PT, typename UT, typename NT>
+Counts TangentSpaceBuilder<PT, UT, NT>::SumRange(vtkIdType lo, vtkIdType hi)
+{
+  Counts counts;
+  const bool whole = lo == 0 && hi == NumberOfOutputPoints(); // one thread
+  const bool split = !SplitCopy.empty();
+  const bool sumNormals = N.size() > 0;
+  TriangleFrame frames[kFrameBlock];
+  vtkIdType corners[kFrameBlock][3];
+  unsigned inside[kFrameBlock]; // bit k: corner k is in the range
+  for (vtkIdType first = 0; first < Tris.Count; first += kFrameBlock)
+  {
+    const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, Tris.Count - first));
+    unsigned any = 0;
+    for (int i = 0; i < count; ++i)
+    {
+      inside[i] = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType v = split ? Corner(first + i, k) : Tris.Corners[3 * (first + i) + k];
+        corners[i][k] = v;
+        inside[i] |= unsigned(whole || (v >= lo && v < hi)) << k;
+      }
+      any |= inside[i];
+    }
+    if (!any)
+    {
+      continue; // another chunk's triangles
+    }
+    FramesOf(first, count, frames);
+    for (int i = 0; i < count; ++i)
+    {
+      if (!inside[i])
+      {
+        continue;
+      }
+      const vtkIdType* c = corners[i];
+      const TriangleFrame& f = frames[i];
+      const std::uint32_t tags[3] = { NeighborTag(c[0]), NeighborTag(c[1]), NeighborTag(c[2]) };
+      const std::uint32_t sign = f.State != TriangleFrame::USED ? 0
+        : f.Sign > 0                                            ? SEEN_POSITIVE
+                                                                : SEEN_NEGATIVE;
+      for (int k = 0; k < 3; ++k)
+      {
+        if (!(inside[i] & (1u << k)))
+        {
+          continue;
+        }
+        if (sumNormals)
+        {
+          N[c[k]] += f.FaceNormal;
+        }
+        Frame& fr = F[c[k]];
+        // Every triangle counts for the edges, used or not.
+        fr.Seen = (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
+        if (sign)
+        {
+          const double w = f.CornerWeight[k];
+          fr.T += w * f.T;
+          fr.TanLength += w * f.TanLength;
+          fr.SignSum += static_cast<float>(w * f.Sign);
+        }
+      }
+      // Each triangle is counted by the chunk that owns its corner 0.
+      if (inside[i] & 1u)
+      {
+        counts.Skipped += f.State != TriangleFrame::USED;
+        counts.NonFinite += f.State == TriangleFrame::NON_FINITE;
+      }
+    }
+  }
+  return counts;
+}
 
 // Each thread owns a contiguous range of points and visits all triangles in
 // order, adding only to its own points: every point sums its triangles in
@@ -175,7 +229,6 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
   F = ZeroedArray<Frame>(n);
   Flags = ZeroedArray<std::uint8_t>(n);
   N = InN ? ZeroedArray<dvec3>() : ZeroedArray<dvec3>(n);
-  const bool sumNormals = N.size() > 0;
   const int chunks = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
   std::vector<Counts> chunkCounts(chunks);
   vtkSMPTools::For(0, chunks, 1,
@@ -183,74 +236,8 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
                    {
                      for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
                      {
-                       const vtkIdType lo = n * chunk / chunks, hi = n * (chunk + 1) / chunks;
                        // Counted locally: the chunks' counts share a cache line.
-                       Counts counts;
-                       TriangleFrame frames[kFrameBlock];
-                       for (vtkIdType first = 0; first < Tris.Count; first += kFrameBlock)
-                       {
-                         const int count =
-                           static_cast<int>(std::min<vtkIdType>(kFrameBlock, Tris.Count - first));
-                         bool any = false;
-                         for (int i = 0; i < count && !any; ++i)
-                         {
-                           for (int k = 0; k < 3; ++k)
-                           {
-                             const vtkIdType v = Corner(first + i, k);
-                             any = any || (v >= lo && v < hi);
-                           }
-                         }
-                         if (!any)
-                         {
-                           continue; // another chunk's triangles
-                         }
-                         FramesOf(first, count, frames);
-                         for (int i = 0; i < count; ++i)
-                         {
-                           const vtkIdType t = first + i;
-                           const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
-                           const bool in[3] = { c[0] >= lo && c[0] < hi, c[1] >= lo && c[1] < hi,
-                                                c[2] >= lo && c[2] < hi };
-                           if (!(in[0] || in[1] || in[2]))
-                           {
-                             continue;
-                           }
-                           const TriangleFrame& f = frames[i];
-                           const std::uint32_t tags[3] = { NeighborTag(c[0]), NeighborTag(c[1]),
-                                                           NeighborTag(c[2]) };
-                           const std::uint32_t sign = f.State != TriangleFrame::USED ? 0
-                             : f.Sign > 0                                            ? SEEN_POSITIVE
-                                          : SEEN_NEGATIVE;
-                           for (int k = 0; k < 3; ++k)
-                           {
-                             if (!in[k])
-                             {
-                               continue;
-                             }
-                             if (sumNormals)
-                             {
-                               N[c[k]] += f.FaceNormal;
-                             }
-                             Frame& fr = F[c[k]];
-                             // Every triangle counts for the edges, used or not.
-                             fr.Seen = (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
-                             if (sign)
-                             {
-                               const double w = f.CornerWeight[k];
-                               fr.T += w * f.T;
-                               fr.TanLength += w * f.TanLength;
-                               fr.SignSum += static_cast<float>(w * f.Sign);
-                             }
-                           }
-                           // Each triangle is counted by the chunk that owns its corner 0.
-                           if (in[0])
-                           {
-                             counts.Skipped += f.State != TriangleFrame::USED;
-                             counts.NonFinite += f.State == TriangleFrame::NON_FINITE;
-                           }
-                         }
-                       }
-                       chunkCounts[chunk] = counts;
+                       chunkCounts[chunk] = SumRange(n * chunk / chunks, n * (chunk + 1) / chunks);
                      }
                    });
   C.Skipped = C.NonFinite = 0;
@@ -364,6 +351,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
   template void TangentSpaceBuilder<P, U, N>::FramesOf(vtkIdType, int, TriangleFrame*) const;      \
+  template Counts TangentSpaceBuilder<P, U, N>::SumRange(vtkIdType, vtkIdType);                    \
   template void TangentSpaceBuilder<P, U, N>::Accumulate();                                        \
   template void TangentSpaceBuilder<P, U, N>::SumFaceNormals();                                    \
   template void TangentSpaceBuilder<P, U, N>::ComputeNormals();                                    \

@@ -178,6 +178,7 @@ private:
   /// kFrameBlock), step by step over all of them (PlanetFrameBuilder.cxx).
   void FramesOf(vtkIdType first, int count, TriangleFrame* frames) const;
   void FramesOfBlock(vtkIdType first, TriangleFrame* frames) const; // a whole block, in vectors
+  Counts SumRange(vtkIdType lo, vtkIdType hi);
   void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
                        const dvec2& d2, double det, double nn) const;
 
