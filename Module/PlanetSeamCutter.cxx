@@ -153,18 +153,21 @@ void ClassifyRange(const vtkIdType* ids, const T* uv, int stride, bool inV,
 
 /// Per point: 1 at v = 0 or 1 (AtPole); empty when no point is (most meshes
 /// but spheres). One pass over the coordinates instead of three per triangle.
-std::vector<unsigned char> MarkPoles(const UV& uv, vtkIdType numPoints)
+template <typename T>
+std::vector<unsigned char> MarkPoles(const T* uv, int stride, vtkIdType numPoints)
 {
   std::vector<unsigned char> poles(numPoints);
   std::atomic<bool> any(false);
   vtkSMPTools::For(0, numPoints,
                    [&](vtkIdType begin, vtkIdType end)
                    {
-                     bool found = false;
+                     unsigned char found = 0;
                      for (vtkIdType p = begin; p < end; ++p)
                      {
-                       poles[p] = AtPole(uv, p);
-                       found = found || poles[p];
+                       const double v = uv[stride * p + 1];
+                       poles[p] =
+                         (std::abs(v) < kPoleTolerance) | (std::abs(v - 1.0) < kPoleTolerance);
+                       found |= poles[p];
                      }
                      if (found)
                      {
@@ -184,7 +187,8 @@ void ClassifyTriangles(vtkCellArray* polys, const UV& uv, vtkIdType numPoints, b
   const vtkIdType n = polys->GetNumberOfCells();
   const auto* ids =
     reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
-  const std::vector<unsigned char> poles = MarkPoles(uv, numPoints);
+  const std::vector<unsigned char> poles = uv.Floats ? MarkPoles(uv.Floats, uv.Stride, numPoints)
+                                                     : MarkPoles(uv.Doubles, uv.Stride, numPoints);
   const unsigned char* marks = poles.empty() ? nullptr : poles.data();
   std::vector<unsigned char> kind(n); // bit 0: wide, bit 1: at a pole
   vtkSMPTools::For(
@@ -314,16 +318,28 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
   std::unordered_map<vtkIdType, std::vector<vtkIdType>> corners; // cell -> its point ids
-  std::size_t next = 0;
-  ForEachCell(polys, homogeneous,
-              [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts)
-              {
-                if (next < candidates.size() && candidates[next] == c)
+  if (homogeneous && sizeof(vtkIdType) == sizeof(vtkTypeInt64))
+  {
+    const auto* ids =
+      reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
+    for (vtkIdType c : candidates)
+    {
+      corners.emplace(c, std::vector<vtkIdType>(ids + 3 * c, ids + 3 * c + 3));
+    }
+  }
+  else
+  {
+    std::size_t next = 0;
+    ForEachCell(polys, false,
+                [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts)
                 {
-                  corners.emplace(c, std::vector<vtkIdType>(pts, pts + npts));
-                  ++next;
-                }
-              });
+                  if (next < candidates.size() && candidates[next] == c)
+                  {
+                    corners.emplace(c, std::vector<vtkIdType>(pts, pts + npts));
+                    ++next;
+                  }
+                });
+  }
 
   // Shared poles: each polygon its own pole point, at its mid-longitude. A
   // pole is a point at v = 0 or 1 whose polygons' other corners go all the
