@@ -110,6 +110,14 @@ public:
   {
   }
 
+  /// What triangle t contributes to its corners (the tangent and its
+  /// weights only `withTangents`).
+  TriangleFrame FrameOf(vtkIdType t, bool withTangents) const;
+  /// FrameOf(t, true) for triangles first .. first + count - 1 (count at most
+  /// kFrameBlock), the same to the bit, a whole block at a time in vectors
+  /// (PlanetFrameBuilder.cxx; TestTangentFrameBlocks compares the two).
+  void FramesOf(vtkIdType first, int count, TriangleFrame* frames) const;
+
   void SplitMirroredPoints();
   void Accumulate();
   bool HasMirroredPoints() const
@@ -173,10 +181,6 @@ private:
     }
     return v;
   }
-  TriangleFrame FrameOf(vtkIdType t, bool withTangents) const;
-  /// FrameOf(t, true) for triangles first .. first + count - 1 (count at most
-  /// kFrameBlock), step by step over all of them (PlanetFrameBuilder.cxx).
-  void FramesOf(vtkIdType first, int count, TriangleFrame* frames) const;
   void FramesOfBlock(vtkIdType first, TriangleFrame* frames) const; // a whole block, in vectors
   Counts SumRange(vtkIdType lo, vtkIdType hi);
   void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,

@@ -67,7 +67,8 @@ long ReadStatusKiB(const char* key)
 }
 
 /// Peak resident memory above the current level while `run` executes
-/// (Linux: writing 5 to clear_refs resets VmHWM).
+/// (Linux: writing 5 to clear_refs resets VmHWM); 0 when the run gave memory
+/// back instead.
 double PeakMiB(const std::function<void()>& run)
 {
   {
@@ -76,7 +77,7 @@ double PeakMiB(const std::function<void()>& run)
   }
   const long before = ReadStatusKiB("VmRSS:");
   run();
-  return (ReadStatusKiB("VmHWM:") - before) / 1024.0;
+  return std::max(0L, ReadStatusKiB("VmHWM:") - before) / 1024.0;
 }
 
 vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)

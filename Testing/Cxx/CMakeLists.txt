@@ -5,6 +5,7 @@ vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
   TestPlanetAtmosphereModel.cxx
   TestPlanetShaderComposer.cxx
   TestSunEphemeris.cxx
+  TestTangentFrameBlocks.cxx
   TestTangentSpacePlane.cxx
   TestTangentSpaceSeams.cxx
   TestTangentSpaceSphere.cxx

@@ -1,0 +1,198 @@
+// The frame builder's vector path against its scalar one: FramesOf computes
+// blocks of triangle frames two triangles per vector and must give exactly
+// what FrameOf gives one triangle at a time (every field, every bit), for
+// every weighting, with and without input normals, for float and double
+// inputs, and for triangles that the fast path hands back to FrameOf (zero
+// area, zero uv determinant, NaN, infinities, 1e-200 and 1e+200 coordinates)
+// mixed into the same blocks as ordinary ones; 1e-30 and 1e+30 coordinates
+// stay on the vector path.
+#include "PlanetFrameBuilder.h"
+#include "PlanetTriangleList.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTexturedSphereSource.h"
+
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <string>
+
+using namespace planetshading;
+
+namespace
+{
+bool SameFrame(const TriangleFrame& a, const TriangleFrame& b)
+{
+  return std::memcmp(&a.T, &b.T, sizeof(a.T)) == 0 &&
+    std::memcmp(&a.FaceNormal, &b.FaceNormal, sizeof(a.FaceNormal)) == 0 &&
+    std::memcmp(a.CornerWeight, b.CornerWeight, sizeof(a.CornerWeight)) == 0 &&
+    std::memcmp(&a.TanLength, &b.TanLength, sizeof(a.TanLength)) == 0 && a.Sign == b.Sign &&
+    a.State == b.State;
+}
+
+/// A 48x24 sphere in double precision, with every 23rd triangle's first
+/// corner spoiled one way or another among its ordinary neighbours.
+vtkSmartPointer<vtkPolyData> SpoiledSphere(double scale)
+{
+  vtkNew<vtkTexturedSphereSource> source;
+  source->SetThetaResolution(48);
+  source->SetPhiResolution(24);
+  source->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(source->GetOutput());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    const double* p = mesh->GetPoint(i);
+    points->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
+  }
+  mesh->SetPoints(points);
+  vtkNew<vtkDoubleArray> uv;
+  uv->DeepCopy(mesh->GetPointData()->GetTCoords());
+  mesh->GetPointData()->SetTCoords(uv);
+  vtkNew<vtkDoubleArray> normals;
+  normals->DeepCopy(mesh->GetPointData()->GetNormals());
+  mesh->GetPointData()->SetNormals(normals);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  vtkIdType npts;
+  const vtkIdType* pts;
+  for (vtkIdType c = 3, k = 0; c < mesh->GetNumberOfPolys(); c += 23, ++k)
+  {
+    mesh->GetCellPoints(c, npts, pts);
+    switch (k % 7)
+    {
+      case 0: // zero area
+        points->SetPoint(pts[0], points->GetPoint(pts[1]));
+        break;
+      case 1: // zero uv determinant
+        uv->SetTuple(pts[0], uv->GetTuple(pts[1]));
+        break;
+      case 2:
+        points->SetPoint(pts[0], nan, 0.0, 0.0);
+        break;
+      case 3:
+        uv->SetTuple2(pts[0], inf, 0.5);
+        break;
+      case 4: // a normal against the winding: the other handedness
+        normals->SetTuple3(pts[0], -3.0, -3.0, -3.0);
+        break;
+      case 5:
+        normals->SetTuple3(pts[0], nan, 0.0, 1.0);
+        break;
+      default: // facing exactly 0: the sign follows the uv orientation alone
+        for (vtkIdType j = 0; j < npts; ++j)
+        {
+          normals->SetTuple3(pts[j], 0.0, 0.0, 0.0);
+        }
+        break;
+    }
+  }
+  return mesh;
+}
+
+/// Compares every block of every triangle; returns the mismatches and counts
+/// the frames FrameOf reports as not used (which must occur).
+template <typename PT, typename UT, typename NT>
+int CompareBlocks(const PT* p, const UT* uv, int uvStride, const NT* n, vtkIdType numPoints,
+                  const TriangleList& tris, int weighting, vtkIdType& notUsed)
+{
+  TangentSpaceBuilder<PT, UT, NT> builder(p, uv, uvStride, n, numPoints, tris, weighting);
+  int mismatches = 0;
+  TriangleFrame frames[kFrameBlock];
+  for (vtkIdType first = 0; first < tris.Count; first += kFrameBlock)
+  {
+    const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, tris.Count - first));
+    builder.FramesOf(first, count, frames);
+    for (int i = 0; i < count; ++i)
+    {
+      const TriangleFrame one = builder.FrameOf(first + i, true);
+      notUsed += one.State != TriangleFrame::USED;
+      if (!SameFrame(frames[i], one))
+      {
+        ++mismatches;
+      }
+    }
+  }
+  return mismatches;
+}
+
+template <typename T>
+const T* Pointer(vtkDataArray* a)
+{
+  return a ? static_cast<const T*>(a->GetVoidPointer(0)) : nullptr;
+}
+} // namespace
+
+int TestTangentFrameBlocks(int, char*[])
+{
+  int failures = 0;
+  auto check = [&failures](bool ok, const std::string& what)
+  {
+    std::cout << (ok ? "ok   " : "FAIL ") << what << "\n";
+    failures += !ok;
+  };
+  const char* weightings[3] = { "Uniform", "Area", "Angle" };
+  for (double scale : { 1.0, 1e-30, 1e+30, 1e-200, 1e+200 })
+  {
+    auto mesh = SpoiledSphere(scale);
+    TriangleList tris;
+    tris.Build(mesh);
+    const vtkIdType np = mesh->GetNumberOfPoints();
+    const double* p = Pointer<double>(mesh->GetPoints()->GetData());
+    const double* uv = Pointer<double>(mesh->GetPointData()->GetTCoords());
+    const double* n = Pointer<double>(mesh->GetPointData()->GetNormals());
+    // Products of 1e+-200 coordinates overflow or vanish: every frame there
+    // comes from FrameOf; at 1e+-30 and 1 most take the vector path, the
+    // spoiled ones (about a third, with their neighbours) FrameOf.
+    const bool extreme = scale < 1e-100 || scale > 1e100;
+    char name[64];
+    std::snprintf(name, sizeof(name), "double sphere x %g", scale);
+    for (int w = 0; w < 3; ++w)
+    {
+      for (bool withNormals : { true, false })
+      {
+        vtkIdType notUsed = 0;
+        const int mismatches =
+          CompareBlocks(p, uv, 2, withNormals ? n : nullptr, np, tris, w, notUsed);
+        const bool mixed =
+          extreme ? notUsed == tris.Count : notUsed > tris.Count / 10 && notUsed < tris.Count / 2;
+        check(mismatches == 0 && mixed,
+              std::string(name) + ", " + weightings[w] +
+                (withNormals ? ", input normals" : ", no normals") + ": " +
+                std::to_string(mismatches) + " of " + std::to_string(tris.Count) +
+                " frames differ (" + std::to_string(notUsed) + " not used)");
+      }
+    }
+  }
+
+  // The float sphere as vtkTexturedSphereSource makes it, with its 2-component
+  // float coordinates and float normals.
+  vtkNew<vtkTexturedSphereSource> source;
+  source->SetThetaResolution(64);
+  source->SetPhiResolution(32);
+  source->Update();
+  vtkPolyData* sphere = source->GetOutput();
+  TriangleList tris;
+  tris.Build(sphere);
+  for (int w = 0; w < 3; ++w)
+  {
+    vtkIdType notUsed = 0;
+    const int mismatches = CompareBlocks(Pointer<float>(sphere->GetPoints()->GetData()),
+                                         Pointer<float>(sphere->GetPointData()->GetTCoords()), 2,
+                                         Pointer<float>(sphere->GetPointData()->GetNormals()),
+                                         sphere->GetNumberOfPoints(), tris, w, notUsed);
+    check(mismatches == 0,
+          std::string("float sphere, ") + weightings[w] + ": " + std::to_string(mismatches) +
+            " of " + std::to_string(tris.Count) + " frames differ");
+  }
+  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+}
