@@ -144,11 +144,15 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFra
 
 /// Adds every triangle's contribution to those of its corners that are
 /// points lo .. hi - 1, in triangle order; counts the skipped triangles whose
-/// corner 0 is one of them.
+/// corner 0 is one of them; then, in one pass over those points, whether one
+/// is mirrored and which ones the seam weld searches.
 template <typename PT, typename UT, typename NT>
-Counts TangentSpaceBuilder<PT, UT, NT>::SumRange(vtkIdType lo, vtkIdType hi)
+typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT, NT>::SumRange(
+  vtkIdType lo, vtkIdType hi)
 {
-  Counts counts;
+  RangeResult result;
+  Counts& counts = result.C;
+  const std::size_t unusedLimit = static_cast<std::size_t>(Tris.Count / 16);
   const bool whole = lo == 0 && hi == NumberOfOutputPoints(); // one thread
   const bool split = !SplitCopy.empty();
   const bool sumNormals = N.size() > 0;
@@ -209,14 +213,35 @@ Counts TangentSpaceBuilder<PT, UT, NT>::SumRange(vtkIdType lo, vtkIdType hi)
         }
       }
       // Each triangle is counted by the chunk that owns its corner 0.
-      if (inside[i] & 1u)
+      if ((inside[i] & 1u) && f.State != TriangleFrame::USED)
       {
-        counts.Skipped += f.State != TriangleFrame::USED;
+        ++counts.Skipped;
         counts.NonFinite += f.State == TriangleFrame::NON_FINITE;
+        if (result.Unused.size() < unusedLimit)
+        {
+          result.Unused.push_back(first + i);
+        }
+        else
+        {
+          result.TooManyUnused = true;
+        }
       }
     }
   }
-  return counts;
+  for (vtkIdType v = lo; v < hi; ++v)
+  {
+    const std::uint32_t seen = F[v].Seen;
+    result.Mirrored = result.Mirrored || (seen & SEEN_SIGNS) == SEEN_SIGNS;
+    // A seam's points lie on edges of one triangle (either side of the cut):
+    // only points with a nonzero edge parity, and those no used triangle
+    // reached (unused, or all their triangles degenerate: welding can give
+    // them a tangent), are searched.
+    if ((seen & ~SEEN_SIGNS) != 0 || (seen & SEEN_SIGNS) == 0)
+    {
+      result.WeldCandidates.push_back(v);
+    }
+  }
+  return result;
 }
 
 // Each thread owns a contiguous range of points and visits all triangles in
@@ -230,21 +255,35 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
   Flags = ZeroedArray<std::uint8_t>(n);
   N = InN ? ZeroedArray<dvec3>() : ZeroedArray<dvec3>(n);
   const int chunks = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  std::vector<Counts> chunkCounts(chunks);
+  std::vector<RangeResult> results(chunks);
   vtkSMPTools::For(0, chunks, 1,
                    [&](vtkIdType chunkBegin, vtkIdType chunkEnd)
                    {
                      for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
                      {
                        // Counted locally: the chunks' counts share a cache line.
-                       chunkCounts[chunk] = SumRange(n * chunk / chunks, n * (chunk + 1) / chunks);
+                       results[chunk] = SumRange(n * chunk / chunks, n * (chunk + 1) / chunks);
                      }
                    });
-  C.Skipped = C.NonFinite = 0;
-  for (const Counts& counts : chunkCounts)
+  Mirrored = false;
+  WeldCandidates.clear();
+  Unused.clear();
+  UnusedComplete = true;
+  for (const RangeResult& r : results) // the chunks are in point order
   {
-    C.Skipped += counts.Skipped;
-    C.NonFinite += counts.NonFinite;
+    Mirrored = Mirrored || r.Mirrored;
+    WeldCandidates.insert(WeldCandidates.end(), r.WeldCandidates.begin(), r.WeldCandidates.end());
+    Unused.insert(Unused.end(), r.Unused.begin(), r.Unused.end());
+    UnusedComplete = UnusedComplete && !r.TooManyUnused;
+  }
+  UnusedComplete = UnusedComplete && Unused.size() <= static_cast<std::size_t>(Tris.Count / 16);
+  // Chunks own triangles by their corner 0, not by position in the list.
+  std::sort(Unused.begin(), Unused.end());
+  C.Skipped = C.NonFinite = 0;
+  for (const RangeResult& r : results)
+  {
+    C.Skipped += r.C.Skipped;
+    C.NonFinite += r.C.NonFinite;
   }
 }
 
@@ -351,7 +390,8 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
   template void TangentSpaceBuilder<P, U, N>::FramesOf(vtkIdType, int, TriangleFrame*) const;      \
-  template Counts TangentSpaceBuilder<P, U, N>::SumRange(vtkIdType, vtkIdType);                    \
+  template TangentSpaceBuilder<P, U, N>::RangeResult TangentSpaceBuilder<P, U, N>::SumRange(       \
+    vtkIdType, vtkIdType);                                                                         \
   template void TangentSpaceBuilder<P, U, N>::Accumulate();                                        \
   template void TangentSpaceBuilder<P, U, N>::SumFaceNormals();                                    \
   template void TangentSpaceBuilder<P, U, N>::ComputeNormals();                                    \

@@ -120,17 +120,9 @@ public:
 
   void SplitMirroredPoints();
   void Accumulate();
-  bool HasMirroredPoints() const
-  {
-    for (std::size_t v = 0; v < F.size(); ++v)
-    {
-      if ((F[v].Seen & SEEN_SIGNS) == SEEN_SIGNS)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
+  /// Whether a point saw triangles of both handednesses (mirrored uv), as of
+  /// the last Accumulate.
+  bool HasMirroredPoints() const { return Mirrored; }
   void FindCoincidentPoints();
   void WeldNormals();
   void ComputeNormals();
@@ -182,7 +174,16 @@ private:
     return v;
   }
   void FramesOfBlock(vtkIdType first, TriangleFrame* frames) const; // a whole block, in vectors
-  Counts SumRange(vtkIdType lo, vtkIdType hi);
+  /// What SumRange finds for its points.
+  struct RangeResult
+  {
+    Counts C;
+    bool Mirrored = false;
+    std::vector<vtkIdType> WeldCandidates; // in point order
+    std::vector<vtkIdType> Unused;         // unused triangles, in order (see Unused below)
+    bool TooManyUnused = false;
+  };
+  RangeResult SumRange(vtkIdType lo, vtkIdType hi);
   void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
                        const dvec2& d2, double det, double nn) const;
 
@@ -223,6 +224,14 @@ private:
   ZeroedArray<dvec3> N;
   ZeroedArray<std::uint8_t> Flags;
   std::vector<std::vector<vtkIdType>> Coincident; // groups of >= 2 points
+  bool Mirrored = false;
+  // The points the seam weld searches (FindCoincidentPoints), found by the sums.
+  std::vector<vtkIdType> WeldCandidates;
+  // The triangles that are not USED, in triangle order, unless there are more
+  // than a sixteenth of all (UnusedComplete false): RepairTangents visits only
+  // these when no point it repairs has a used triangle.
+  std::vector<vtkIdType> Unused;
+  bool UnusedComplete = false;
   Counts C;
 };
 

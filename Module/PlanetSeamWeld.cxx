@@ -16,20 +16,9 @@ namespace planetshading
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FindCoincidentPoints()
 {
-  // A seam's points lie on edges of one triangle (either side of the cut):
-  // only points with a nonzero edge parity, and those no used triangle
-  // reached (unused, or all their triangles degenerate: welding can give
-  // them a tangent), are searched.
-  std::vector<vtkIdType> candidates;
-  for (std::size_t v = 0; v < F.size(); ++v)
-  {
-    if ((F[v].Seen & ~SEEN_SIGNS) != 0 || (F[v].Seen & SEEN_SIGNS) == 0)
-    {
-      candidates.push_back(static_cast<vtkIdType>(v));
-    }
-  }
+  // The candidates come from the sums (SumRange).
   Coincident = planetshading::FindCoincidentPoints(P, NumInputPoints, SplitSource,
-                                                   kWeldPositionRelative, &candidates);
+                                                   kWeldPositionRelative, &WeldCandidates);
 }
 
 // A seam point sees the faces of one side only: share the face normals of
@@ -133,9 +122,9 @@ void TangentSpaceBuilder<PT, UT, NT>::WeldTangents()
   }
 }
 
-#define PLANET_INSTANTIATE(P, U, N) \
-  template void TangentSpaceBuilder<P, U, N>::FindCoincidentPoints(); \
-  template void TangentSpaceBuilder<P, U, N>::WeldNormals(); \
+#define PLANET_INSTANTIATE(P, U, N)                                                                \
+  template void TangentSpaceBuilder<P, U, N>::FindCoincidentPoints();                              \
+  template void TangentSpaceBuilder<P, U, N>::WeldNormals();                                       \
   template void TangentSpaceBuilder<P, U, N>::WeldTangents();
 PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
 #undef PLANET_INSTANTIATE

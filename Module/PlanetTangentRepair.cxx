@@ -30,9 +30,18 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents(const Output& out)
   auto slotOf = [&](vtkIdType v)
   { return std::lower_bound(missing.begin(), missing.end(), v) - missing.begin(); };
   // Every triangle, skipped ones included, links its corners as neighbours.
+  // When no point to repair has a used triangle (Seen has no sign: points
+  // whose triangles are all degenerate, such as a sphere's poles), all their
+  // triangles are among the unused ones the sums listed, and only those are
+  // visited, in the same order.
+  const bool onlyUnused = UnusedComplete &&
+    std::none_of(missing.begin(), missing.end(),
+                 [this](vtkIdType v) { return (F[v].Seen & SEEN_SIGNS) != 0; });
+  const vtkIdType visits = onlyUnused ? static_cast<vtkIdType>(Unused.size()) : Tris.Count;
   std::vector<dvec3> fromNeighbors(missing.size(), dvec3(0.0));
-  for (vtkIdType t = 0; t < Tris.Count; ++t)
+  for (vtkIdType i = 0; i < visits; ++i)
   {
+    const vtkIdType t = onlyUnused ? Unused[i] : i;
     const vtkIdType c[3] = { Corner(t, 0), Corner(t, 1), Corner(t, 2) };
     if (!((Flags[c[0]] | Flags[c[1]] | Flags[c[2]]) & TANGENT_MISSING))
     {
@@ -67,7 +76,7 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents(const Output& out)
   }
 }
 
-#define PLANET_INSTANTIATE(P, U, N) \
+#define PLANET_INSTANTIATE(P, U, N)                                                                \
   template void TangentSpaceBuilder<P, U, N>::RepairTangents(const Output&);
 PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
 #undef PLANET_INSTANTIATE
