@@ -261,7 +261,8 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
                    {
                      for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
                      {
-                       // Counted locally: the chunks' counts share a cache line.
+                       // Each chunk fills its own result: no cache line
+                       // that both threads write per triangle.
                        results[chunk] = SumRange(n * chunk / chunks, n * (chunk + 1) / chunks);
                      }
                    });
@@ -352,9 +353,9 @@ template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 {
   // One pass per point: the unit tangent, and the output of every point
-  // that has one (the others are written by RepairTangents).
-  // Blocks of points, step by step, as in FramesOf: independent square roots
-  // and divisions side by side.
+  // that has one (the others are written by RepairTangents). By blocks of
+  // points, step by step: the square roots and divisions of neighbouring
+  // points run side by side.
   vtkSMPTools::For(0, NumberOfOutputPoints(),
                    [&](vtkIdType begin, vtkIdType end)
                    {

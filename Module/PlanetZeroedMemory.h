@@ -1,16 +1,19 @@
 // Zeroed memory for vtkTangentSpaceFilter's large per-point buffers (a
 // private unit of the module).
 //
-// malloc, then zeroed on all threads: malloc recycles blocks below its mmap
-// threshold (which grows to 32 MiB as large blocks are freed) without page
-// faults, and a fresh page that is written before it is read takes one page
-// fault. (calloc leaves fresh pages unwritten; the sums read them first, so
-// each page was faulted in as the shared zero page, then copied on the first
-// write, with a TLB flush that interrupts every other core of the process:
-// with two threads on a virtual machine that doubled the run time.
-// Transparent huge pages were tried too: a fresh process paid several times
-// more for its first huge pages than for small ones.) The blocks can be
-// handed to a vtkFloatArray with FreeZeroed as its free function.
+// Below 32 MiB: malloc, then zeroed on all threads. malloc recycles such
+// blocks without page faults, and a fresh page that is written before it is
+// read takes one page fault. From 32 MiB, which glibc's malloc would map
+// afresh anyway: mmap, with the kernel populating the pages of each thread's
+// ranges in one call (MADV_POPULATE_WRITE, Linux 5.14; zeroed writes where it
+// cannot), cheaper than faulting them in one by one. (calloc leaves fresh
+// pages unwritten; the sums read them first, so each page was faulted in as
+// the shared zero page, then copied on the first write, with a TLB flush that
+// interrupts every other core of the process: with two threads on a virtual
+// machine that doubled the run time. Transparent huge pages were tried too: a
+// fresh process paid several times more for its first huge pages than for
+// small ones.) The blocks can be handed to a vtkFloatArray with FreeZeroed as
+// its free function.
 #ifndef PlanetZeroedMemory_h
 #define PlanetZeroedMemory_h
 
