@@ -3,7 +3,7 @@
 # its private unit is compiled in (the module does not export it).
 add_executable(TangentBenchmark TangentBenchmark.cxx
   ../../Module/PlanetCoincidentPoints.cxx ../../Module/PlanetZeroedMemory.cxx)
-target_include_directories(TangentBenchmark PRIVATE ../../Module)
+target_include_directories(TangentBenchmark PRIVATE ../../Module ../Cxx)
 target_link_libraries(TangentBenchmark PRIVATE
   PlanetShading::PlanetShading VTK::FiltersCore VTK::FiltersSources VTK::CommonCore
   VTK::CommonDataModel glm::glm)

@@ -15,6 +15,7 @@
 
 #include "PlanetCoincidentPoints.h"
 #include "PlanetTangentMath.h"
+#include "TangentTestUtilities.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -82,13 +83,7 @@ double PeakMiB(const std::function<void()>& run)
 
 vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
 {
-  vtkNew<vtkTexturedSphereSource> s;
-  s->SetThetaResolution(theta);
-  s->SetPhiResolution(phi);
-  s->Update();
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->DeepCopy(s->GetOutput());
-  return pd;
+  return tangent_test::TexturedSphere(theta, phi);
 }
 
 /// Scaled copy (double points) for the scale cases.
@@ -96,15 +91,7 @@ vtkSmartPointer<vtkPolyData> Scaled(vtkPolyData* in, double scale)
 {
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->DeepCopy(in);
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(in->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < in->GetNumberOfPoints(); ++i)
-  {
-    const double* p = in->GetPoint(i);
-    pts->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
-  }
-  pd->SetPoints(pts);
+  tangent_test::ScalePointsToDouble(pd, scale);
   return pd;
 }
 
@@ -250,12 +237,16 @@ vtkSmartPointer<vtkPolyData> RunPlainSeed(vtkPolyData* in)
   return out;
 }
 
-/// The compute bound: the same formula as RunPlainSeed over raw float and
-/// 64-bit id pointers, into buffers allocated once outside the timing (on
-/// this virtual machine first-touch page faults otherwise dominate). Float
-/// points, uv and normals and single-type triangles only; other inputs
-/// return their input unchanged (no Tangents: counted as zero vectors).
-vtkSmartPointer<vtkPolyData> RunBareSeed(vtkPolyData* in)
+/// A bare reference loop: `addTriangle(p, t, c, sum)` adds one triangle's
+/// contributions (float points p and uv t, corners c) to the per-point sums,
+/// then each point's sum is made perpendicular to its normal and normalised.
+/// Raw float and 64-bit id pointers, into buffers allocated once outside the
+/// timing (on this virtual machine first-touch page faults otherwise
+/// dominate). Float points, uv and normals and single-type triangles only;
+/// other inputs return their input unchanged (no Tangents: counted as zero
+/// vectors). Each instantiation keeps its own buffers.
+template <typename AddTriangle>
+vtkSmartPointer<vtkPolyData> RunBare(vtkPolyData* in, AddTriangle addTriangle)
 {
   static std::vector<double> sum;
   static vtkSmartPointer<vtkFloatArray> tangents;
@@ -287,20 +278,7 @@ vtkSmartPointer<vtkPolyData> RunBareSeed(vtkPolyData* in)
   const vtkIdType nt = polys->GetNumberOfCells();
   for (vtkIdType tri = 0; tri < nt; ++tri, c += 3)
   {
-    const double du1 = double(t[2 * c[1]]) - t[2 * c[0]];
-    const double dv1 = double(t[2 * c[1] + 1]) - t[2 * c[0] + 1];
-    const double du2 = double(t[2 * c[2]]) - t[2 * c[0]];
-    const double dv2 = double(t[2 * c[2] + 1]) - t[2 * c[0] + 1];
-    const double inv = 1.0 / (du1 * dv2 - dv1 * du2);
-    for (int k = 0; k < 3; ++k)
-    {
-      const double e1 = double(p[3 * c[1] + k]) - p[3 * c[0] + k];
-      const double e2 = double(p[3 * c[2] + k]) - p[3 * c[0] + k];
-      const double tk = (dv2 * e1 - dv1 * e2) * inv;
-      sum[3 * c[0] + k] += tk;
-      sum[3 * c[1] + k] += tk;
-      sum[3 * c[2] + k] += tk;
-    }
+    addTriangle(p, t, c, sum.data());
   }
   float* o = tangents->GetPointer(0);
   for (vtkIdType v = 0; v < np; ++v)
@@ -318,86 +296,79 @@ vtkSmartPointer<vtkPolyData> RunBareSeed(vtkPolyData* in)
   return out;
 }
 
+/// A triangle's uv edges from corner 0, in double.
+struct UvEdges
+{
+  double U1, V1, U2, V2;
+  UvEdges(const float* t, const vtkTypeInt64* c)
+    : U1(double(t[2 * c[1]]) - t[2 * c[0]])
+    , V1(double(t[2 * c[1] + 1]) - t[2 * c[0] + 1])
+    , U2(double(t[2 * c[2]]) - t[2 * c[0]])
+    , V2(double(t[2 * c[2] + 1]) - t[2 * c[0] + 1])
+  {
+  }
+};
+
+/// The compute bound of the seed's maths: RunPlainSeed's formula in RunBare.
+vtkSmartPointer<vtkPolyData> RunBareSeed(vtkPolyData* in)
+{
+  return RunBare(in,
+                 [](const float* p, const float* t, const vtkTypeInt64* c, double* sum)
+                 {
+                   const UvEdges d(t, c);
+                   const double du1 = d.U1, dv1 = d.V1, du2 = d.U2, dv2 = d.V2;
+                   const double inv = 1.0 / (du1 * dv2 - dv1 * du2);
+                   for (int k = 0; k < 3; ++k)
+                   {
+                     const double e1 = double(p[3 * c[1] + k]) - p[3 * c[0] + k];
+                     const double e2 = double(p[3 * c[2] + k]) - p[3 * c[0] + k];
+                     const double tk = (dv2 * e1 - dv1 * e2) * inv;
+                     sum[3 * c[0] + k] += tk;
+                     sum[3 * c[1] + k] += tk;
+                     sum[3 * c[2] + k] += tk;
+                   }
+                 });
+}
+
 /// The default mode's per-triangle maths done bare, as the bound for that
-/// mode: RunBareSeed's loop with the tangent normalised and weighted by the
-/// corner angles (the filter's own AnglesFromSinCos), buffers reused. No
-/// checks, no seams, no weld, no handedness.
+/// mode: the tangent normalised and weighted by the corner angles (the
+/// filter's own AnglesFromSinCos), in RunBare. No checks, no seams, no weld,
+/// no handedness.
 vtkSmartPointer<vtkPolyData> RunBareAngle(vtkPolyData* in)
 {
-  static std::vector<double> sum;
-  static vtkSmartPointer<vtkFloatArray> tangents;
-  auto* points = vtkFloatArray::SafeDownCast(in->GetPoints()->GetData());
-  auto* uv = vtkFloatArray::SafeDownCast(in->GetPointData()->GetTCoords());
-  auto* normals = vtkFloatArray::SafeDownCast(in->GetPointData()->GetNormals());
-  vtkCellArray* polys = in->GetPolys();
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->ShallowCopy(in);
-  if (!points || !uv || !normals || !polys->IsStorage64Bit() || polys->IsHomogeneous() != 3)
-  {
-    return out;
-  }
-  const vtkIdType np = in->GetNumberOfPoints();
-  if (!tangents || tangents->GetNumberOfTuples() != np)
-  {
-    sum.assign(3 * np, 0.0);
-    tangents = vtkSmartPointer<vtkFloatArray>::New();
-    tangents->SetName("Tangents");
-    tangents->SetNumberOfComponents(3);
-    tangents->SetNumberOfTuples(np);
-    tangents->FillValue(0.0f);
-  }
-  std::fill(sum.begin(), sum.end(), 0.0);
-  const float* p = points->GetPointer(0);
-  const float* t = uv->GetPointer(0);
-  const float* n = normals->GetPointer(0);
-  const vtkTypeInt64* c = polys->GetConnectivityArray64()->GetPointer(0);
-  const vtkIdType nt = polys->GetNumberOfCells();
-  for (vtkIdType tri = 0; tri < nt; ++tri, c += 3)
-  {
-    const double du1 = double(t[2 * c[1]]) - t[2 * c[0]];
-    const double dv1 = double(t[2 * c[1] + 1]) - t[2 * c[0] + 1];
-    const double du2 = double(t[2 * c[2]]) - t[2 * c[0]];
-    const double dv2 = double(t[2 * c[2] + 1]) - t[2 * c[0] + 1];
-    const double sign = du1 * dv2 - dv1 * du2 < 0 ? -1.0 : 1.0;
-    double e1[3], e2[3], tk[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      e1[k] = double(p[3 * c[1] + k]) - p[3 * c[0] + k];
-      e2[k] = double(p[3 * c[2] + k]) - p[3 * c[0] + k];
-      tk[k] = (dv2 * e1[k] - dv1 * e2[k]) * sign;
-    }
-    const double cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
-                 cz = e1[0] * e2[1] - e1[1] * e2[0];
-    const double area2 = std::sqrt(cx * cx + cy * cy + cz * cz);
-    const double e11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
-    const double e12 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
-    double w[3];
-    planetshading::AnglesFromSinCos(area2, e12, e11 - e12, w);
-    w[2] = std::max(0.0, M_PI - w[0] - w[1]);
-    const double inv = 1.0 / std::sqrt(tk[0] * tk[0] + tk[1] * tk[1] + tk[2] * tk[2]);
-    for (int corner = 0; corner < 3; ++corner)
-    {
-      const double s = w[corner] * inv;
-      for (int k = 0; k < 3; ++k)
-      {
-        sum[3 * c[corner] + k] += s * tk[k];
-      }
-    }
-  }
-  float* o = tangents->GetPointer(0);
-  for (vtkIdType v = 0; v < np; ++v)
-  {
-    const double* s = &sum[3 * v];
-    const float* nv = n + 3 * v;
-    const double d = s[0] * nv[0] + s[1] * nv[1] + s[2] * nv[2];
-    const double g[3] = { s[0] - d * nv[0], s[1] - d * nv[1], s[2] - d * nv[2] };
-    const double inv = 1.0 / std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-    o[3 * v] = static_cast<float>(g[0] * inv);
-    o[3 * v + 1] = static_cast<float>(g[1] * inv);
-    o[3 * v + 2] = static_cast<float>(g[2] * inv);
-  }
-  out->GetPointData()->SetTangents(tangents);
-  return out;
+  return RunBare(in,
+                 [](const float* p, const float* t, const vtkTypeInt64* c, double* sum)
+                 {
+                   const UvEdges d(t, c);
+                   const double du1 = d.U1, dv1 = d.V1, du2 = d.U2, dv2 = d.V2;
+                   const double sign = du1 * dv2 - dv1 * du2 < 0 ? -1.0 : 1.0;
+                   double e1[3], e2[3], tk[3];
+                   for (int k = 0; k < 3; ++k)
+                   {
+                     e1[k] = double(p[3 * c[1] + k]) - p[3 * c[0] + k];
+                     e2[k] = double(p[3 * c[2] + k]) - p[3 * c[0] + k];
+                     tk[k] = (dv2 * e1[k] - dv1 * e2[k]) * sign;
+                   }
+                   const double cx = e1[1] * e2[2] - e1[2] * e2[1],
+                                cy = e1[2] * e2[0] - e1[0] * e2[2],
+                                cz = e1[0] * e2[1] - e1[1] * e2[0];
+                   const double area2 = std::sqrt(cx * cx + cy * cy + cz * cz);
+                   const double e11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+                   const double e12 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+                   double w[3];
+                   planetshading::AnglesFromSinCos(area2, e12, e11 - e12, w);
+                   w[2] = std::max(0.0, M_PI - w[0] - w[1]);
+                   const double inv =
+                     1.0 / std::sqrt(tk[0] * tk[0] + tk[1] * tk[1] + tk[2] * tk[2]);
+                   for (int corner = 0; corner < 3; ++corner)
+                   {
+                     const double s = w[corner] * inv;
+                     for (int k = 0; k < 3; ++k)
+                     {
+                       sum[3 * c[corner] + k] += s * tk[k];
+                     }
+                   }
+                 });
 }
 
 vtkSmartPointer<vtkPolyData> RunVTK(vtkPolyData* in)

@@ -12,6 +12,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTexturedSphereSource.h"
 
 #include <cmath>
 #include <iostream>
@@ -126,6 +127,32 @@ inline vtkSmartPointer<vtkPolyData> MakeGrid(int nx, int ny, bool mirroredU = fa
   pd->SetPolys(LatticeTriangles(nx, ny));
   pd->GetPointData()->SetTCoords(tc);
   return pd;
+}
+
+/// vtkTexturedSphereSource's sphere (float points, uv and normals), copied.
+inline vtkSmartPointer<vtkPolyData> TexturedSphere(int theta, int phi)
+{
+  vtkNew<vtkTexturedSphereSource> s;
+  s->SetThetaResolution(theta);
+  s->SetPhiResolution(phi);
+  s->Update();
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
+  pd->DeepCopy(s->GetOutput());
+  return pd;
+}
+
+/// Replaces the mesh's points with double-precision ones times `scale`.
+inline void ScalePointsToDouble(vtkPolyData* pd, double scale)
+{
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(pd->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
+  {
+    const double* p = pd->GetPoint(i);
+    pts->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
+  }
+  pd->SetPoints(pts);
 }
 
 /// A torus (radii 1 and 0.3) with u around the ring and v around the tube,

@@ -8,6 +8,7 @@
 // stay on the vector path.
 #include "PlanetFrameBuilder.h"
 #include "PlanetTriangleList.h"
+#include "TangentTestUtilities.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
@@ -15,7 +16,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkTexturedSphereSource.h"
 
 #include <cstdio>
 #include <cstring>
@@ -24,6 +24,8 @@
 #include <string>
 
 using namespace planetshading;
+using tangent_test::ScalePointsToDouble;
+using tangent_test::TexturedSphere;
 
 namespace
 {
@@ -40,21 +42,9 @@ bool SameFrame(const TriangleFrame& a, const TriangleFrame& b)
 /// corner spoiled one way or another among its ordinary neighbours.
 vtkSmartPointer<vtkPolyData> SpoiledSphere(double scale)
 {
-  vtkNew<vtkTexturedSphereSource> source;
-  source->SetThetaResolution(48);
-  source->SetPhiResolution(24);
-  source->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(source->GetOutput());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh->GetNumberOfPoints());
-  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
-  {
-    const double* p = mesh->GetPoint(i);
-    points->SetPoint(i, p[0] * scale, p[1] * scale, p[2] * scale);
-  }
-  mesh->SetPoints(points);
+  auto mesh = TexturedSphere(48, 24);
+  ScalePointsToDouble(mesh, scale);
+  vtkPoints* points = mesh->GetPoints();
   vtkNew<vtkDoubleArray> uv;
   uv->DeepCopy(mesh->GetPointData()->GetTCoords());
   mesh->GetPointData()->SetTCoords(uv);
@@ -176,11 +166,7 @@ int TestTangentFrameBlocks(int, char*[])
 
   // The float sphere as vtkTexturedSphereSource makes it, with its 2-component
   // float coordinates and float normals.
-  vtkNew<vtkTexturedSphereSource> source;
-  source->SetThetaResolution(64);
-  source->SetPhiResolution(32);
-  source->Update();
-  vtkPolyData* sphere = source->GetOutput();
+  auto sphere = TexturedSphere(64, 32);
   TriangleList tris;
   tris.Build(sphere);
   for (int w = 0; w < 3; ++w)

@@ -9,7 +9,6 @@
 
 #include "vtkExecutive.h"
 #include "vtkTestErrorObserver.h"
-#include "vtkTexturedSphereSource.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -45,27 +44,16 @@ std::size_t VirtualMemoryBytes()
   return 0;
 }
 
-vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
-{
-  vtkNew<vtkTexturedSphereSource> s;
-  s->SetThetaResolution(theta);
-  s->SetPhiResolution(phi);
-  s->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->ShallowCopy(s->GetOutput());
-  return mesh;
-}
-
 /// The child: returns the number of failed checks.
 int ExhaustMemory()
 {
-  auto big = Sphere(1024, 512);
+  auto big = TexturedSphere(1024, 512);
   vtkNew<vtkTangentSpaceFilter> filter;
   vtkNew<vtkTest::ErrorObserver> errors, executiveErrors;
   filter->AddObserver(vtkCommand::ErrorEvent, errors);
   filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, executiveErrors);
   // Warm up (SMP worker threads and their stacks exist before the cap).
-  filter->SetInputData(Sphere(64, 32));
+  filter->SetInputData(TexturedSphere(64, 32));
   filter->Update();
 
   const std::size_t used = VirtualMemoryBytes();

@@ -45,21 +45,9 @@ struct Run
 
 vtkSmartPointer<vtkPolyData> DoubleSphere(double scale)
 {
-  vtkNew<vtkTexturedSphereSource> s;
-  s->SetThetaResolution(32);
-  s->SetPhiResolution(16);
-  s->Update();
-  auto pd = vtkSmartPointer<vtkPolyData>::New();
-  pd->DeepCopy(s->GetOutput());
+  auto pd = TexturedSphere(32, 16);
   pd->GetPointData()->SetNormals(nullptr); // computed from faces: scale must not matter
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i)
-  {
-    const double* p = pd->GetPoint(i);
-    pts->InsertNextPoint(p[0] * scale, p[1] * scale, p[2] * scale);
-  }
-  pd->SetPoints(pts);
+  ScalePointsToDouble(pd, scale);
   return pd;
 }
 

@@ -6,7 +6,6 @@
 #include "vtkTangentSpaceFilter.h"
 
 #include "vtkSMPTools.h"
-#include "vtkTexturedSphereSource.h"
 
 #include <cstring>
 #include <thread>
@@ -56,13 +55,7 @@ Result Run(vtkPolyData* mesh)
 /// (split points): between them every stage of the filter runs.
 vtkSmartPointer<vtkPolyData> Sphere()
 {
-  vtkNew<vtkTexturedSphereSource> s;
-  s->SetThetaResolution(256);
-  s->SetPhiResolution(128);
-  s->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(s->GetOutput());
-  return mesh;
+  return TexturedSphere(256, 128);
 }
 
 vtkSmartPointer<vtkPolyData> MirroredGrid()
