@@ -10,21 +10,14 @@
 
 namespace planetshading
 {
-namespace
-{
-/// One value per triangle of a block (FramesOf).
-using Lanes = double[kFrameBlock];
-
-} // namespace
-
 // One triangle's frame is a long chain of dependent operations (two square
-// roots and three divisions among them); done one triangle at a time it took
-// about 400 instructions. FramesOfBlock computes kFrameBlock triangles
-// together: their coordinates gathered one component per array, then two
-// triangles per vector (Pair), the chains of the block side by side.
-// Ordinary triangles take FrameOf's operations in FrameOf's order (GLM's
-// cross and dot written out), so the frames are bit-identical; a triangle
-// that FrameOf's checks might turn away, or whose magnitudes need its scaled
+// roots and three divisions among them), too long for the processor to
+// overlap with the next triangle's. FramesOfBlock computes kFrameBlock
+// triangles together, two per vector (Pair), so the chains of the block run
+// side by side in fewer instructions. Ordinary triangles take FrameOf's
+// operations in FrameOf's order (GLM's cross and dot written out), so the
+// frames are bit-identical (TestTangentFrameBlocks); a triangle that
+// FrameOf's checks might turn away, or whose magnitudes need its scaled
 // normalisation, is left to FrameOf.
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
