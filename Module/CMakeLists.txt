@@ -61,6 +61,10 @@ vtk_module_add_module(PlanetShading::PlanetShading ${planetshading_force_static}
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(vtkTangentSpaceFilter.cxx PlanetFrameBuilder.cxx PlanetMirrorSplit.cxx
     PlanetSeamWeld.cxx PlanetTangentRepair.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+  # The frame builder's four-lane path is compiled for AVX2 inside a file that
+  # is not: GCC notes that passing those vectors would change the ABI, but
+  # every function that takes or returns them is inlined into that path.
+  set_property(SOURCE PlanetFrameBuilder.cxx APPEND PROPERTY COMPILE_OPTIONS "-Wno-psabi")
 endif ()
 
 # GLM is header-only and used only inside the .cxx files.

@@ -4,17 +4,49 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace planetshading
 {
+namespace
+{
+std::atomic<int> RequestedLanes(0);
+
+bool HasQuads()
+{
+#if defined(PLANET_HAS_QUADS)
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}
+} // namespace
+
+void SetFrameBlockLanes(int lanes)
+{
+  RequestedLanes = lanes;
+}
+
+int FrameBlockLanes()
+{
+#if defined(PLANET_HAS_PAIRS)
+  const int requested = RequestedLanes;
+  return requested == 4 ? (HasQuads() ? 4 : 2) : requested == 2 ? 2 : HasQuads() ? 4 : 2;
+#else
+  return 1;
+#endif
+}
+
 // One triangle's frame is a long chain of dependent operations (two square
 // roots and three divisions among them), too long for the processor to
 // overlap with the next triangle's. FramesOfBlock computes kFrameBlock
-// triangles together, two per vector (Pair), so the chains of the block run
-// side by side in fewer instructions. Ordinary triangles take FrameOf's
+// triangles together, two per vector (Pair) or, where the processor has
+// AVX2, four (Quad), so the chains of the block run side by side in fewer
+// instructions. Ordinary triangles take FrameOf's
 // operations in FrameOf's order (GLM's cross and dot written out), so the
 // frames are bit-identical (TestTangentFrameBlocks); a triangle that
 // FrameOf's checks might turn away, or whose magnitudes need its scaled
@@ -26,6 +58,13 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
 #if defined(PLANET_HAS_PAIRS)
   if (count == kFrameBlock)
   {
+#if defined(PLANET_HAS_QUADS)
+    if (FrameBlockLanes() == 4)
+    {
+      FramesOfBlockQuads(first, frames);
+      return;
+    }
+#endif
     FramesOfBlock(first, frames);
     return;
   }
@@ -37,74 +76,95 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
 }
 
 #if defined(PLANET_HAS_PAIRS)
-template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFrame* frames) const
+namespace
 {
+/// Coordinate `axis` of corner k of the triangles whose corners start at ca,
+/// one triangle per lane.
+template <typename V, typename T>
+PLANET_INLINE V GatherLanes(const T* base, int stride, const vtkIdType* ca, int k, int axis)
+{
+  V v;
+  for (int j = 0; j < LanesOf<V>(); ++j)
+  {
+    v[j] = double(base[stride * ca[3 * j + k] + axis]);
+  }
+  return v;
+}
+
+/// The edge from corner 0 to corner k, coordinate `axis`, per lane.
+template <typename V, typename T>
+PLANET_INLINE V EdgeLanes(const T* base, int stride, const vtkIdType* ca, int k, int axis)
+{
+  return GatherLanes<V>(base, stride, ca, k, axis) - GatherLanes<V>(base, stride, ca, 0, axis);
+}
+} // namespace
+
+template <typename PT, typename UT, typename NT>
+template <typename V>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType first,
+                                                                  TriangleFrame* frames) const
+{
+  using Mask = MaskOf<V>;
+  constexpr int L = LanesOf<V>();
   const bool angles =
     Weighting != vtkTangentSpaceFilter::UNIFORM && Weighting != vtkTangentSpaceFilter::AREA;
   constexpr double r2 = kDegenerateRelative * kDegenerateRelative;
-  for (int i = 0; i < kFrameBlock; i += 2)
+  for (int i = 0; i < kFrameBlock; i += L)
   {
-    // Two triangles per vector (PlanetTangentMath.h), A in lane 0 and B in
-    // lane 1, each lane IEEE arithmetic like the scalar code's.
+    // L triangles per vector (PlanetTangentMath.h), triangle i + j in lane
+    // j, each lane IEEE arithmetic like the scalar code's.
     const vtkIdType* ca = Tris.Corners + 3 * (first + i);
-    const vtkIdType* cb = ca + 3;
-    auto gather = [](const auto* base, int stride, vtkIdType a, vtkIdType b, int axis) {
-      return Pair{ double(base[stride * a + axis]), double(base[stride * b + axis]) };
-    };
-    auto edge = [&](int k, int axis)
-    { return gather(P, 3, ca[k], cb[k], axis) - gather(P, 3, ca[0], cb[0], axis); };
-    auto uvEdge = [&](int k, int axis)
-    { return gather(UV, UVStride, ca[k], cb[k], axis) - gather(UV, UVStride, ca[0], cb[0], axis); };
-    const Pair ax = edge(1, 0), ay = edge(1, 1), az = edge(1, 2);
-    const Pair bx = edge(2, 0), by = edge(2, 1), bz = edge(2, 2);
-    const Pair ux = uvEdge(1, 0), uy = uvEdge(1, 1), vx = uvEdge(2, 0), vy = uvEdge(2, 1);
-    const Pair cx = ay * bz - by * az, cy = az * bx - bz * ax, cz = ax * by - bx * ay;
-    Pair face = { 1.0, 1.0 };
+    auto edge = [&](int k, int axis) { return EdgeLanes<V>(P, 3, ca, k, axis); };
+    auto uvEdge = [&](int k, int axis) { return EdgeLanes<V>(UV, UVStride, ca, k, axis); };
+    const V ax = edge(1, 0), ay = edge(1, 1), az = edge(1, 2);
+    const V bx = edge(2, 0), by = edge(2, 1), bz = edge(2, 2);
+    const V ux = uvEdge(1, 0), uy = uvEdge(1, 1), vx = uvEdge(2, 0), vy = uvEdge(2, 1);
+    const V cx = ay * bz - by * az, cy = az * bx - bz * ax, cz = ax * by - bx * ay;
+    V face = Splat<V>(1.0);
     if (InN)
     {
-      // FrameOf's normal sum (n0 + n1) + n2, for both triangles.
+      // FrameOf's normal sum (n0 + n1) + n2, for each triangle.
       auto normalSum = [&](int axis)
       {
-        return gather(InN, 3, ca[0], cb[0], axis) + gather(InN, 3, ca[1], cb[1], axis) +
-          gather(InN, 3, ca[2], cb[2], axis);
+        return GatherLanes<V>(InN, 3, ca, 0, axis) + GatherLanes<V>(InN, 3, ca, 1, axis) +
+          GatherLanes<V>(InN, 3, ca, 2, axis);
       };
       face = normalSum(0) * cx + normalSum(1) * cy + normalSum(2) * cz;
     }
-    const Pair nn = cx * cx + cy * cy + cz * cz;
-    const Pair aa = ax * ax + ay * ay + az * az, bb = bx * bx + by * by + bz * bz;
-    const Pair d = ux * vy - uy * vx;
-    const Pair detScale = Abs(ux * vy) + Abs(uy * vx);
+    const V nn = cx * cx + cy * cy + cz * cz;
+    const V aa = ax * ax + ay * ay + az * az, bb = bx * bx + by * by + bz * bz;
+    const V d = ux * vy - uy * vx;
+    const V detScale = Abs(ux * vy) + Abs(uy * vx);
     // Each test fails on NaN and on infinities in the inputs, which FrameOf
     // then reports; an infinite facing is NaN after the subtraction.
-    const PairMask solvable = (nn > r2 * (aa * bb)) & (nn < 1e280) &
+    const Mask solvable = (nn > r2 * (aa * bb)) & (nn < 1e280) &
       (Abs(d) > kDegenerateRelative * detScale) & (face - face == 0.0);
     // The division only where it is FrameOf's: no division by zero elsewhere.
-    const Pair inverse = 1.0 / (solvable ? d : Pair{ 1, 1 });
-    const Pair rx = (vy * ax - uy * bx) * inverse, ry = (vy * ay - uy * by) * inverse,
-               rz = (vy * az - uy * bz) * inverse;
-    const Pair tt = rx * rx + ry * ry + rz * rz;
+    const V inverse = 1.0 / (solvable ? d : Splat<V>(1.0));
+    const V rx = (vy * ax - uy * bx) * inverse, ry = (vy * ay - uy * by) * inverse,
+            rz = (vy * az - uy * bz) * inverse;
+    const V tt = rx * rx + ry * ry + rz * rz;
     // Finite, and in SafeNormalize's fast range.
-    const PairMask ok = solvable & (tt > 1e-280) & (tt < 1e280);
-    const Pair len = Sqrt(ok ? tt : Pair{ 1, 1 });
-    const Pair root = Sqrt(ok ? nn : Pair{ 1, 1 });
-    const Pair unitX = rx * (1.0 / len), unitY = ry * (1.0 / len), unitZ = rz * (1.0 / len);
-    const PairMask positive = (d > 0.0) == (face >= 0.0);
-    Pair w0 = { 1.0, 1.0 }, w1 = w0, w2 = w0;
-    Pair outX = rx, outY = ry, outZ = rz, tanLength = len; // UNIFORM
+    const Mask ok = solvable & (tt > 1e-280) & (tt < 1e280);
+    const V len = Sqrt(ok ? tt : Splat<V>(1.0));
+    const V root = Sqrt(ok ? nn : Splat<V>(1.0));
+    const V unitX = rx * (1.0 / len), unitY = ry * (1.0 / len), unitZ = rz * (1.0 / len);
+    const Mask positive = (d > 0.0) == (face >= 0.0);
+    V w0 = Splat<V>(1.0), w1 = w0, w2 = w0;
+    V outX = rx, outY = ry, outZ = rz, tanLength = len; // UNIFORM
     if (angles)
     {
-      // AnglesFromSinCos's operations, for one corner of two triangles.
-      const Pair dot12 = ax * bx + ay * by + az * bz;
-      const Pair minusDot1 = -(ax * (bx - ax) + ay * (by - ay) + az * (bz - az));
+      // AnglesFromSinCos's operations, for one corner of each triangle.
+      const V dot12 = ax * bx + ay * by + az * bz;
+      const V minusDot1 = -(ax * (bx - ax) + ay * (by - ay) + az * (bz - az));
       w0 = CornerAngles(root, dot12, ok);
       w1 = CornerAngles(root, minusDot1, ok);
       w2 = M_PI - w0 - w1;
-      w2 = 0.0 < w2 ? w2 : Pair{ 0.0, 0.0 }; // std::max(0.0, w2)
+      w2 = 0.0 < w2 ? w2 : Splat<V>(0.0); // std::max(0.0, w2)
       outX = unitX;
       outY = unitY;
       outZ = unitZ;
-      tanLength = Pair{ 1.0, 1.0 };
+      tanLength = Splat<V>(1.0);
     }
     else if (Weighting == vtkTangentSpaceFilter::AREA)
     {
@@ -113,7 +173,7 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFra
       outY = unitY * tanLength;
       outZ = unitZ * tanLength;
     }
-    for (int j = 0; j < 2; ++j)
+    for (int j = 0; j < L; ++j)
     {
       TriangleFrame& f = frames[i + j];
       if (!ok[j])
@@ -133,6 +193,24 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFra
   }
 }
 
+
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFrame* frames) const
+{
+  FramesOfLanes<Pair>(first, frames);
+}
+
+#if defined(PLANET_HAS_QUADS)
+// The same maths four triangles per vector, compiled for AVX2 (without FMA,
+// whose fused roundings would change the bits); FramesOf calls it only where
+// the processor has AVX2.
+template <typename PT, typename UT, typename NT>
+__attribute__((target("avx2"))) void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlockQuads(
+  vtkIdType first, TriangleFrame* frames) const
+{
+  FramesOfLanes<Quad>(first, frames);
+}
+#endif
 #endif
 
 /// Adds every triangle's contribution to those of its corners that are

@@ -85,6 +85,17 @@ struct TriangleFrame
 /// Triangles whose frames are computed together (FramesOf).
 constexpr int kFrameBlock = 8;
 
+#if defined(PLANET_HAS_PAIRS) && (defined(__x86_64__) || defined(__i386__))
+#define PLANET_HAS_QUADS 1 // FramesOf's four-lane AVX2 path, chosen at run time
+#endif
+
+/// How many triangles FramesOf puts in one vector: 4 where the processor has
+/// AVX2, else 2 (1 without vector extensions). SetFrameBlockLanes(2) or (4)
+/// asks for one width (4 only where it runs), 0 for the processor's choice:
+/// TestTangentFrameBlocks checks both paths against FrameOf.
+void SetFrameBlockLanes(int lanes);
+int FrameBlockLanes();
+
 /// Counts of one execution.
 struct Counts
 {
@@ -173,7 +184,11 @@ private:
     }
     return v;
   }
-  void FramesOfBlock(vtkIdType first, TriangleFrame* frames) const; // a whole block, in vectors
+  // A whole block in vectors, two or four triangles per vector.
+  template <typename V>
+  void FramesOfLanes(vtkIdType first, TriangleFrame* frames) const;
+  void FramesOfBlock(vtkIdType first, TriangleFrame* frames) const;
+  void FramesOfBlockQuads(vtkIdType first, TriangleFrame* frames) const;
   /// What SumRange finds for its points.
   struct RangeResult
   {

@@ -74,6 +74,7 @@ inline dvec3 SafeNormalizeScaled(const dvec3& v)
   return s / std::sqrt(glm::dot(s, s));
 }
 
+
 /// atan(t) for t in [0, 1] to about 1e-7 rad: a minimax polynomial in t^2
 /// (Abramowitz-Stegun style), evaluated by Estrin's scheme (pairs, then pairs
 /// of pairs), which leaves the processor independent products instead of one
@@ -93,52 +94,66 @@ PLANET_INLINE T AtanUnit(T t)
 
 #if defined(__GNUC__) || defined(__clang__)
 #define PLANET_HAS_PAIRS 1
-/// Two doubles in one vector register: the frame builder computes two
-/// triangles at once with them. Each lane is IEEE arithmetic, the same as
-/// scalar code's.
+/// Two and four doubles in one vector register: the frame builder computes
+/// that many triangles at once (four where the processor has AVX2). Each lane
+/// is IEEE arithmetic, the same as scalar code's.
 typedef double Pair __attribute__((vector_size(16)));
-/// What comparing two Pairs gives: all bits set per true lane.
-typedef decltype(Pair{} < Pair{}) PairMask;
+typedef double Quad __attribute__((vector_size(32)));
+/// What comparing two vectors gives: all bits set per true lane.
+template <typename V>
+using MaskOf = decltype(V{} < V{});
+typedef MaskOf<Pair> PairMask;
 
-PLANET_INLINE Pair Load(const double* p)
+template <typename V>
+constexpr int LanesOf()
 {
-  Pair v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+  return static_cast<int>(sizeof(V) / sizeof(double));
 }
 
-PLANET_INLINE void Store(double* p, const Pair& v)
+
+/// x in every lane.
+template <typename V>
+PLANET_INLINE V Splat(double x)
 {
-  std::memcpy(p, &v, sizeof v);
+  return V{} + x;
 }
 
 /// std::abs per lane (the sign bit cleared).
-PLANET_INLINE Pair Abs(Pair x)
+template <typename V>
+PLANET_INLINE V Abs(V x)
 {
-  PairMask bits;
+  MaskOf<V> bits;
   std::memcpy(&bits, &x, sizeof x);
   bits &= 0x7fffffffffffffffLL;
   std::memcpy(&x, &bits, sizeof x);
   return x;
 }
 
-PLANET_INLINE Pair Sqrt(const Pair& x)
+template <typename V>
+PLANET_INLINE V Sqrt(const V& x)
 {
-  return Pair{ std::sqrt(x[0]), std::sqrt(x[1]) };
+  V r;
+  for (int j = 0; j < LanesOf<V>(); ++j)
+  {
+    r[j] = std::sqrt(x[j]);
+  }
+  return r;
 }
 
 /// atan2(y, x) per lane for y > 0 (angles in [0, pi]), to about 1e-7 rad;
 /// lanes that are not `valid` compute atan(0) instead of dividing by what
 /// may be zero.
-PLANET_INLINE Pair CornerAngles(const Pair& y, const Pair& x, const PairMask& valid)
+template <typename V>
+PLANET_INLINE V CornerAngles(const V& y, const V& x, const MaskOf<V>& valid)
 {
-  const Pair ax = Abs(x);
-  const PairMask steep = y > ax;
-  const Pair zero = { 0.0, 0.0 }, one = { 1.0, 1.0 };
-  Pair a = AtanUnit((valid ? (steep ? ax : y) : zero) / (valid ? (steep ? y : ax) : one));
+  const V ax = Abs(x);
+  const MaskOf<V> steep = y > ax;
+  V a = AtanUnit((valid ? (steep ? ax : y) : Splat<V>(0.0)) /
+                 (valid ? (steep ? y : ax) : Splat<V>(1.0)));
   a = steep ? 0.5 * M_PI - a : a;
   return x < 0.0 ? M_PI - a : a;
 }
+
 #endif
 
 /// The angles atan2(y, x0) and atan2(y, x1) for y > 0 (angles in [0, pi]),

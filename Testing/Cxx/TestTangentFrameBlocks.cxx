@@ -130,55 +130,68 @@ int TestTangentFrameBlocks(int, char*[])
     std::cout << (ok ? "ok   " : "FAIL ") << what << "\n";
     failures += !ok;
   };
-  const char* weightings[3] = { "Uniform", "Area", "Angle" };
-  for (double scale : { 1.0, 1e-30, 1e+30, 1e-200, 1e+200 })
+  // Both vector widths: two triangles per vector (SSE2, every x86-64), and
+  // four (AVX2) where this processor has it.
+  for (int requested : { 2, 4 })
   {
-    auto mesh = SpoiledSphere(scale);
-    TriangleList tris;
-    tris.Build(mesh);
-    const vtkIdType np = mesh->GetNumberOfPoints();
-    const double* p = Pointer<double>(mesh->GetPoints()->GetData());
-    const double* uv = Pointer<double>(mesh->GetPointData()->GetTCoords());
-    const double* n = Pointer<double>(mesh->GetPointData()->GetNormals());
-    // Products of 1e+-200 coordinates overflow or vanish: every frame there
-    // comes from FrameOf; at 1e+-30 and 1 most take the vector path, the
-    // spoiled ones (about a third, with their neighbours) FrameOf.
-    const bool extreme = scale < 1e-100 || scale > 1e100;
-    char name[64];
-    std::snprintf(name, sizeof(name), "double sphere x %g", scale);
-    for (int w = 0; w < 3; ++w)
+    SetFrameBlockLanes(requested);
+    if (FrameBlockLanes() != requested)
     {
-      for (bool withNormals : { true, false })
+      std::cout << "skip " << requested << " lanes: not on this processor\n";
+      continue;
+    }
+    const std::string lanes = std::to_string(requested) + " lanes, ";
+    const char* weightings[3] = { "Uniform", "Area", "Angle" };
+    for (double scale : { 1.0, 1e-30, 1e+30, 1e-200, 1e+200 })
+    {
+      auto mesh = SpoiledSphere(scale);
+      TriangleList tris;
+      tris.Build(mesh);
+      const vtkIdType np = mesh->GetNumberOfPoints();
+      const double* p = Pointer<double>(mesh->GetPoints()->GetData());
+      const double* uv = Pointer<double>(mesh->GetPointData()->GetTCoords());
+      const double* n = Pointer<double>(mesh->GetPointData()->GetNormals());
+      // Products of 1e+-200 coordinates overflow or vanish: every frame there
+      // comes from FrameOf; at 1e+-30 and 1 most take the vector path, the
+      // spoiled ones and their neighbours (14-17 %) FrameOf.
+      const bool extreme = scale < 1e-100 || scale > 1e100;
+      char name[64];
+      std::snprintf(name, sizeof(name), "double sphere x %g", scale);
+      for (int w = 0; w < 3; ++w)
       {
-        vtkIdType notUsed = 0;
-        const int mismatches =
-          CompareBlocks(p, uv, 2, withNormals ? n : nullptr, np, tris, w, notUsed);
-        const bool mixed =
-          extreme ? notUsed == tris.Count : notUsed > tris.Count / 10 && notUsed < tris.Count / 2;
-        check(mismatches == 0 && mixed,
-              std::string(name) + ", " + weightings[w] +
-                (withNormals ? ", input normals" : ", no normals") + ": " +
-                std::to_string(mismatches) + " of " + std::to_string(tris.Count) +
-                " frames differ (" + std::to_string(notUsed) + " not used)");
+        for (bool withNormals : { true, false })
+        {
+          vtkIdType notUsed = 0;
+          const int mismatches =
+            CompareBlocks(p, uv, 2, withNormals ? n : nullptr, np, tris, w, notUsed);
+          const bool mixed =
+            extreme ? notUsed == tris.Count : notUsed > tris.Count / 10 && notUsed < tris.Count / 2;
+          check(mismatches == 0 && mixed,
+                lanes + std::string(name) + ", " + weightings[w] +
+                  (withNormals ? ", input normals" : ", no normals") + ": " +
+                  std::to_string(mismatches) + " of " + std::to_string(tris.Count) +
+                  " frames differ (" + std::to_string(notUsed) + " not used)");
+        }
       }
     }
-  }
 
-  // The float sphere as vtkTexturedSphereSource makes it, with its 2-component
-  // float coordinates and float normals.
-  auto sphere = TexturedSphere(64, 32);
-  TriangleList tris;
-  tris.Build(sphere);
-  for (int w = 0; w < 3; ++w)
-  {
-    vtkIdType notUsed = 0;
-    const int mismatches = CompareBlocks(Pointer<float>(sphere->GetPoints()->GetData()),
-                                         Pointer<float>(sphere->GetPointData()->GetTCoords()), 2,
-                                         Pointer<float>(sphere->GetPointData()->GetNormals()),
-                                         sphere->GetNumberOfPoints(), tris, w, notUsed);
-    check(mismatches == 0,
-          std::string("float sphere, ") + weightings[w] + ": " + std::to_string(mismatches) +
-            " of " + std::to_string(tris.Count) + " frames differ");
+    // The float sphere as vtkTexturedSphereSource makes it, with its 2-component
+    // float coordinates and float normals.
+    auto sphere = TexturedSphere(64, 32);
+    TriangleList tris;
+    tris.Build(sphere);
+    for (int w = 0; w < 3; ++w)
+    {
+      vtkIdType notUsed = 0;
+      const int mismatches = CompareBlocks(Pointer<float>(sphere->GetPoints()->GetData()),
+                                           Pointer<float>(sphere->GetPointData()->GetTCoords()), 2,
+                                           Pointer<float>(sphere->GetPointData()->GetNormals()),
+                                           sphere->GetNumberOfPoints(), tris, w, notUsed);
+      check(mismatches == 0,
+            lanes + "float sphere, " + weightings[w] + ": " + std::to_string(mismatches) + " of " +
+              std::to_string(tris.Count) + " frames differ");
+    }
   }
+  SetFrameBlockLanes(0);
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
