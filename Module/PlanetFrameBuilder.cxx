@@ -34,8 +34,7 @@ void SetFrameBlockLanes(int lanes)
 int FrameBlockLanes()
 {
 #if defined(PLANET_HAS_PAIRS)
-  const int requested = RequestedLanes;
-  return requested == 4 ? (HasQuads() ? 4 : 2) : requested == 2 ? 2 : HasQuads() ? 4 : 2;
+  return RequestedLanes != 2 && HasQuads() ? 4 : 2; // 4 asked for, or the processor's choice
 #else
   return 1;
 #endif
@@ -43,14 +42,13 @@ int FrameBlockLanes()
 
 // One triangle's frame is a long chain of dependent operations (two square
 // roots and three divisions among them), too long for the processor to
-// overlap with the next triangle's. FramesOfBlock computes kFrameBlock
-// triangles together, two per vector (Pair) or, where the processor has
-// AVX2, four (Quad), so the chains of the block run side by side in fewer
-// instructions. Ordinary triangles take FrameOf's
-// operations in FrameOf's order (GLM's cross and dot written out), so the
-// frames are bit-identical (TestTangentFrameBlocks); a triangle that
-// FrameOf's checks might turn away, or whose magnitudes need its scaled
-// normalisation, is left to FrameOf.
+// overlap with the next triangle's. FramesOfLanes computes kFrameBlock
+// triangles together, two per vector (Pair) or, where the processor has AVX2,
+// four (Quad), so the chains of the block run side by side in fewer
+// instructions. Ordinary triangles take FrameOf's operations in FrameOf's
+// order (GLM's cross and dot written out), so the frames are bit-identical
+// (TestTangentFrameBlocks); a triangle that FrameOf's checks might turn away,
+// or whose magnitudes need its scaled normalisation, is left to FrameOf.
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
                                                TriangleFrame* frames) const
@@ -192,7 +190,6 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
     }
   }
 }
-
 
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFrame* frames) const
