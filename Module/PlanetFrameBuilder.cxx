@@ -57,13 +57,13 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
   if (count == kFrameBlock)
   {
 #if defined(PLANET_HAS_QUADS)
-    if (FrameBlockLanes() == 4)
+    if (BlockLanes == 4)
     {
       FramesOfBlockQuads(first, frames);
       return;
     }
 #endif
-    FramesOfBlock(first, frames);
+    FramesOfLanes<Pair>(first, frames);
     return;
   }
 #endif
@@ -189,12 +189,6 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
       f.State = TriangleFrame::USED;
     }
   }
-}
-
-template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, TriangleFrame* frames) const
-{
-  FramesOfLanes<Pair>(first, frames);
 }
 
 #if defined(PLANET_HAS_QUADS)

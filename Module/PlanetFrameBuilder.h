@@ -187,8 +187,8 @@ private:
   // A whole block in vectors, two or four triangles per vector.
   template <typename V>
   void FramesOfLanes(vtkIdType first, TriangleFrame* frames) const;
-  void FramesOfBlock(vtkIdType first, TriangleFrame* frames) const;
-  void FramesOfBlockQuads(vtkIdType first, TriangleFrame* frames) const;
+  void FramesOfBlockQuads(vtkIdType first,
+                          TriangleFrame* frames) const; // FramesOfLanes<Quad>, AVX2
   /// What SumRange finds for its points.
   struct RangeResult
   {
@@ -209,6 +209,7 @@ private:
   vtkIdType NumInputPoints;
   const TriangleList& Tris;
   int Weighting;
+  const int BlockLanes = FrameBlockLanes(); // FramesOf's vector width, chosen once
 
   std::vector<std::int8_t> FaceSide;  // per face: -1 mirrored, +1 (only when splitting)
   std::vector<vtkIdType> SplitCopy;   // per input point: its mirrored copy, or -1

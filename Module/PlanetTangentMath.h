@@ -74,7 +74,6 @@ inline dvec3 SafeNormalizeScaled(const dvec3& v)
   return s / std::sqrt(glm::dot(s, s));
 }
 
-
 /// atan(t) for t in [0, 1] to about 1e-7 rad: a minimax polynomial in t^2
 /// (Abramowitz-Stegun style), evaluated by Estrin's scheme (pairs, then pairs
 /// of pairs), which leaves the processor independent products instead of one
@@ -109,7 +108,6 @@ constexpr int LanesOf()
 {
   return static_cast<int>(sizeof(V) / sizeof(double));
 }
-
 
 /// x in every lane.
 template <typename V>
