@@ -29,9 +29,19 @@ void CopySampling(vtkTexture* from, vtkTexture* to)
 {
   to->SetInterpolate(from->GetInterpolate());
   to->SetMipmap(from->GetMipmap());
-  to->SetRepeat(from->GetRepeat());
-  to->SetEdgeClamp(from->GetEdgeClamp());
+  // VTK 9.1's wrap mode (Repeat and EdgeClamp are its old two-valued views).
+  to->SetWrap(from->GetWrap());
+  to->SetBorderColor(from->GetBorderColor());
   to->SetMaximumAnisotropicFiltering(from->GetMaximumAnisotropicFiltering());
+}
+
+bool SameSampling(vtkTexture* a, vtkTexture* b)
+{
+  const float* ca = a->GetBorderColor();
+  const float* cb = b->GetBorderColor();
+  return a->GetInterpolate() == b->GetInterpolate() && a->GetMipmap() == b->GetMipmap() &&
+    a->GetWrap() == b->GetWrap() && std::equal(ca, ca + 4, cb) &&
+    a->GetMaximumAnisotropicFiltering() == b->GetMaximumAnisotropicFiltering();
 }
 
 //------------------------------------------------------------------------------

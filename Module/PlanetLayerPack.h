@@ -26,6 +26,8 @@ namespace planetshading
 /// Gives `to` the sampling of `from` (interpolation, mipmaps, wrapping,
 /// anisotropy), for a texture made from another's image.
 void CopySampling(vtkTexture* from, vtkTexture* to);
+/// Whether `a` and `b` are sampled alike (what CopySampling copies).
+bool SameSampling(vtkTexture* a, vtkTexture* b);
 
 class LayerPack
 {

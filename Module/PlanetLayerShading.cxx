@@ -253,7 +253,7 @@ bool IsColourLayer(int layer)
 
 struct LayerShading::Packs
 {
-  LayerPack Day, Clouds;
+  LayerPack Day, Clouds, Night;
   DensityMap Shadow;
 };
 
@@ -391,6 +391,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
   c->SetPhotometry(settings->GetPhotometry());
   c->SetCloudShadows(settings->GetCloudShadowStrength() > 0.0); // off: no code at all
   c->SetShadowDensityMap(this->ShadowMap != nullptr);
+  c->SetShadowDensityInNightAlpha(this->PackedNight != nullptr);
   c->SetSphericalTextureCoordinates(spherical);
   c->SetAtmosphere(settings->GetAtmosphere() != nullptr);
 
@@ -444,6 +445,7 @@ void LayerShading::UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textur
 {
   const bool* used = this->LayerUsed;
   this->ShadowMap = nullptr;
+  this->PackedNight = nullptr;
   if (!settings->GetPackLayers() || settings->GetCloudShadowStrength() <= 0.0 ||
       !used[Layers::CLOUDS])
   {
@@ -456,6 +458,13 @@ void LayerShading::UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textur
     : components == 4                                       ? DensityMap::ALPHA
                                                             : DensityMap::LUMINANCE;
   this->ShadowMap = this->Packed->Shadow.Update(source, where);
+  if (this->ShadowMap && used[Layers::NIGHT] && !used[Layers::NORMAL_MAP] &&
+      SameSampling(textures[Layers::NIGHT], this->ShadowMap))
+  {
+    std::string why;
+    this->PackedNight = this->Packed->Night.Update(textures[Layers::NIGHT], this->ShadowMap, why);
+    this->ShadowMap = this->PackedNight ? nullptr : this->ShadowMap;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -476,7 +485,8 @@ std::string LayerShading::UsedLayerNames() const
 //------------------------------------------------------------------------------
 void LayerShading::RenderPacks(vtkRenderer* renderer)
 {
-  for (vtkTexture* pack : { this->PackedDay, this->PackedClouds, this->ShadowMap })
+  for (vtkTexture* pack :
+       { this->PackedDay, this->PackedClouds, this->PackedNight, this->ShadowMap })
   {
     if (pack)
     {
@@ -487,7 +497,8 @@ void LayerShading::RenderPacks(vtkRenderer* renderer)
 
 void LayerShading::PostRenderPacks(vtkRenderer* renderer)
 {
-  for (vtkTexture* pack : { this->PackedDay, this->PackedClouds, this->ShadowMap })
+  for (vtkTexture* pack :
+       { this->PackedDay, this->PackedClouds, this->PackedNight, this->ShadowMap })
   {
     if (pack)
     {
@@ -505,7 +516,7 @@ void LayerShading::FilterTextures(std::vector<std::pair<vtkTexture*, std::string
                                 [](const std::pair<vtkTexture*, std::string>& t)
                                 { return IsLayerName(t.second) && !HasImage(t.first); }),
                  textures.end());
-  // Packed masks: the pack takes the colour layer's place, the mask leaves.
+  // Packed masks: the pack takes the colour layer's place, the mask (if a layer) leaves.
   auto swap = [&textures](vtkTexture* pack, int colour, int mask)
   {
     if (!pack)
@@ -513,11 +524,15 @@ void LayerShading::FilterTextures(std::vector<std::pair<vtkTexture*, std::string
       return;
     }
     const std::string colourName = vtkPlanetMapper::GetTextureName(colour);
-    const std::string maskName = vtkPlanetMapper::GetTextureName(mask);
     for (auto& t : textures)
     {
       t.first = t.second == colourName ? pack : t.first;
     }
+    if (mask < 0)
+    {
+      return;
+    }
+    const std::string maskName = vtkPlanetMapper::GetTextureName(mask);
     textures.erase(std::remove_if(textures.begin(), textures.end(),
                                   [&maskName](const std::pair<vtkTexture*, std::string>& t)
                                   { return t.second == maskName; }),
@@ -525,6 +540,7 @@ void LayerShading::FilterTextures(std::vector<std::pair<vtkTexture*, std::string
   };
   swap(this->PackedDay, Layers::DAY, Layers::SPECULAR_MASK);
   swap(this->PackedClouds, Layers::CLOUDS, Layers::CLOUD_MASK);
+  swap(this->PackedNight, Layers::NIGHT, -1); // the density is the clouds': no layer leaves
   if (this->ShadowMap)
   {
     textures.emplace_back(this->ShadowMap, "planetShadowMap");
@@ -696,6 +712,7 @@ void LayerShading::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Packed->Day.ReleaseGraphicsResources(window);
   this->Packed->Clouds.ReleaseGraphicsResources(window);
+  this->Packed->Night.ReleaseGraphicsResources(window);
   this->Packed->Shadow.ReleaseGraphicsResources(window);
 }
 

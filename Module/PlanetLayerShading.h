@@ -115,17 +115,23 @@ private:
                                         const std::vector<vtkPolyData*>& meshes,
                                         bool& withHandedness);
   void UpdatePacks(bool pack, vtkTexture* textures[]);
-  /// The one-channel density for the cloud shadows' read, when packing and shadows are on.
+  /**
+   * The density for the cloud shadows' read, when packing and shadows are on:
+   * in the night texture's alpha when the night image can take it without
+   * loss and no normal map is used (light 0's shadow then shares the city
+   * lights' read), else a one-channel map of its own.
+   */
   void UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textures[]);
   std::string UsedLayerNames() const;
   bool ProgramCompiles(std::map<vtkShader::Type, vtkShader*>& shaders, const std::string& layers,
                        vtkObject* reporter);
 
-  struct Packs; // the masks in the day's and the clouds' alpha
+  struct Packs; // the masks in the day's, the clouds' and the night's alpha
   std::unique_ptr<Packs> Packed;
   vtkTexture* PackedDay = nullptr; // this render's packs (owned by Packed)
   vtkTexture* PackedClouds = nullptr;
   vtkTexture* ShadowMap = nullptr; // this render's shadow density (owned by Packed)
+  vtkTexture* PackedNight = nullptr; // the city lights with the shadow density in alpha
   vtkNew<vtkPlanetShaderComposer> Composer;
   bool LayerUsed[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
   std::string LastWarning;

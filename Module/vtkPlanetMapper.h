@@ -208,7 +208,8 @@ public:
    * terminator, and there is none on the night side. Needs the cloud layer;
    * the cloud texture's coordinates must be equirectangular (longitude and
    * latitude, any origin of u), as on vtkTexturedSphereSource. One cloud
-   * read per light.
+   * read per light; with packing on, the first light's read is shared with
+   * the city lights' (see SetPackLayers), which costs no read at all.
    */
   void SetCloudShadowStrength(double strength);
   double GetCloudShadowStrength() const { return this->CloudShadowStrength; }
@@ -285,6 +286,16 @@ public:
    * when packing would lose or change anything: images that are not 8-bit,
    * different sizes, a colour image with its own alpha. The layers are set
    * as before; GetLayerKey() shows what the shader reads ("clouds(alpha)").
+   *
+   * With cloud shadows, the density they read is packed too: into the night
+   * texture's alpha when the night image can take it (8-bit, no alpha of its
+   * own, the density's size, sampled as the clouds are) and no normal map is
+   * used, else into a one-channel texture of its own. In the night alpha,
+   * the first light's shadow comes from the city lights' own read: the lit
+   * side needs the shadow and no city lights, the other side the reverse
+   * ("cloud shadows(night alpha)" in the key). Where a 2x2 pixel block
+   * straddles the terminator, that read's mip level is coarser; those pixels
+   * get almost no light (TestPlanetLayerPacking measures them).
    */
   void SetPackLayers(bool pack);
   bool GetPackLayers() const { return this->PackLayers; }

@@ -92,6 +92,18 @@ std::string vtkPlanetShaderComposer::PerLightShade(int light) const
 }
 
 //------------------------------------------------------------------------------
+const char* vtkPlanetShaderComposer::ShadowSection(int light) const
+{
+  if (this->ShadowsInNightRead())
+  {
+    return light == 0 ? "FSPerLightShadowFromNight" : "FSPerLightShadowFromNightAlpha";
+  }
+  return this->ShadowDensityMap ? "FSPerLightShadowFromMap"
+    : this->CloudMaskLayer      ? "FSPerLightShadowFromMask"
+                                : "FSPerLightShadowFromClouds";
+}
+
+//------------------------------------------------------------------------------
 std::string vtkPlanetShaderComposer::GetVertexDeclarations() const
 {
   std::string code;
@@ -180,12 +192,14 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   }
   if (this->UsesCloudShadows())
   {
-    const char* density = this->ShadowDensityMap       ? "FSDensityMap"
+    const char* density = this->ShadowsInNightRead()   ? nullptr // read in place
+      : this->ShadowDensityMap                         ? "FSDensityMap"
       : this->CloudMaskLayer                           ? "FSDensityMask"
       : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "FSDensityAlpha"
       : this->DecodesClouds()                          ? "FSDensityLuminanceUndecoded"
                                                        : "FSDensityLuminance";
-    code += Section(planet_cloud_shadows, "FSDec") + Section(planet_cloud_shadows, density) +
+    code += Section(planet_cloud_shadows, "FSDec") +
+      (density ? Section(planet_cloud_shadows, density) : std::string()) +
       this->PerLight(planet_cloud_shadows, "FSPerLightDec");
   }
   if (this->UsesTangentFrames())
@@ -239,12 +253,7 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
     }
     if (this->UsesCloudShadows())
     {
-      code += Section(
-        planet_cloud_shadows,
-        this->ShadowDensityMap ? "FSPerLightShadowFromMap"
-          : this->CloudMaskLayer ? "FSPerLightShadowFromMask"
-                                 : "FSPerLightShadowFromClouds",
-        i);
+      code += Section(planet_cloud_shadows, this->ShadowSection(i), i);
     }
     code += this->PerLightShade(i) + Section(planet_lighting, "FSPerLightSunFacing", i);
     if (this->UsesGlint())
@@ -276,7 +285,8 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   }
   if (this->NightLayer)
   {
-    code += Section(planet_night, "FSImpl");
+    code += Section(planet_night, "FSImpl") +
+      Section(planet_night, this->ShadowsInNightRead() ? "FSReadWithShadow" : "FSRead");
     if (this->DecodesNight())
     {
       code += Section(planet_night, "FSDecode");
@@ -343,7 +353,9 @@ std::string vtkPlanetShaderComposer::GetKey() const
   }
   if (this->UsesCloudShadows())
   {
-    key << (this->ShadowDensityMap ? "|cloud shadows(map)" : "|cloud shadows");
+    key << (this->ShadowsInNightRead() ? "|cloud shadows(night alpha)"
+              : this->ShadowDensityMap ? "|cloud shadows(map)"
+                                       : "|cloud shadows");
   }
   if (this->SphericalTextureCoordinates && this->ReadsTextures())
   {

@@ -139,7 +139,11 @@ public:
    * off). Adds each light's shadow offset to the vertex shader and one cloud
    * density read per light. With ShadowDensityMap on, that read is of the
    * one-channel texture "planetShadowMap" (the mapper makes it from the
-   * density's source) instead of the cloud texture or mask.
+   * density's source) instead of the cloud texture or mask. With
+   * ShadowDensityInNightAlpha on (it needs the night layer and no normal
+   * map, and takes precedence), the density is in the night texture's alpha,
+   * and light 0's shadow comes from the city lights' own read: the lit side
+   * needs the shadow and no city lights, the other side the reverse.
    */
   vtkSetMacro(CloudShadows, bool);
   vtkGetMacro(CloudShadows, bool);
@@ -147,6 +151,9 @@ public:
   vtkSetMacro(ShadowDensityMap, bool);
   vtkGetMacro(ShadowDensityMap, bool);
   vtkBooleanMacro(ShadowDensityMap, bool);
+  vtkSetMacro(ShadowDensityInNightAlpha, bool);
+  vtkGetMacro(ShadowDensityInNightAlpha, bool);
+  vtkBooleanMacro(ShadowDensityInNightAlpha, bool);
   ///@}
 
   ///@{
@@ -222,6 +229,7 @@ protected:
   int Photometry = LAMBERT;
   bool CloudShadows = false;
   bool ShadowDensityMap = false;
+  bool ShadowDensityInNightAlpha = false;
   bool SpecularMaskLayer = false;
   bool GlintFromDayAlpha = false;
   bool SphericalTextureCoordinates = false;
@@ -255,6 +263,8 @@ private:
   // Photometry needs light, and Lambert needs no code of its own.
   bool UsesPhotometry() const { return this->Photometry != LAMBERT && this->LightsInCode() > 0; }
   std::string PerLightShade(int light) const;
+  /// The cloud shadow section of a light: where its density is read from.
+  const char* ShadowSection(int light) const;
   bool UsesGlint() const
   {
     return (this->SpecularMaskLayer || (this->GlintFromDayAlpha && this->DayLayer)) &&
@@ -264,6 +274,12 @@ private:
   bool UsesCloudShadows() const
   {
     return this->CloudShadows && this->CloudLayer && this->LightsInCode() > 0;
+  }
+  // Light 0's shadow and the city lights in one read (SetShadowDensityInNightAlpha).
+  bool ShadowsInNightRead() const
+  {
+    return this->UsesCloudShadows() && this->ShadowDensityInNightAlpha && this->NightLayer &&
+      !this->DecodesNight() && !this->UsesNormalMap();
   }
   // Per layer: is it on, and does the shader decode its sRGB values?
   bool DecodesDay() const { return this->DayLayer && this->DecodeDayInShader; }

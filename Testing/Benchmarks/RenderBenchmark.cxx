@@ -296,6 +296,26 @@ int main(int argc, char* argv[])
   Layers earthWaterMask = earth;
   earthWaterMask.push_back({ vtkPlanetMapper::SPECULAR_MASK, water });
   const Options shadows = [](vtkPlanetMapper* m) { m->SetCloudShadowStrength(0.75); };
+  const Options shadowsUnpacked = [](vtkPlanetMapper* m)
+  {
+    m->SetCloudShadowStrength(0.75);
+    m->SetPackLayers(false);
+  };
+  // A night texture sampled unlike the clouds (clamped at the image's edges
+  // instead of repeated; after SetLayerTexture, which turns repeat on) cannot
+  // take the shadows' density: they read a one-channel map of their own.
+  auto clampedNight = Texture(dir, "earth_night.jpg", true);
+  Layers earthClampedNight = earth;
+  earthClampedNight[1] = { vtkPlanetMapper::NIGHT, clampedNight };
+  auto withClampedNight = [&](Options options)
+  {
+    return [&, options](vtkActor* a) -> vtkSmartPointer<vtkMapper>
+    {
+      auto m = planet(earthClampedNight, true, options)(a);
+      clampedNight->SetWrap(vtkTexture::ClampToEdge);
+      return m;
+    };
+  };
   const Options glintFromAlpha = [](vtkPlanetMapper* m) { m->SetGlintFromDayAlpha(true); };
   const Options lunarLambert = [](vtkPlanetMapper* m) { m->SetPhotometryToLunarLambert(); };
   const Options sphericalUV = [](vtkPlanetMapper* m) { m->SetSphericalTextureCoordinates(true); };
@@ -324,7 +344,8 @@ int main(int argc, char* argv[])
         return m;
       } },
     { "reference: full Earth shader, 4x2-texel textures", planet(tinyEarth) },
-    { "full Earth + cloud shadows", planet(earth, true, shadows) },
+    { "full Earth + cloud shadows (density in the night alpha, light 0's read shared)",
+      planet(earth, true, shadows) },
     { "full Earth + ocean glint, mask in the day alpha",
       planet(earthWaterInDay, true, glintFromAlpha) },
     { "full Earth + ocean glint, mask texture of its own (packed into the day alpha)",
@@ -335,6 +356,11 @@ int main(int argc, char* argv[])
       planet(earth, true, unpacked) },
     { "full Earth + ocean glint, mask texture of its own, unpacked (5 reads)",
       planet(earthWaterMask, true, unpacked) },
+    { "full Earth + cloud shadows, density map of its own (night sampled unlike the clouds)",
+      withClampedNight(shadows) },
+    { "full Earth, night sampled unlike the clouds", withClampedNight(Options()) },
+    { "full Earth + cloud shadows, unpacked (the mask read again)",
+      planet(earth, true, shadowsUnpacked) },
   };
   enum
   {
@@ -352,7 +378,10 @@ int main(int argc, char* argv[])
     EARTH_LUNAR_LAMBERT,
     EARTH_SPHERICAL_UV,
     EARTH_UNPACKED,
-    EARTH_GLINT_MASK_UNPACKED
+    EARTH_GLINT_MASK_UNPACKED,
+    EARTH_SHADOWS_MAP,
+    EARTH_CLAMPED_NIGHT,
+    EARTH_SHADOWS_UNPACKED
   };
 
   std::printf(
@@ -464,6 +493,10 @@ int main(int argc, char* argv[])
   ratio("reference: full Earth shader with 4x2 textures / stock", TINY_EARTH, STOCK, "");
   ratio("Moon / VTK built-in normal mapping", MOON, VTK_NORMAL_MAPPING, "<= 1.2");
   ratio("cloud shadows / full Earth", EARTH_SHADOWS, EARTH, "<= 1.2");
+  ratio("cloud shadows, density map of its own / the same Earth without them", EARTH_SHADOWS_MAP,
+        EARTH_CLAMPED_NIGHT, "");
+  ratio("cloud shadows, unpacked / full Earth unpacked", EARTH_SHADOWS_UNPACKED, EARTH_UNPACKED,
+        "");
   ratio("ocean glint, mask in the day alpha / full Earth", EARTH_GLINT_ALPHA, EARTH, "<= 1.1");
   ratio("ocean glint, mask texture of its own, packed / full Earth", EARTH_GLINT_MASK, EARTH,
         "<= 1.1");

@@ -37,6 +37,7 @@
 #include <functional>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace planet_test
 {
@@ -82,6 +83,75 @@ inline void PixelRay(vtkRenderer* renderer, int x, int y, double origin[3], doub
     direction[i] = farPoint[i] / farPoint[3] - origin[i];
   }
   vtkMath::Normalize(direction);
+}
+
+/// The point of the unit sphere at the origin seen through pixel (x, y); false off the disc.
+inline bool SurfaceUnderPixel(vtkRenderer* renderer, int x, int y, double point[3])
+{
+  double o[3], d[3];
+  PixelRay(renderer, x, y, o, d);
+  const double b = vtkMath::Dot(o, d), c = vtkMath::Dot(o, o) - 1.0, disc = b * b - c;
+  if (disc <= 0.0)
+  {
+    return false;
+  }
+  const double t = -b - std::sqrt(disc);
+  for (int i = 0; i < 3; ++i)
+  {
+    point[i] = o[i] + t * d[i];
+  }
+  return true;
+}
+
+/// What pixel (x, y) shows of the unit sphere lit from `lightPosition`: 0 off the disc, 1 unlit, 2
+/// lit.
+inline int PixelSide(vtkRenderer* renderer, const double lightPosition[3], int x, int y)
+{
+  double p[3], l[3];
+  if (!SurfaceUnderPixel(renderer, x, y, p))
+  {
+    return 0;
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    l[i] = lightPosition[i] - p[i];
+  }
+  return vtkMath::Dot(p, l) > 0.0 ? 2 : 1;
+}
+
+/**
+ * The pixels of a `width` x `height` view of the unit sphere that lie within
+ * `reach` pixels of one whose surface faces a light at `lightPosition` the
+ * other way (lit against unlit): the band along the terminator. 1 in the band.
+ */
+inline std::vector<char> TerminatorBand(vtkRenderer* renderer, const double lightPosition[3],
+                                        int width, int height, int reach)
+{
+  std::vector<char> side(static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      side[y * width + x] = static_cast<char>(PixelSide(renderer, lightPosition, x, y));
+    }
+  }
+  std::vector<char> band(side.size(), 0);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const char here = side[y * width + x];
+      for (int j = std::max(0, y - reach); here && j <= std::min(height - 1, y + reach); ++j)
+      {
+        for (int i = std::max(0, x - reach); i <= std::min(width - 1, x + reach); ++i)
+        {
+          const char there = side[j * width + i];
+          band[y * width + x] |= there && there != here;
+        }
+      }
+    }
+  }
+  return band;
 }
 
 /// Reads a bundled texture (path relative to the -D data directory).
@@ -298,15 +368,22 @@ inline bool PixelNear(vtkImageData* image, int x, int y, int r, int g, int b, in
 
 /// Largest per-channel difference of two equally sized RGB captures, and the
 /// number of pixels that differ by more than `tolerance` levels.
-inline int MaxDifference(vtkImageData* a, vtkImageData* b, int tolerance, vtkIdType* over = nullptr)
+/// With `where`, only the pixels where it is nonzero count.
+inline int MaxDifference(vtkImageData* a, vtkImageData* b, int tolerance, vtkIdType* over = nullptr,
+                         const std::vector<char>* where = nullptr)
 {
   auto* pa = static_cast<unsigned char*>(a->GetScalarPointer());
   auto* pb = static_cast<unsigned char*>(b->GetScalarPointer());
-  const vtkIdType n = a->GetNumberOfPoints() * a->GetNumberOfScalarComponents();
+  const int nc = a->GetNumberOfScalarComponents();
+  const vtkIdType n = a->GetNumberOfPoints() * nc;
   int worst = 0;
   vtkIdType count = 0;
   for (vtkIdType i = 0; i < n; ++i)
   {
+    if (where && !(*where)[i / nc])
+    {
+      continue;
+    }
     const int d = std::abs(int(pa[i]) - int(pb[i]));
     worst = std::max(worst, d);
     count += d > tolerance;

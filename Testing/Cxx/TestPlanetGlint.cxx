@@ -84,15 +84,11 @@ struct GlintScene : Scene
   /// Geographic longitude of the surface under pixel (i, j), false off the disc.
   bool Longitude(int i, int j, double& lon)
   {
-    double o[3], d[3];
-    planet_test::PixelRay(Renderer, i, j, o, d);
-    const double b = vtkMath::Dot(o, d), c = vtkMath::Dot(o, o) - 1.0, disc = b * b - c;
-    if (disc <= 0.0)
+    double p[3];
+    if (!planet_test::SurfaceUnderPixel(Renderer, i, j, p))
     {
       return false;
     }
-    const double t = -b - std::sqrt(disc);
-    const double p[3] = { o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2] };
     lon = std::atan2(p[1], p[0]) * 180.0 / M_PI - 180.0; // the scene's 0 E is at -x
     lon += lon < -180.0 ? 360.0 : 0.0;
     return true;

@@ -2,7 +2,8 @@
 // PackLayers, on by default): the packed Earth draws the pixels of the
 // unpacked one (within 1 level) with two texture reads fewer, a source image
 // changed after the first render changes the picture, the cloud shadows'
-// one-channel density map draws as the mask it is made of, and layers that cannot
+// density (in the night texture's alpha, or a one-channel map of its own)
+// draws as the mask it is made of, and layers that cannot
 // be packed without loss (different sizes, 16-bit masks, a colour image with
 // its own alpha) stay separate.
 #include "PlanetTestScene.h"
@@ -93,30 +94,91 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   Expect(planet_test::MaxDifference(changed, changedUnpacked, 1) <= 1,
          "the repacked mask draws as the unpacked one");
 
-  // 3. The cloud shadows' density from its one-channel map (packed) draws as
-  //    the shadows read from the mask (unpacked).
+  // 3. The cloud shadows, packed: their density rides in the night texture's
+  //    alpha, and light 0's shadow shares the city lights' read (at the
+  //    shadow caster on the lit side, at the point itself beyond). They draw
+  //    as the shadows read from the mask (unpacked) within 1 level, except in
+  //    the band along the terminator where a 2x2 pixel block holds lit and
+  //    unlit pixels: there the read's mip level follows the jump between the
+  //    two coordinates. The sun is placed so that the terminator crosses the
+  //    disc, with city lights beyond it.
+  earth.SunFrom(70, 0);
+  auto noShadows = earth.Draw(true);
   earth.Mapper->SetCloudShadowStrength(0.8);
   auto shadowsUnpacked = earth.Draw(false);
   const std::string shadowsUnpackedKey = earth.Mapper->GetLayerKey();
   auto shadowsPacked = earth.Draw(true);
   const std::string shadowsPackedKey = earth.Mapper->GetLayerKey();
-  const int shadowWorst = planet_test::MaxDifference(shadowsPacked, shadowsUnpacked, 1);
-  std::cout << "  shadows unpacked: " << shadowsUnpackedKey << "\n  shadows packed:   "
-            << shadowsPackedKey << "\n  largest difference " << shadowWorst << " levels\n";
-  Expect(Has(shadowsPackedKey, "cloud shadows(map)") &&
-           !Has(shadowsUnpackedKey, "cloud shadows(map)"),
-         "packed: the shadows read their own one-channel density map");
-  Expect(shadowWorst <= 1, "shadows from the density map = shadows from the mask, within 1 level");
-  Expect(planet_test::MaxDifference(shadowsPacked, changed, 8) > 8,
+  int size[3];
+  shadowsPacked->GetDimensions(size);
+  const std::vector<char> band =
+    planet_test::TerminatorBand(earth.Renderer, earth.Sun->GetPosition(), size[0], size[1], 2);
+  std::vector<char> offBand(band.size());
+  std::transform(band.begin(), band.end(), offBand.begin(), [](char b) { return !b; });
+  vtkIdType bandPixels = std::count(band.begin(), band.end(), 1), overOnBand = 0;
+  const int worstOffBand =
+    planet_test::MaxDifference(shadowsPacked, shadowsUnpacked, 1, nullptr, &offBand);
+  const int worstOnBand =
+    planet_test::MaxDifference(shadowsPacked, shadowsUnpacked, 1, &overOnBand, &band);
+  std::cout << "  shadows unpacked: " << shadowsUnpackedKey
+            << "\n  shadows packed:   " << shadowsPackedKey << "\n  largest difference "
+            << worstOffBand << " levels off the terminator band, " << worstOnBand << " on it ("
+            << overOnBand << " of its " << bandPixels << " pixels' channels over 1 level)\n";
+  Expect(Has(shadowsPackedKey, "cloud shadows(night alpha)") &&
+           !Has(shadowsUnpackedKey, "cloud shadows(night alpha)"),
+         "packed: the shadows' density in the night texture's alpha");
+  Expect(bandPixels > 100, "the terminator crosses the view");
+  Expect(worstOffBand <= 1,
+         "shadows from the night alpha = shadows from the mask, within 1 "
+         "level off the terminator band");
+  Expect(worstOnBand <= 4, "... and within 4 levels on it");
+  Expect(planet_test::MaxDifference(shadowsPacked, noShadows, 8) > 8,
          "the shadows show (the picture differs from the one without them)");
-  std::fill(m, m + dims[0] * dims[1], 255); // the mask changed again: the map is remade
+  int cityLights = 0;
+  for (int y = 0; y < size[1]; ++y)
+  {
+    for (int x = 0; x < size[0]; ++x)
+    {
+      const bool unlit =
+        planet_test::PixelSide(earth.Renderer, earth.Sun->GetPosition(), x, y) == 1;
+      cityLights +=
+        unlit && !band[y * size[0] + x] && planet_test::Pixel(shadowsPacked, x, y)[0] > 40;
+    }
+  }
+  std::cout << "  " << cityLights << " city-light pixels beyond the terminator\n";
+  Expect(cityLights > 20,
+         "the city lights show beyond the terminator (the shared read's other half)");
+  std::fill(m, m + dims[0] * dims[1], 255); // the mask changed again: the density is remade
   earth.Mask->Modified();
   auto denseUnpacked = earth.Draw(false);
   auto densePacked = earth.Draw(true);
   Expect(planet_test::MaxDifference(densePacked, shadowsPacked, 8) > 8 &&
-           planet_test::MaxDifference(densePacked, denseUnpacked, 1) <= 1,
-         "a changed mask remakes the shadows' density map (as unpacked draws it)");
+           planet_test::MaxDifference(densePacked, denseUnpacked, 1, nullptr, &offBand) <= 1,
+         "a changed mask remakes the shadows' density (as unpacked draws it)");
+  // A night texture sampled unlike the clouds cannot take their density: the
+  // shadows read a one-channel map of their own, within 1 level everywhere.
+  vtkTexture* nightTexture =
+    earth.Actor->GetProperty()->GetTexture(vtkPlanetMapper::GetTextureName(vtkPlanetMapper::NIGHT));
+  nightTexture->SetInterpolate(!nightTexture->GetInterpolate());
+  auto mapUnpacked = earth.Draw(false);
+  auto mapPacked = earth.Draw(true);
+  const std::string mapKey = earth.Mapper->GetLayerKey();
+  const int mapWorst = planet_test::MaxDifference(mapPacked, mapUnpacked, 1);
+  std::cout << "  " << mapKey << ": largest difference " << mapWorst << " levels\n";
+  Expect(Has(mapKey, "cloud shadows(map)"),
+         "a night texture sampled unlike the clouds: the density in a map of its own");
+  Expect(mapWorst <= 1, "shadows from the density map = shadows from the mask, within 1 level");
+  nightTexture->SetInterpolate(!nightTexture->GetInterpolate());
+  nightTexture->SetWrap(vtkTexture::MirroredRepeat); // a wrap mode of its own: the same
+  earth.Draw(true);
+  Expect(Has(earth.Mapper->GetLayerKey(), "cloud shadows(map)"),
+         "a night texture wrapped unlike the clouds: the density in a map of its own");
+  nightTexture->SetWrap(vtkTexture::Repeat);
+  earth.Draw(true);
+  Expect(Has(earth.Mapper->GetLayerKey(), "cloud shadows(night alpha)"),
+         "sampled alike again: the density back in the night alpha");
   earth.Mapper->SetCloudShadowStrength(0.0);
+  earth.SunFrom(-30, 0);
 
   // 4. What cannot be packed without loss stays separate.
   auto smallMask =

@@ -207,6 +207,32 @@ int TestPlanetShaderComposer(int, char*[])
              Has(c->GetKey(), "|cloud shadows(map)"),
            "cloud shadows from the density map: its own sampler, its own key");
     c->ShadowDensityMapOff();
+    const std::string nightAlone = (c->NightLayerOn(), c->GetFragmentImplementation());
+    c->ShadowDensityInNightAlphaOn(); // the mapper packed the density into the night's alpha
+    const std::string nightFS = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+    Expect(Count(nightFS, "texture(planetNight, planetTexCoord +") == 2 &&
+             Has(nightFS, "planetLightVC0) > 0.0 ? planetShadowOffset0 : vec2(0.0)") &&
+             Has(nightFS, "planetNightLights = planetNightTexel.rgb;") &&
+             !Has(nightFS, "texture(planetNight, planetTexCoord).rgb") &&
+             !Has(nightFS, "planetShadowDensity(") &&
+             Has(c->GetKey(), "|cloud shadows(night alpha)"),
+           "cloud shadows from the night alpha: light 0's in the city lights' read, light 1's "
+           "of its own, a key of their own");
+    c->NormalMapLayerOn(); // light 0 could light the far side of the terminator: no sharing
+    const std::string bumpyFS = c->GetFragmentImplementation();
+    Expect(!Has(bumpyFS, "planetNightTexel") && Count(bumpyFS, "planetShadowDensity(") == 2 &&
+             Has(bumpyFS, "texture(planetNight, planetTexCoord).rgb"),
+           "cloud shadows from the night alpha with a normal map: each light reads its own");
+    c->NormalMapLayerOff();
+    c->CloudShadowsOff();
+    const std::string unshadowed = c->GetFragmentImplementation();
+    c->ShadowDensityInNightAlphaOff();
+    Expect(unshadowed == c->GetFragmentImplementation() &&
+             Has(unshadowed, "texture(planetNight, planetTexCoord).rgb"),
+           "no cloud shadows: the night read as without the flag");
+    c->CloudShadowsOn();
+    Expect(c->GetFragmentImplementation() == nightAlone, "the flag off: the code as before");
+    c->NightLayerOff();
     c->NormalMapLayerOn(); // the normal map needs the vertex lights too: declared once
     const std::string both = c->GetVertexDeclarations() + c->GetVertexImplementation();
     Expect(Count(both, "uniform vec3 lightDirectionVC0;") == 1 &&
