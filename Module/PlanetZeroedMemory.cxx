@@ -12,6 +12,16 @@
 #include <sys/mman.h>
 #endif
 
+// AddressSanitizer watches malloc's blocks, not mmap's: under it every block
+// comes from malloc.
+#if defined(__SANITIZE_ADDRESS__)
+#define PLANET_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PLANET_ADDRESS_SANITIZER 1
+#endif
+#endif
+
 namespace planetshading
 {
 namespace
@@ -70,7 +80,7 @@ bool ZeroOnAllThreads(char* p, std::size_t bytes, bool mapped)
 /// A block of `total` bytes from mmap, or null.
 char* MapBlock(std::size_t total)
 {
-#if defined(__linux__) && defined(MADV_POPULATE_WRITE)
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE) && !defined(PLANET_ADDRESS_SANITIZER)
   void* m = mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   return m == MAP_FAILED ? nullptr : static_cast<char*>(m);
 #else

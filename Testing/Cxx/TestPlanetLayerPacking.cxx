@@ -134,6 +134,25 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   Expect(worstOnBand <= 4, "... and within 4 levels on it");
   Expect(planet_test::MaxDifference(shadowsPacked, noShadows, 8) > 8,
          "the shadows show (the picture differs from the one without them)");
+  // A second light reads the night alpha at its own offsets (no shared read):
+  // still within 1 level of the mask's shadows off light 0's terminator band.
+  vtkNew<vtkLight> second;
+  second->DeepCopy(earth.Sun);
+  double d[3];
+  planet_test::GeoDirection(-10, 30, d, earth.Rotation);
+  second->SetPosition(26 * d[0], 26 * d[1], 26 * d[2]);
+  second->SetIntensity(0.5);
+  earth.Renderer->AddLight(second);
+  auto twoUnpacked = earth.Draw(false);
+  auto twoPacked = earth.Draw(true);
+  const std::string twoKey = earth.Mapper->GetLayerKey();
+  earth.Renderer->RemoveLight(second);
+  const int twoWorst = planet_test::MaxDifference(twoPacked, twoUnpacked, 1, nullptr, &offBand);
+  std::cout << "  two lights: " << twoKey << ": largest difference " << twoWorst
+            << " levels off the band\n";
+  Expect(Has(twoKey, "x2|cloud shadows(night alpha)") && twoWorst <= 1 &&
+           planet_test::MaxDifference(twoPacked, shadowsPacked, 8) > 8,
+         "two lights: the second's shadow from the night alpha as from the mask, within 1 level");
   int cityLights = 0;
   for (int y = 0; y < size[1]; ++y)
   {
