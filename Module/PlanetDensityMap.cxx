@@ -1,8 +1,7 @@
 #include "PlanetDensityMap.h"
 
-#include "PlanetLayerPack.h" // CopySampling
+#include "PlanetLayerPack.h" // CopySampling, EightBitScalars, ChangedAt
 
-#include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindow.h"
 
@@ -15,14 +14,13 @@ namespace planetshading
 vtkTexture* DensityMap::Update(vtkTexture* texture, Source source)
 {
   vtkImageData* image = texture ? texture->GetInput() : nullptr;
-  auto* scalars =
-    image ? vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars()) : nullptr;
+  vtkUnsignedCharArray* scalars = EightBitScalars(image);
   if (!scalars || (source == ALPHA && scalars->GetNumberOfComponents() != 4))
   {
     this->Map = nullptr;
     return nullptr;
   }
-  const vtkMTimeType changed = std::max(texture->GetMTime(), image->GetMTime());
+  const vtkMTimeType changed = ChangedAt(texture);
   if (!this->Map || texture != this->From || source != this->BuiltFrom || changed > this->BuiltAt)
   {
     this->Build(image, source);
@@ -45,7 +43,7 @@ vtkTexture* DensityMap::Update(vtkTexture* texture, Source source)
 //------------------------------------------------------------------------------
 void DensityMap::Build(vtkImageData* image, Source source)
 {
-  auto* scalars = vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars());
+  vtkUnsignedCharArray* scalars = EightBitScalars(image);
   const int n = scalars->GetNumberOfComponents();
   this->Image->SetDimensions(image->GetDimensions());
   this->Image->SetOrigin(image->GetOrigin());

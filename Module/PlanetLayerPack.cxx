@@ -9,20 +9,17 @@
 
 namespace planetshading
 {
-namespace
-{
+//------------------------------------------------------------------------------
 vtkUnsignedCharArray* EightBitScalars(vtkImageData* image)
 {
   return image ? vtkUnsignedCharArray::SafeDownCast(image->GetPointData()->GetScalars()) : nullptr;
 }
 
-/// The newest change to a texture or to its image.
 vtkMTimeType ChangedAt(vtkTexture* texture)
 {
   vtkImageData* image = texture->GetInput();
   return std::max(texture->GetMTime(), image ? image->GetMTime() : 0);
 }
-} // namespace
 
 //------------------------------------------------------------------------------
 void CopySampling(vtkTexture* from, vtkTexture* to)

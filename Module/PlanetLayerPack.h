@@ -19,6 +19,7 @@
 
 #include <string>
 
+class vtkUnsignedCharArray;
 class vtkWindow;
 
 namespace planetshading
@@ -28,6 +29,10 @@ namespace planetshading
 void CopySampling(vtkTexture* from, vtkTexture* to);
 /// Whether `a` and `b` are sampled alike (what CopySampling copies).
 bool SameSampling(vtkTexture* a, vtkTexture* b);
+/// The image's scalars when they are 8-bit, else null (also for no image).
+vtkUnsignedCharArray* EightBitScalars(vtkImageData* image);
+/// The newest change to a texture or to its image.
+vtkMTimeType ChangedAt(vtkTexture* texture);
 
 class LayerPack
 {
