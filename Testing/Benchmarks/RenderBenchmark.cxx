@@ -307,6 +307,12 @@ int main(int argc, char* argv[])
   auto clampedNight = Texture(dir, "earth_night.jpg", true);
   Layers earthClampedNight = earth;
   earthClampedNight[1] = { vtkPlanetMapper::NIGHT, clampedNight };
+  // The lit side's reads: the day colour and the clouds with their mask, as
+  // any layout of the full Earth must read them there; with the cloud shadows
+  // a third, their density at the shadow caster (no night layer to share).
+  const Layers litSide{ { vtkPlanetMapper::DAY, day },
+                        { vtkPlanetMapper::CLOUDS, clouds },
+                        { vtkPlanetMapper::CLOUD_MASK, mask } };
   auto withClampedNight = [&](Options options)
   {
     return [&, options](vtkActor* a) -> vtkSmartPointer<vtkMapper>
@@ -361,6 +367,8 @@ int main(int argc, char* argv[])
     { "full Earth, night sampled unlike the clouds", withClampedNight(Options()) },
     { "full Earth + cloud shadows, unpacked (the mask read again)",
       planet(earth, true, shadowsUnpacked) },
+    { "bound: the lit side's reads (day, clouds + mask: 2 reads)", planet(litSide) },
+    { "bound: the lit side's reads with cloud shadows (3 reads)", planet(litSide, true, shadows) },
   };
   enum
   {
@@ -381,7 +389,9 @@ int main(int argc, char* argv[])
     EARTH_GLINT_MASK_UNPACKED,
     EARTH_SHADOWS_MAP,
     EARTH_CLAMPED_NIGHT,
-    EARTH_SHADOWS_UNPACKED
+    EARTH_SHADOWS_UNPACKED,
+    LIT_SIDE,
+    LIT_SIDE_SHADOWS
   };
 
   std::printf(
@@ -495,6 +505,9 @@ int main(int argc, char* argv[])
   ratio("cloud shadows / full Earth", EARTH_SHADOWS, EARTH, "<= 1.2");
   ratio("cloud shadows, density map of its own / the same Earth without them", EARTH_SHADOWS_MAP,
         EARTH_CLAMPED_NIGHT, "");
+  ratio("bound: the lit side's 2 reads / stock (a full Earth of fewer reads)", LIT_SIDE, STOCK, "");
+  ratio("bound: the lit side's 3 reads with cloud shadows / its 2 reads", LIT_SIDE_SHADOWS,
+        LIT_SIDE, "");
   ratio("cloud shadows, unpacked / full Earth unpacked", EARTH_SHADOWS_UNPACKED, EARTH_UNPACKED,
         "");
   ratio("ocean glint, mask in the day alpha / full Earth", EARTH_GLINT_ALPHA, EARTH, "<= 1.1");
