@@ -6,7 +6,8 @@
 // - a texture without an image (no input or no scalars): the layer ignored;
 // - the render window closed and opened again (resources released, same image);
 // - a shader that fails to compile: one error naming the layer set and quoting
-//   the failing line, and VTK's own shading instead of a crash.
+//   the failing line, and VTK's own shading instead of a crash;
+// - cloud shadows under every kind of light, their read shared or not.
 #include "PlanetTestScene.h"
 
 #include "vtkObjectFactory.h"
@@ -183,6 +184,60 @@ void LightingOff()
   Expect(PixelNear(image, 60, 60, 255, 255, 255, 1), "lighting off: clouds of density 1 cover it");
 }
 
+/// Cloud shadows under every kind of light (VTK's headlight, a directional
+/// light, a positional one, two lights), with their density in the night
+/// texture's alpha (light 0's read shared with the city lights) and, with a
+/// normal map, which forbids the sharing, in a map of its own: every program
+/// compiles (no error), the key names the density's path, and the shadows
+/// darken the picture.
+void CloudShadowsUnderEveryLight()
+{
+  Scene s(96, 96, 16);
+  s.LookFrom(0, 0);
+  s.SetLayer(vtkPlanetMapper::DAY, Constant(3, 180));
+  s.SetLayer(vtkPlanetMapper::NIGHT, Constant(3, 60));
+  s.SetLayer(vtkPlanetMapper::CLOUDS, Constant(1, 255));
+  s.SetLayer(vtkPlanetMapper::CLOUD_MASK, Constant(1, 120));
+  vtkNew<vtkTest::ErrorObserver> errors;
+  s.Mapper->AddObserver(vtkCommand::ErrorEvent, errors);
+  const char* kinds[] = { "headlight", "directional", "positional", "two lights" };
+  for (bool normalMap : { false, true })
+  {
+    s.SetLayer(vtkPlanetMapper::NORMAL_MAP, normalMap ? Constant(3, 128) : nullptr);
+    for (int kind = 0; kind < 4; ++kind)
+    {
+      s.Renderer->RemoveAllLights();
+      vtkNew<vtkLight> first, second;
+      first->DeepCopy(s.Sun); // positional, from (15, 15, 15)
+      first->SetPositional(kind >= 2);
+      if (kind == 0)
+      {
+        first->SetLightTypeToHeadlight();
+      }
+      second->DeepCopy(s.Sun);
+      second->SetPosition(15, -15, 5);
+      s.Renderer->AddLight(first);
+      if (kind == 3)
+      {
+        s.Renderer->AddLight(second);
+      }
+      s.Mapper->SetCloudShadowStrength(0.0);
+      auto plain = s.Capture();
+      s.Mapper->SetCloudShadowStrength(0.8);
+      auto shadowed = s.Capture();
+      const std::string key = s.Mapper->GetLayerKey();
+      const char* path = normalMap ? "cloud shadows(map)" : "cloud shadows(night alpha)";
+      Expect(errors->GetErrorMessage().empty() && key.find(path) != std::string::npos &&
+               MaxDifference(shadowed, plain, 8) > 8,
+             std::string("cloud shadows, ") + kinds[kind] + (normalMap ? ", normal map" : "") +
+               ": " + key);
+      errors->Clear();
+    }
+  }
+  s.Renderer->RemoveAllLights();
+  s.Renderer->AddLight(s.Sun);
+}
+
 void MaskWithoutClouds()
 {
   Scene s(96, 96, 16);
@@ -296,6 +351,7 @@ int TestPlanetMapperRobustness(int, char*[])
   WideColourLayers();
   NoNormals();
   LightingOff();
+  CloudShadowsUnderEveryLight();
   MaskWithoutClouds();
   TextureWithoutImage();
   CloseAndReopen();
