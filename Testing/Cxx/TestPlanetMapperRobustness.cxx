@@ -214,11 +214,11 @@ void CloudShadowsUnderEveryLight()
       {
         first->SetLightTypeToHeadlight();
       }
-      second->DeepCopy(s.Sun);
-      second->SetPosition(15, -15, 5);
       s.Renderer->AddLight(first);
       if (kind == 3)
       {
+        second->DeepCopy(s.Sun);
+        second->SetPosition(15, -15, 5);
         s.Renderer->AddLight(second);
       }
       s.Mapper->SetCloudShadowStrength(0.0);

@@ -207,7 +207,8 @@ int TestPlanetShaderComposer(int, char*[])
              Has(c->GetKey(), "|cloud shadows(map)"),
            "cloud shadows from the density map: its own sampler, its own key");
     c->ShadowDensityMapOff();
-    const std::string nightAlone = (c->NightLayerOn(), c->GetFragmentImplementation());
+    c->NightLayerOn();
+    const std::string nightAlone = c->GetFragmentImplementation();
     c->ShadowDensityInNightAlphaOn(); // the mapper packed the density into the night's alpha
     const std::string nightFS = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
     Expect(Count(nightFS, "texture(planetNight, planetTexCoord +") == 2 &&
