@@ -49,7 +49,7 @@ vtk_module_add_module(PlanetShading::PlanetShading ${planetshading_force_static}
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereModel.cxx PlanetAtmosphereUniforms.cxx
                   PlanetCoincidentPoints.cxx PlanetDensityMap.cxx PlanetFrameBuilder.cxx
-                  PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetMirrorSplit.cxx
+                  PlanetFrameOutput.cxx                   PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetMirrorSplit.cxx
                   PlanetSeamCutter.cxx PlanetSeamWeld.cxx PlanetTangentRepair.cxx
                   PlanetTriangleList.cxx PlanetZeroedMemory.cxx
   PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereModel.h PlanetAtmosphereUniforms.h

@@ -412,12 +412,10 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
 }
 
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
+void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents()
 {
-  // One pass per point: the unit tangent, and the output of every point
-  // that has one (the others are written by RepairTangents). By blocks of
-  // points, step by step: the square roots and divisions of neighbouring
-  // points run side by side.
+  // By blocks of points, step by step: the square roots and divisions of
+  // neighbouring points run side by side.
   vtkSMPTools::For(0, NumberOfOutputPoints(),
                    [&](vtkIdType begin, vtkIdType end)
                    {
@@ -437,14 +435,9 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
                        }
                        for (int i = 0; i < count; ++i)
                        {
-                         const vtkIdType v = first + i;
-                         if (F[v].T == dvec3(0.0))
+                         if (F[first + i].T == dvec3(0.0))
                          {
-                           Flags[v] |= TANGENT_MISSING;
-                         }
-                         else
-                         {
-                           WritePoint(v, nv[i], out);
+                           Flags[first + i] |= TANGENT_MISSING;
                          }
                        }
                      }
@@ -458,7 +451,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
   template void TangentSpaceBuilder<P, U, N>::Accumulate();                                        \
   template void TangentSpaceBuilder<P, U, N>::SumFaceNormals();                                    \
   template void TangentSpaceBuilder<P, U, N>::ComputeNormals();                                    \
-  template void TangentSpaceBuilder<P, U, N>::ComputeTangents(const Output&);
+  template void TangentSpaceBuilder<P, U, N>::ComputeTangents();
 PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
 #undef PLANET_INSTANTIATE
 } // namespace planetshading

@@ -138,16 +138,22 @@ public:
   void WeldNormals();
   void ComputeNormals();
   void WeldTangents();
-  /// Where the frames go: Binormals and Normals may be null (not wanted).
+  /// The unit tangent of every point that has one; the others are flagged
+  /// TANGENT_MISSING for RepairTangents.
+  void ComputeTangents();
+  void RepairTangents();
+  /// Where the frames go besides the tangents: Binormals and Normals may be
+  /// null (not wanted).
   struct Output
   {
-    float* Tangents;
-    int TangentComponents;
+    int TangentComponents; // 3, or 4 with the handedness
     float* Binormals;
     float* Normals;
   };
-  void ComputeTangents(const Output& out);
-  void RepairTangents(const Output& out);
+  /// Writes every point's frame and returns its tangents, TangentComponents
+  /// floats per point, written over the sums' own buffer, which the builder
+  /// gives up: free them with FreeZeroed. The builder's last step.
+  float* WriteFrames(const Output& out);
 
   vtkIdType NumberOfOutputPoints() const
   {
@@ -220,7 +226,7 @@ private:
     return N.size() ? N[v] : SafeNormalize(InputNormal(SourceOf(v)));
   }
   void SumFaceNormals();
-  void WritePoint(vtkIdType v, const dvec3& nv, const Output& out) const;
+  void WritePoints(vtkIdType begin, vtkIdType end, const Output& out, char* tangents) const;
 
   // Per output point: the weighted tangent sum, later the unit tangent. 40
   // bytes: these arrays are larger than the caches, and on a virtual machine
@@ -349,37 +355,6 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WeightedTangent(
     }
   }
   f.T = tan;
-}
-
-template <typename PT, typename UT, typename NT>
-PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WritePoint(vtkIdType v, const dvec3& nv,
-                                                               const Output& out) const
-{
-  const dvec3& t = F[v].T;
-  // Handedness: the weighted vote of the triangles' signs (one sign after
-  // splitting mirrored points).
-  const double w = F[v].SignSum < 0 ? -1.0 : 1.0;
-  float* tangent = out.Tangents + v * out.TangentComponents;
-  tangent[0] = static_cast<float>(t.x);
-  tangent[1] = static_cast<float>(t.y);
-  tangent[2] = static_cast<float>(t.z);
-  if (out.TangentComponents == 4)
-  {
-    tangent[3] = static_cast<float>(w);
-  }
-  if (out.Binormals)
-  {
-    const dvec3 b = w * glm::cross(nv, t);
-    out.Binormals[3 * v] = static_cast<float>(b.x);
-    out.Binormals[3 * v + 1] = static_cast<float>(b.y);
-    out.Binormals[3 * v + 2] = static_cast<float>(b.z);
-  }
-  if (out.Normals)
-  {
-    out.Normals[3 * v] = static_cast<float>(nv.x);
-    out.Normals[3 * v + 1] = static_cast<float>(nv.y);
-    out.Normals[3 * v + 2] = static_cast<float>(nv.z);
-  }
 }
 
 /// The builders the filter uses: X(points, texture coordinates, normals).

@@ -12,7 +12,7 @@
 namespace planetshading
 {
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::RepairTangents(const Output& out)
+void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
 {
   const vtkIdType n = NumberOfOutputPoints();
   std::vector<vtkIdType> missing; // in point order: binary search finds a slot
@@ -72,12 +72,10 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents(const Output& out)
       Flags[v] |= TANGENT_DEFAULT;
       ++C.Default;
     }
-    WritePoint(v, nv, out);
   }
 }
 
-#define PLANET_INSTANTIATE(P, U, N)                                                                \
-  template void TangentSpaceBuilder<P, U, N>::RepairTangents(const Output&);
+#define PLANET_INSTANTIATE(P, U, N) template void TangentSpaceBuilder<P, U, N>::RepairTangents();
 PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
 #undef PLANET_INSTANTIATE
 } // namespace planetshading

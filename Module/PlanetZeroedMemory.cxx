@@ -5,11 +5,15 @@
 #include <algorithm>
 #include <atomic>
 #include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <string>
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#include <unistd.h>
 #endif
 
 // AddressSanitizer watches malloc's blocks, not mmap's: under it every block
@@ -33,8 +37,35 @@ constexpr std::size_t kHeader = 64;
 // (below). glibc's malloc maps blocks this large afresh anyway: its mmap
 // threshold grows to 32 MiB as large blocks are freed.
 constexpr std::size_t kMapped = std::size_t(32) << 20;
-// Threads zero or populate ranges of this many bytes.
-constexpr std::size_t kRange = std::size_t(1) << 20;
+// Where the kernel offers transparent huge pages for madvise, blocks from
+// this size on are mapped on 2 MiB boundaries in huge pages instead: one
+// fault per 2 MiB instead of per 4 KiB.
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
+constexpr std::size_t kHugeBlock = std::size_t(4) << 20;
+// Threads zero or populate ranges of this many bytes: one huge page.
+constexpr std::size_t kRange = kHugePage;
+
+/// Whether blocks come in huge pages: the kernel offers them for madvise
+/// ("always" or "madvise" in /sys/kernel/mm/transparent_hugepage/enabled),
+/// and PLANETSHADING_HUGE_PAGES is not 0 (TangentBenchmark --fresh runs
+/// both ways, side by side).
+bool HugePages()
+{
+  static const bool huge = []
+  {
+    const char* env = std::getenv("PLANETSHADING_HUGE_PAGES");
+    if (env && std::string(env) == "0")
+    {
+      return false;
+    }
+    std::ifstream setting("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string line;
+    std::getline(setting, line);
+    return line.find("[always]") != std::string::npos ||
+      line.find("[madvise]") != std::string::npos;
+  }();
+  return huge;
+}
 
 /// Asks the kernel to map every page of [p, p + bytes) for writing now
 /// (MADV_POPULATE_WRITE, Linux 5.14): one call per range instead of one page
@@ -77,12 +108,39 @@ bool ZeroOnAllThreads(char* p, std::size_t bytes, bool mapped)
   return !outOfMemory;
 }
 
-/// A block of `total` bytes from mmap, or null.
-char* MapBlock(std::size_t total)
+/// A block of at least `total` bytes from mmap, or null; `total` becomes its
+/// length. In huge pages where HugePages(): its start and length are
+/// multiples of 2 MiB, so that every page of it can be huge.
+char* MapBlock(std::size_t& total)
 {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE) && !defined(PLANET_ADDRESS_SANITIZER)
-  void* m = mmap(nullptr, total, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-  return m == MAP_FAILED ? nullptr : static_cast<char*>(m);
+  const bool huge = HugePages();
+  const std::size_t length = huge ? (total + kHugePage - 1) / kHugePage * kHugePage : total;
+  const std::size_t slack = huge ? kHugePage : 0;
+  void* m =
+    mmap(nullptr, length + slack, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  if (m == MAP_FAILED)
+  {
+    return nullptr;
+  }
+  char* block = static_cast<char*>(m);
+  if (huge)
+  {
+    const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(m);
+    char* aligned = block + ((kHugePage - at % kHugePage) % kHugePage);
+    if (aligned > block)
+    {
+      munmap(block, aligned - block);
+    }
+    if (aligned < block + slack)
+    {
+      munmap(aligned + length, block + slack - aligned);
+    }
+    block = aligned;
+    madvise(block, length, MADV_HUGEPAGE); // a hint: small pages if refused
+  }
+  total = length;
+  return block;
 #else
   (void)total;
   return nullptr;
@@ -102,8 +160,8 @@ void UnmapBlock(char* block, std::size_t total)
 
 void* AllocateZeroed(std::size_t bytes)
 {
-  const std::size_t total = bytes + kHeader;
-  char* block = total >= kMapped ? MapBlock(total) : nullptr;
+  std::size_t total = bytes + kHeader;
+  char* block = total >= (HugePages() ? kHugeBlock : kMapped) ? MapBlock(total) : nullptr;
   const bool mapped = block != nullptr;
   if (!block)
   {
@@ -120,6 +178,27 @@ void* AllocateZeroed(std::size_t bytes)
   }
   *reinterpret_cast<std::size_t*>(block) = mapped ? total : 0;
   return block + kHeader;
+}
+
+void* ShrinkZeroed(void* p, std::size_t bytes)
+{
+  char* block = static_cast<char*>(p) - kHeader;
+  std::size_t& mappedLength = *reinterpret_cast<std::size_t*>(block);
+  const std::size_t total = bytes + kHeader;
+  if (!mappedLength)
+  {
+    void* smaller = std::realloc(block, total);
+    return smaller ? static_cast<char*>(smaller) + kHeader : p;
+  }
+#if defined(__linux__)
+  const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  const std::size_t kept = (total + page - 1) / page * page;
+  if (kept < mappedLength && munmap(block + kept, mappedLength - kept) == 0)
+  {
+    mappedLength = kept;
+  }
+#endif
+  return p;
 }
 
 void FreeZeroed(void* p)

@@ -1,19 +1,26 @@
 // Zeroed memory for vtkTangentSpaceFilter's large per-point buffers (a
 // private unit of the module).
 //
-// Below 32 MiB: malloc, then zeroed on all threads. malloc recycles such
-// blocks without page faults, and a fresh page that is written before it is
-// read takes one page fault. From 32 MiB, which glibc's malloc would map
-// afresh anyway: mmap, with the kernel populating the pages of each thread's
-// ranges in one call (MADV_POPULATE_WRITE, Linux 5.14; zeroed writes where it
-// cannot), cheaper than faulting them in one by one. (calloc leaves fresh
-// pages unwritten; the sums read them first, so each page was faulted in as
-// the shared zero page, then copied on the first write, with a TLB flush that
-// interrupts every other core of the process: with two threads on a virtual
-// machine that doubled the run time. Transparent huge pages were tried too: a
-// fresh process paid several times more for its first huge pages than for
-// small ones.) The blocks can be handed to a vtkFloatArray with FreeZeroed as
-// its free function.
+// On this project's virtual machines a fresh page costs more than the maths
+// that fills it, so how the pages arrive matters:
+// - Where the kernel offers transparent huge pages for madvise, blocks from
+//   4 MiB on are mapped on 2 MiB boundaries in huge pages, and the kernel
+//   populates each thread's ranges in one call (MADV_POPULATE_WRITE, Linux
+//   5.14): one fault per 2 MiB. On the 2026-12-18 machine (AMD EPYC) this
+//   halved a fresh process's run on 1024x512 (docs/benchmarks.md).
+//   PLANETSHADING_HUGE_PAGES=0 turns it off.
+// - Otherwise, from 32 MiB (which glibc's malloc would map afresh anyway),
+//   mmap with the pages populated the same way, in small pages.
+// - Below that: malloc, then zeroed on all threads. malloc recycles such
+//   blocks without page faults, and a fresh page written before it is read
+//   takes one fault.
+// Pages are always written (or populated for writing) before anything reads
+// them: calloc's unwritten pages were faulted in as the shared zero page, then
+// copied on the first write, with a TLB flush that interrupts every other core
+// of the process (with two threads on a virtual machine that doubled the run
+// time; the sixth session's huge pages, without populating, paid that too).
+// The blocks can be handed to a vtkFloatArray with FreeZeroed as its free
+// function.
 #ifndef PlanetZeroedMemory_h
 #define PlanetZeroedMemory_h
 
@@ -40,6 +47,10 @@ public:
 void* AllocateZeroed(std::size_t bytes);
 /// Frees what AllocateZeroed gave (null is fine): a vtkDataArray free function.
 void FreeZeroed(void* p);
+/// Keeps the first `bytes` of what AllocateZeroed gave and gives the rest
+/// back; returns where those bytes now are (the block may move), still to be
+/// freed with FreeZeroed. Never fails: a block that cannot shrink stays whole.
+void* ShrinkZeroed(void* p, std::size_t bytes);
 
 /// A fixed-size, zero-initialised array of a trivially copyable type.
 template <typename T>

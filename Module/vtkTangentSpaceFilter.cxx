@@ -117,15 +117,27 @@ vtkSmartPointer<vtkCellArray> RemapCells(vtkCellArray* cells, vtkIdType firstFac
   return out;
 }
 
-vtkSmartPointer<vtkFloatArray> MakeFloatArray(const char* name, int nc, vtkIdType n)
+vtkSmartPointer<vtkFloatArray> NamedFloatArray(const char* name, int nc)
 {
   auto a = vtkSmartPointer<vtkFloatArray>::New();
   a->SetName(name);
   a->SetNumberOfComponents(nc);
-  const vtkIdType values = nc * n;
-  a->SetArray(static_cast<float*>(AllocateZeroed(std::max<vtkIdType>(values, 1) * sizeof(float))),
-              values, /*save=*/0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+  return a;
+}
+
+/// Gives `a` n tuples in `values`, which it then owns (freed with FreeZeroed).
+void AdoptValues(vtkFloatArray* a, vtkIdType n, float* values)
+{
+  a->SetArray(values, a->GetNumberOfComponents() * n, /*save=*/0,
+              vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
   a->SetArrayFreeFunction(FreeZeroed);
+}
+
+vtkSmartPointer<vtkFloatArray> MakeFloatArray(const char* name, int nc, vtkIdType n)
+{
+  auto a = NamedFloatArray(name, nc);
+  AdoptValues(a, n,
+              static_cast<float*>(AllocateZeroed(std::max<vtkIdType>(nc * n, 1) * sizeof(float))));
   return a;
 }
 
@@ -177,17 +189,18 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
   {
     b.WeldTangents();
   }
+  b.ComputeTangents();
+  b.RepairTangents();
   const vtkIdType numOut = b.NumberOfOutputPoints();
   const int tangentComponents = opt.Handedness ? 4 : 3;
-  auto tangents = MakeFloatArray("Tangents", tangentComponents, numOut);
   auto binormals = MakeFloatArray("Binormals", 3, opt.Binormals ? numOut : 0);
   auto outNormals = MakeFloatArray("Normals", 3, normals ? 0 : numOut);
   const typename TangentSpaceBuilder<PT, UT, NT>::Output out{
-    tangents->GetPointer(0), tangentComponents, opt.Binormals ? binormals->GetPointer(0) : nullptr,
+    tangentComponents, opt.Binormals ? binormals->GetPointer(0) : nullptr,
     normals ? nullptr : outNormals->GetPointer(0)
   };
-  b.ComputeTangents(out);
-  b.RepairTangents(out);
+  auto tangents = NamedFloatArray("Tangents", tangentComponents);
+  AdoptValues(tangents, numOut, b.WriteFrames(out));
   opt.Progress(0.95);
 
   // Output: the input as it is, plus split copies, plus the frame arrays.

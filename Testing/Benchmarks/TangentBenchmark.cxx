@@ -431,16 +431,29 @@ int OneRun(const std::string& method, int threads, int theta, int phi)
 /// --one-run), ours and VTK's alternating, medians of `pairs` runs each.
 int FreshProcesses(const char* self, int pairs)
 {
-  const char* ours[2] = { "ours Angle (default)", "ours Uniform, no weld/split/seam cut" };
+  // The filter's large buffers come in huge pages where the kernel offers
+  // them; the last row turns that off (PlanetZeroedMemory.h), side by side.
+  struct Row
+  {
+    const char* Label;
+    const char* Method;
+    const char* Environment;
+  };
+  const Row ours[3] = {
+    { "ours Angle (default)", "ours Angle (default)", "" },
+    { "ours Uniform, no weld/split/seam cut", "ours Uniform, no weld/split/seam cut", "" },
+    { "ours Angle (default), small pages", "ours Angle (default)", "PLANETSHADING_HUGE_PAGES=0 " },
+  };
   std::printf("Fresh processes: one filter run per process on a new vtkTexturedSphereSource, "
               "%d paired runs, medians\n\n",
               pairs);
   std::printf("| sphere | threads | method | median ms | vtkPolyDataTangents median ms | "
               "VTK / ours (above 1: ours faster) | single-pair ratios min-max |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
-  auto run = [self](const std::string& method, int threads, int theta, int phi)
+  auto run = [self](const std::string& environment, const std::string& method, int threads,
+                    int theta, int phi)
   {
-    const std::string command = std::string("'") + self + "' --one-run '" + method + "' " +
+    const std::string command = environment + "'" + self + "' --one-run '" + method + "' " +
       std::to_string(threads) + " " + std::to_string(theta) + " " + std::to_string(phi);
     FILE* pipe = popen(command.c_str(), "r");
     double ms = -1.0;
@@ -459,13 +472,13 @@ int FreshProcesses(const char* self, int pairs)
   {
     for (int threads : { 1, 2 })
     {
-      for (const char* method : ours)
+      for (const Row& row : ours)
       {
         std::vector<double> a, b, ratio;
         for (int i = 0; i < pairs; ++i)
         {
-          const double vtk = run("vtkPolyDataTangents", threads, size[0], size[1]);
-          const double mine = run(method, threads, size[0], size[1]);
+          const double vtk = run("", "vtkPolyDataTangents", threads, size[0], size[1]);
+          const double mine = run(row.Environment, row.Method, threads, size[0], size[1]);
           if (vtk <= 0 || mine <= 0)
           {
             std::fprintf(stderr, "FAILED: a fresh run did not report its time\n");
@@ -479,7 +492,7 @@ int FreshProcesses(const char* self, int pairs)
         std::sort(b.begin(), b.end());
         std::sort(ratio.begin(), ratio.end());
         std::printf("| %dx%d | %d | %s | %.1f | %.1f | %.2f | %.2f-%.2f |\n", size[0], size[1],
-                    threads, method, a[a.size() / 2], b[b.size() / 2], ratio[ratio.size() / 2],
+                    threads, row.Label, a[a.size() / 2], b[b.size() / 2], ratio[ratio.size() / 2],
                     ratio.front(), ratio.back());
         std::fflush(stdout);
       }
