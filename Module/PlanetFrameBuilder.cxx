@@ -412,36 +412,55 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
 }
 
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents()
+void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 {
-  // By blocks of points, step by step: the square roots and divisions of
-  // neighbouring points run side by side.
-  vtkSMPTools::For(0, NumberOfOutputPoints(),
-                   [&](vtkIdType begin, vtkIdType end)
+  // Each point's unit tangent (24 bytes) is written over its frame (40), which
+  // is not needed after this: where F's block was mapped, the output is then
+  // written over the tangents in turn (WriteFrames), and no fresh pages are
+  // touched for it; else it is written here. The frames' handedness and
+  // whether a used triangle reached them go to Flags.
+  UnitTangents = reinterpret_cast<char*>(&F[0]);
+  Out = out;
+  InPlace = IsMappedZeroed(UnitTangents);
+  if (!InPlace)
+  {
+    const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
+    DirectTangents = ZeroedArray<float>(n * out.TangentComponents);
+    DirectBinormals = ZeroedArray<float>(out.Binormals ? 3 * n : 0);
+  }
+  RewriteInPlace(NumberOfOutputPoints(), sizeof(Frame), sizeof(dvec3),
+                 [&](vtkIdType begin, vtkIdType end)
+                 {
+                   // By blocks of points, step by step: the square roots and
+                   // divisions of neighbouring points run side by side.
+                   dvec3 nv[kFrameBlock], t[kFrameBlock];
+                   for (vtkIdType first = begin; first < end; first += kFrameBlock)
                    {
-                     dvec3 nv[kFrameBlock];
-                     for (vtkIdType first = begin; first < end; first += kFrameBlock)
+                     const int count =
+                       static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
+                     for (int i = 0; i < count; ++i)
                      {
-                       const int count =
-                         static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-                       for (int i = 0; i < count; ++i)
+                       nv[i] = NormalOf(first + i);
+                     }
+                     for (int i = 0; i < count; ++i)
+                     {
+                       const Frame& f = F[first + i];
+                       t[i] = FinalTangent(f.T, f.TanLength, nv[i]);
+                       Flags[first + i] |= (f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
+                         ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
+                         (t[i] == dvec3(0.0) ? TANGENT_MISSING : 0);
+                     }
+                     // The whole block is read: now over its frames.
+                     std::memcpy(UnitTangents + first * sizeof(dvec3), t, count * sizeof(dvec3));
+                     for (int i = 0; i < count; ++i)
+                     {
+                       if (!(Flags[first + i] & TANGENT_MISSING))
                        {
-                         nv[i] = NormalOf(first + i);
-                       }
-                       for (int i = 0; i < count; ++i)
-                       {
-                         Frame& f = F[first + i];
-                         f.T = FinalTangent(f.T, f.TanLength, nv[i]);
-                       }
-                       for (int i = 0; i < count; ++i)
-                       {
-                         if (F[first + i].T == dvec3(0.0))
-                         {
-                           Flags[first + i] |= TANGENT_MISSING;
-                         }
+                         WriteDirect(first + i, t[i], nv[i]);
                        }
                      }
-                   });
+                   }
+                 });
 }
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
@@ -451,7 +470,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents()
   template void TangentSpaceBuilder<P, U, N>::Accumulate();                                        \
   template void TangentSpaceBuilder<P, U, N>::SumFaceNormals();                                    \
   template void TangentSpaceBuilder<P, U, N>::ComputeNormals();                                    \
-  template void TangentSpaceBuilder<P, U, N>::ComputeTangents();
+  template void TangentSpaceBuilder<P, U, N>::ComputeTangents(const Output&);
 PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
 #undef PLANET_INSTANTIATE
 } // namespace planetshading

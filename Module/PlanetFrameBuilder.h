@@ -16,13 +16,17 @@
 #include "PlanetTriangleList.h"
 #include "PlanetZeroedMemory.h"
 
+#include "vtkSMPTools.h"
 #include "vtkTangentSpaceFilter.h" // for the weighting modes
 #include "vtkType.h"
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 namespace planetshading
@@ -43,7 +47,12 @@ enum RepairFlags : std::uint8_t
   TANGENT_FROM_NEIGHBORS = 2,
   TANGENT_DEFAULT = 4,
   // No usable tangent after the sums: to be repaired.
-  TANGENT_MISSING = 32
+  TANGENT_MISSING = 32,
+  // From ComputeTangents on, when the frames are gone: the handedness is
+  // negative (Frame::SignSum < 0), a used triangle reached the point
+  // (Frame::Seen has a sign).
+  NEGATIVE_HANDEDNESS = 64,
+  REACHED_BY_USED_TRIANGLE = 128
 };
 
 // Signs of the used triangles a point has seen (bits 0-1 of Frame::Seen):
@@ -96,6 +105,37 @@ constexpr int kFrameBlock = 8;
 void SetFrameBlockLanes(int lanes);
 int FrameBlockLanes();
 
+/// The rounds of RewriteInPlace for n points whose records of `from` bytes
+/// each become records of `to` bytes (to < from): the first, [0, 65536) or
+/// less, for one thread, then rounds [lo, hi) with to * hi <= from * lo, so
+/// that a round writes only over records that earlier rounds have read.
+/// Contiguous, from 0 to n (TestTangentOutputInPlace checks this).
+std::vector<std::pair<vtkIdType, vtkIdType>> InPlaceRounds(vtkIdType n, std::size_t from,
+                                                           std::size_t to);
+
+/// fn(begin, end) for points 0 .. n - 1 that rewrite, in place, their
+/// records of `from` bytes each (point v's at byte from * v) as records of
+/// `to` bytes (at to * v, to < from): v's new record lands only on records of
+/// points up to v. fn must take its points in order, reading each piece of
+/// them before writing it. The first round runs on one thread, each further
+/// one on all threads (InPlaceRounds).
+template <typename Fn>
+void RewriteInPlace(vtkIdType n, std::size_t from, std::size_t to, Fn&& fn)
+{
+  const auto rounds = InPlaceRounds(n, from, to);
+  for (std::size_t r = 0; r < rounds.size(); ++r)
+  {
+    if (r == 0)
+    {
+      fn(rounds[r].first, rounds[r].second);
+    }
+    else
+    {
+      vtkSMPTools::For(rounds[r].first, rounds[r].second, fn);
+    }
+  }
+}
+
 /// Counts of one execution.
 struct Counts
 {
@@ -138,22 +178,31 @@ public:
   void WeldNormals();
   void ComputeNormals();
   void WeldTangents();
-  /// The unit tangent of every point that has one; the others are flagged
-  /// TANGENT_MISSING for RepairTangents.
-  void ComputeTangents();
-  void RepairTangents();
-  /// Where the frames go besides the tangents: Binormals and Normals may be
-  /// null (not wanted).
+  /// What the output holds besides the tangents: binormals or not, and
+  /// where the normals go (null: not wanted).
   struct Output
   {
     int TangentComponents; // 3, or 4 with the handedness
-    float* Binormals;
+    bool Binormals;
     float* Normals;
   };
-  /// Writes every point's frame and returns its tangents, TangentComponents
-  /// floats per point, written over the sums' own buffer, which the builder
-  /// gives up: free them with FreeZeroed. The builder's last step.
-  float* WriteFrames(const Output& out);
+  /// The unit tangent of every point that has one, written over the
+  /// per-point sums, which are gone afterwards; the others are flagged
+  /// TANGENT_MISSING for RepairTangents. Where the sums' block is malloc's,
+  /// the output is written here too, point by point (see WriteFrames).
+  void ComputeTangents(const Output& out);
+  void RepairTangents();
+  /// The tangents, TangentComponents floats per point, and the binormals (3
+  /// per point, null when not wanted), each to be freed with FreeZeroed.
+  struct Written
+  {
+    float* Tangents;
+    float* Binormals;
+  };
+  /// The output (PlanetFrameOutput.cxx): written over the sums' block where
+  /// it was mapped, else as ComputeTangents and RepairTangents wrote it. The
+  /// builder's last step.
+  Written WriteFrames();
 
   vtkIdType NumberOfOutputPoints() const
   {
@@ -226,7 +275,61 @@ private:
     return N.size() ? N[v] : SafeNormalize(InputNormal(SourceOf(v)));
   }
   void SumFaceNormals();
-  void WritePoints(vtkIdType begin, vtkIdType end, const Output& out, char* tangents) const;
+  /// Unit tangent v from ComputeTangents on (read and written bytewise: the
+  /// bytes held frames before).
+  dvec3 UnitTangent(vtkIdType v) const
+  {
+    dvec3 t;
+    std::memcpy(&t, UnitTangents + v * sizeof(dvec3), sizeof t);
+    return t;
+  }
+  void SetUnitTangent(vtkIdType v, const dvec3& t)
+  {
+    std::memcpy(UnitTangents + v * sizeof(dvec3), &t, sizeof t);
+  }
+  double Handedness(vtkIdType v) const { return Flags[v] & NEGATIVE_HANDEDNESS ? -1.0 : 1.0; }
+  /// Point v's frame into those arrays (any may be null: not written).
+  void WritePoint(vtkIdType v, const dvec3& t, const dvec3& nv, float* tangents, float* binormals,
+                  float* normals) const
+  {
+    const int nc = Out.TangentComponents;
+    if (tangents)
+    {
+      tangents[nc * v] = static_cast<float>(t.x);
+      tangents[nc * v + 1] = static_cast<float>(t.y);
+      tangents[nc * v + 2] = static_cast<float>(t.z);
+      if (nc == 4)
+      {
+        tangents[nc * v + 3] = static_cast<float>(Handedness(v));
+      }
+    }
+    if (binormals)
+    {
+      const dvec3 b = Handedness(v) * glm::cross(nv, t);
+      binormals[3 * v] = static_cast<float>(b.x);
+      binormals[3 * v + 1] = static_cast<float>(b.y);
+      binormals[3 * v + 2] = static_cast<float>(b.z);
+    }
+    if (normals)
+    {
+      normals[3 * v] = static_cast<float>(nv.x);
+      normals[3 * v + 1] = static_cast<float>(nv.y);
+      normals[3 * v + 2] = static_cast<float>(nv.z);
+    }
+  }
+  /// WritePoint as ComputeTangents and RepairTangents compute the points,
+  /// when the output is not written over the sums' block.
+  void WriteDirect(vtkIdType v, const dvec3& t, const dvec3& nv)
+  {
+    if (!InPlace)
+    {
+      WritePoint(v, t, nv, &DirectTangents[0], Out.Binormals ? &DirectBinormals[0] : nullptr,
+                 Out.Normals);
+    }
+  }
+  /// The binormals and normals of every point (the in-place output).
+  void WriteBinormalsAndNormals(float* binormals) const;
+  void WriteTangents(int components);
 
   // Per output point: the weighted tangent sum, later the unit tangent. 40
   // bytes: these arrays are larger than the caches, and on a virtual machine
@@ -241,6 +344,13 @@ private:
                         // line per corner
   };
   ZeroedArray<Frame> F;
+  // From ComputeTangents on: F's bytes, one unit tangent (dvec3) per point.
+  char* UnitTangents = nullptr;
+  // The output, from ComputeTangents on: written over F's block (InPlace, a
+  // mapped block), or as the points are computed into arrays of its own.
+  Output Out{ 3, false, nullptr };
+  bool InPlace = false;
+  ZeroedArray<float> DirectTangents, DirectBinormals;
   // Per output point: face-normal sums, then unit normals. Empty while the
   // input's normals are all usable (NormalOf reads them directly).
   ZeroedArray<dvec3> N;

@@ -1,11 +1,18 @@
 // The frame builder's output: every point's tangent, handedness, binormal and
 // normal as floats (PlanetFrameBuilder.h).
 //
-// The tangents are written over the per-point sums (Frame, 40 bytes a point),
-// whose buffer then becomes the output array: a point's 12 or 16 bytes of
-// tangent land on frames of lower index, which have been read by then, so no
-// fresh pages are touched for the largest output array. (On this project's
-// virtual machines a fresh page costs more than the maths that fills it.)
+// When the unit tangents' block was mapped (a large mesh, or a process's
+// first execution: PlanetZeroedMemory.h), the two largest output arrays take
+// no fresh pages: on this project's virtual machines a fresh page costs more
+// than the maths that fills it. They are written over that block, which held
+// the per-point sums, then the unit tangents (24 bytes a point,
+// ComputeTangents), and the block is cut into them:
+// - The binormals (12 bytes a point) go to the block's end, beyond the
+//   tangents, and become a block of their own.
+// - Then the float tangents (12 or 16 bytes) go over the first unit tangents,
+//   each point's landing only on points of lower index (RewriteInPlace).
+// A block from malloc stays the builder's, for malloc to recycle: the output
+// gets blocks of its own.
 #include "PlanetFrameBuilder.h"
 
 #include "vtkSMPTools.h"
@@ -17,89 +24,118 @@ namespace planetshading
 {
 namespace
 {
-// Points written together: their tangents are built in a buffer on the stack,
-// then copied over the frames in one go.
+// Points whose float tangents are built in a buffer on the stack, then copied
+// over their unit tangents in one go.
 constexpr vtkIdType kOutputPiece = 512;
-// The first points are written by one thread, piece after piece; from there
-// on, rounds of points [lo, 2 lo) on all threads (below).
-constexpr vtkIdType kSerialPoints = 65536;
 } // namespace
 
-template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::WritePoints(vtkIdType begin, vtkIdType end, const Output& out,
-                                                  char* tangents) const
+std::vector<std::pair<vtkIdType, vtkIdType>> InPlaceRounds(vtkIdType n, std::size_t from,
+                                                           std::size_t to)
 {
-  const int nc = out.TangentComponents;
-  float piece[kOutputPiece * 4];
-  for (vtkIdType first = begin; first < end; first += kOutputPiece)
+  constexpr vtkIdType kSerialPoints = 65536;
+  std::vector<std::pair<vtkIdType, vtkIdType>> rounds;
+  vtkIdType lo = std::min(n, kSerialPoints);
+  rounds.emplace_back(0, lo);
+  while (lo < n)
   {
-    const vtkIdType count = std::min(kOutputPiece, end - first);
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      const vtkIdType v = first + i;
-      const dvec3 t = F[v].T;
-      // Handedness: the weighted vote of the triangles' signs (one sign after
-      // splitting mirrored points).
-      const double w = F[v].SignSum < 0 ? -1.0 : 1.0;
-      float* tangent = piece + nc * i;
-      tangent[0] = static_cast<float>(t.x);
-      tangent[1] = static_cast<float>(t.y);
-      tangent[2] = static_cast<float>(t.z);
-      if (nc == 4)
-      {
-        tangent[3] = static_cast<float>(w);
-      }
-      if (!out.Binormals && !out.Normals)
-      {
-        continue;
-      }
-      const dvec3 nv = NormalOf(v);
-      if (out.Binormals)
-      {
-        const dvec3 b = w * glm::cross(nv, t);
-        out.Binormals[3 * v] = static_cast<float>(b.x);
-        out.Binormals[3 * v + 1] = static_cast<float>(b.y);
-        out.Binormals[3 * v + 2] = static_cast<float>(b.z);
-      }
-      if (out.Normals)
-      {
-        out.Normals[3 * v] = static_cast<float>(nv.x);
-        out.Normals[3 * v + 1] = static_cast<float>(nv.y);
-        out.Normals[3 * v + 2] = static_cast<float>(nv.z);
-      }
-    }
-    // Over frames first * nc / 10 onwards, all of lower index than `first`
-    // (or in this piece, read above): memcpy, since the bytes change type.
-    std::memcpy(tangents + first * nc * sizeof(float), piece, count * nc * sizeof(float));
+    // The largest hi with to * hi <= from * lo; above lo, since to < from
+    // and lo >= 65536.
+    const vtkIdType hi =
+      std::min<vtkIdType>(n, lo * static_cast<vtkIdType>(from) / static_cast<vtkIdType>(to));
+    rounds.emplace_back(lo, hi);
+    lo = hi;
   }
+  return rounds;
 }
 
 template <typename PT, typename UT, typename NT>
-float* TangentSpaceBuilder<PT, UT, NT>::WriteFrames(const Output& out)
+void TangentSpaceBuilder<PT, UT, NT>::WriteBinormalsAndNormals(float* binormals) const
 {
-  const vtkIdType n = NumberOfOutputPoints();
-  char* tangents = reinterpret_cast<char*>(&F[0]);
-  // Point v's tangent ends before byte 16 (v + 1), and the frames of a round
-  // [lo, 2 lo) start at byte 40 lo: the threads of a round overwrite only
-  // frames that earlier rounds have read.
-  const vtkIdType serial = std::min(n, kSerialPoints);
-  WritePoints(0, serial, out, tangents);
-  for (vtkIdType lo = serial; lo < n; lo *= 2)
+  vtkSMPTools::For(
+    0, NumberOfOutputPoints(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      // By blocks of points: the normals' square roots and
+      // divisions run side by side.
+      dvec3 nv[kFrameBlock];
+      for (vtkIdType first = begin; first < end; first += kFrameBlock)
+      {
+        const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
+        for (int i = 0; i < count; ++i)
+        {
+          nv[i] = NormalOf(first + i);
+        }
+        for (int i = 0; i < count; ++i)
+        {
+          WritePoint(first + i, UnitTangent(first + i), nv[i], nullptr, binormals, Out.Normals);
+        }
+      }
+    });
+}
+
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::WriteTangents(int components)
+{
+  RewriteInPlace(NumberOfOutputPoints(), sizeof(dvec3), components * sizeof(float),
+                 [&](vtkIdType begin, vtkIdType end)
+                 {
+                   float piece[kOutputPiece * 4];
+                   for (vtkIdType first = begin; first < end; first += kOutputPiece)
+                   {
+                     const vtkIdType count = std::min(kOutputPiece, end - first);
+                     for (vtkIdType i = 0; i < count; ++i)
+                     {
+                       const dvec3 t = UnitTangent(first + i);
+                       float* tangent = piece + components * i;
+                       tangent[0] = static_cast<float>(t.x);
+                       tangent[1] = static_cast<float>(t.y);
+                       tangent[2] = static_cast<float>(t.z);
+                       if (components == 4)
+                       {
+                         tangent[3] = static_cast<float>(Handedness(first + i));
+                       }
+                     }
+                     // The whole piece is read: now over its unit tangents.
+                     std::memcpy(UnitTangents + first * components * sizeof(float), piece,
+                                 count * components * sizeof(float));
+                   }
+                 });
+}
+
+template <typename PT, typename UT, typename NT>
+typename TangentSpaceBuilder<PT, UT, NT>::Written TangentSpaceBuilder<PT, UT, NT>::WriteFrames()
+{
+  if (!InPlace)
   {
-    vtkSMPTools::For(lo, std::min(n, 2 * lo),
-                     [&](vtkIdType begin, vtkIdType end)
-                     { WritePoints(begin, end, out, tangents); });
+    return { DirectTangents.Release(), Out.Binormals ? DirectBinormals.Release() : nullptr };
   }
-  static_assert(sizeof(Frame) >= 2 * 4 * sizeof(float), "a round's tangents would overrun it");
-  F.Release();
-  const std::size_t bytes = std::max<std::size_t>(n, 1) * out.TangentComponents * sizeof(float);
-  return static_cast<float*>(ShrinkZeroed(tangents, bytes));
+  const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
+  const std::size_t binormalBytes = std::max<std::size_t>(n, 1) * 3 * sizeof(float);
+  const std::size_t tangentBytes =
+    std::max<std::size_t>(n, 1) * Out.TangentComponents * sizeof(float);
+  void* tail = Out.Binormals ? ZeroedTail(UnitTangents, n * sizeof(dvec3), binormalBytes) : nullptr;
+  auto* binormals =
+    static_cast<float*>(tail ? tail : (Out.Binormals ? AllocateZeroed(binormalBytes) : nullptr));
+  if (binormals || Out.Normals)
+  {
+    WriteBinormalsAndNormals(binormals);
+  }
+  WriteTangents(Out.TangentComponents);
+  char* tangents = UnitTangents;
+  F.Release(); // its bytes are the output's now
+  UnitTangents = nullptr;
+  if (tail)
+  {
+    SplitZeroed(tangents, tangentBytes, tail);
+    return { reinterpret_cast<float*>(tangents), binormals };
+  }
+  return { static_cast<float*>(ShrinkZeroed(tangents, tangentBytes)), binormals };
 }
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
-  template void TangentSpaceBuilder<P, U, N>::WritePoints(vtkIdType, vtkIdType, const Output&,     \
-                                                          char*) const;                            \
-  template float* TangentSpaceBuilder<P, U, N>::WriteFrames(const Output&);
+  template void TangentSpaceBuilder<P, U, N>::WriteBinormalsAndNormals(float*) const;              \
+  template void TangentSpaceBuilder<P, U, N>::WriteTangents(int);                                  \
+  template TangentSpaceBuilder<P, U, N>::Written TangentSpaceBuilder<P, U, N>::WriteFrames();
 PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
 #undef PLANET_INSTANTIATE
 } // namespace planetshading

@@ -126,13 +126,14 @@ bool AtPole(const UV& uv, vtkIdType p)
   return std::abs(v) < kPoleTolerance || std::abs(v - 1.0) < kPoleTolerance;
 }
 
-/// The kinds of triangles begin .. end - 1 (bit 0: wider than half the
-/// texture in u, or in v when `inV`; bit 1: a corner marked in `poles`, which
-/// is null when no point is at a pole), for coordinates of type T read in
-/// place.
+/// Which of triangles begin .. end - 1 are wider than half the texture in u,
+/// or in v when `inV` (appended to `wide`), and which have a corner marked in
+/// `poles`, which is null when no point is at a pole (appended to `pole`),
+/// for coordinates of type T read in place.
 template <typename T>
 void ClassifyRange(const vtkIdType* ids, const T* uv, int stride, bool inV,
-                   const unsigned char* poles, vtkIdType begin, vtkIdType end, unsigned char* kind)
+                   const unsigned char* poles, vtkIdType begin, vtkIdType end,
+                   std::vector<vtkIdType>& wide, std::vector<vtkIdType>& pole)
 {
   for (vtkIdType c = begin; c < end; ++c)
   {
@@ -140,14 +141,20 @@ void ClassifyRange(const vtkIdType* ids, const T* uv, int stride, bool inV,
     const T* a = uv + stride * t[0];
     const T* b = uv + stride * t[1];
     const T* d = uv + stride * t[2];
-    bool wide = false;
+    bool isWide = false;
     for (int axis = 0; axis < (inV ? 2 : 1); ++axis)
     {
       const double x = a[axis], y = b[axis], z = d[axis];
-      wide = wide || std::max(x, std::max(y, z)) - std::min(x, std::min(y, z)) > 0.5;
+      isWide = isWide || std::max(x, std::max(y, z)) - std::min(x, std::min(y, z)) > 0.5;
     }
-    const bool pole = poles && (poles[t[0]] | poles[t[1]] | poles[t[2]]);
-    kind[c] = static_cast<unsigned char>(wide | (pole << 1));
+    if (isWide)
+    {
+      wide.push_back(c);
+    }
+    if (poles && (poles[t[0]] | poles[t[1]] | poles[t[2]]))
+    {
+      pole.push_back(c);
+    }
   }
 }
 
@@ -190,27 +197,32 @@ void ClassifyTriangles(vtkCellArray* polys, const UV& uv, vtkIdType numPoints, b
   const std::vector<unsigned char> poles = uv.Floats ? MarkPoles(uv.Floats, uv.Stride, numPoints)
                                                      : MarkPoles(uv.Doubles, uv.Stride, numPoints);
   const unsigned char* marks = poles.empty() ? nullptr : poles.data();
-  std::vector<unsigned char> kind(n); // bit 0: wide, bit 1: at a pole
-  vtkSMPTools::For(
-    0, n,
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      if (uv.Floats)
-      {
-        ClassifyRange(ids, uv.Floats, uv.Stride, inV, marks, begin, end, kind.data());
-      }
-      else
-      {
-        ClassifyRange(ids, uv.Doubles, uv.Stride, inV, marks, begin, end, kind.data());
-      }
-    });
-  for (vtkIdType c = 0; c < n; ++c)
+  // Each chunk lists its own triangles, a few of all: no per-triangle array.
+  const vtkIdType chunks = std::min<vtkIdType>(
+    std::max<vtkIdType>(n / 4096, 1), 8 * std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads()));
+  std::vector<std::vector<vtkIdType>> chunkWide(chunks), chunkPoles(chunks);
+  vtkSMPTools::For(0, chunks, 1,
+                   [&](vtkIdType chunkBegin, vtkIdType chunkEnd)
+                   {
+                     for (vtkIdType chunk = chunkBegin; chunk < chunkEnd; ++chunk)
+                     {
+                       const vtkIdType begin = n * chunk / chunks, end = n * (chunk + 1) / chunks;
+                       if (uv.Floats)
+                       {
+                         ClassifyRange(ids, uv.Floats, uv.Stride, inV, marks, begin, end,
+                                       chunkWide[chunk], chunkPoles[chunk]);
+                       }
+                       else
+                       {
+                         ClassifyRange(ids, uv.Doubles, uv.Stride, inV, marks, begin, end,
+                                       chunkWide[chunk], chunkPoles[chunk]);
+                       }
+                     }
+                   });
+  for (vtkIdType chunk = 0; chunk < chunks; ++chunk) // in cell order
   {
-    if (kind[c] & 1)
-    {
-      wide.push_back(c);
-    }
-    if (kind[c] & 2)
+    wide.insert(wide.end(), chunkWide[chunk].begin(), chunkWide[chunk].end());
+    for (const vtkIdType c : chunkPoles[chunk])
     {
       poleCells.push_back(c);
       for (int k = 0; k < 3; ++k)

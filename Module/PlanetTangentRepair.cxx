@@ -36,7 +36,7 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
   // visited, in the same order.
   const bool onlyUnused = UnusedComplete &&
     std::none_of(missing.begin(), missing.end(),
-                 [this](vtkIdType v) { return (F[v].Seen & SEEN_SIGNS) != 0; });
+                 [this](vtkIdType v) { return (Flags[v] & REACHED_BY_USED_TRIANGLE) != 0; });
   const vtkIdType visits = onlyUnused ? static_cast<vtkIdType>(Unused.size()) : Tris.Count;
   std::vector<dvec3> fromNeighbors(missing.size(), dvec3(0.0));
   for (vtkIdType i = 0; i < visits; ++i)
@@ -47,7 +47,7 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
     {
       continue;
     }
-    const dvec3 sum = F[c[0]].T + F[c[1]].T + F[c[2]].T; // missing ones are 0
+    const dvec3 sum = UnitTangent(c[0]) + UnitTangent(c[1]) + UnitTangent(c[2]); // missing: 0
     for (int k = 0; k < 3; ++k)
     {
       if (Flags[c[k]] & TANGENT_MISSING)
@@ -60,18 +60,20 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
   {
     const vtkIdType v = missing[i];
     const dvec3 nv = NormalOf(v);
-    F[v].T = OrthogonalTangent(fromNeighbors[i], nv);
-    if (F[v].T != dvec3(0.0))
+    dvec3 t = OrthogonalTangent(fromNeighbors[i], nv);
+    if (t != dvec3(0.0))
     {
       Flags[v] |= TANGENT_FROM_NEIGHBORS;
       ++C.FromNeighbors;
     }
     else
     {
-      F[v].T = PerpendicularTo(nv);
+      t = PerpendicularTo(nv);
       Flags[v] |= TANGENT_DEFAULT;
       ++C.Default;
     }
+    SetUnitTangent(v, t);
+    WriteDirect(v, t, nv);
   }
 }
 

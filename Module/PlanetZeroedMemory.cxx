@@ -49,8 +49,14 @@ constexpr std::size_t kRange = kHugePage;
 /// ("always" or "madvise" in /sys/kernel/mm/transparent_hugepage/enabled),
 /// and PLANETSHADING_HUGE_PAGES is not 0 (TangentBenchmark --fresh runs
 /// both ways, side by side).
+std::atomic<int> ForcedMapping(-1); // SetMappedBlocks
+
 bool HugePages()
 {
+  if (ForcedMapping.load() >= 1)
+  {
+    return ForcedMapping.load() == 2;
+  }
   static const bool huge = []
   {
     const char* env = std::getenv("PLANETSHADING_HUGE_PAGES");
@@ -65,6 +71,20 @@ bool HugePages()
       line.find("[madvise]") != std::string::npos;
   }();
   return huge;
+}
+
+/// Filter executions so far (StartExecution).
+std::atomic<int> Executions(0);
+
+/// From which size blocks are mapped: in huge pages from 4 MiB in a
+/// process's first execution, else from 32 MiB.
+std::size_t MappedFrom()
+{
+  if (ForcedMapping.load() >= 0)
+  {
+    return ForcedMapping.load() == 0 ? ~std::size_t(0) : 0;
+  }
+  return HugePages() && Executions.load() <= 1 ? kHugeBlock : kMapped;
 }
 
 /// Asks the kernel to map every page of [p, p + bytes) for writing now
@@ -109,13 +129,16 @@ bool ZeroOnAllThreads(char* p, std::size_t bytes, bool mapped)
 }
 
 /// A block of at least `total` bytes from mmap, or null; `total` becomes its
-/// length. In huge pages where HugePages(): its start and length are
-/// multiples of 2 MiB, so that every page of it can be huge.
+/// length, a multiple of the page size. In huge pages where HugePages(): its
+/// start and length are multiples of 2 MiB, so that every page of it can be
+/// huge.
 char* MapBlock(std::size_t& total)
 {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE) && !defined(PLANET_ADDRESS_SANITIZER)
+  // Whole pages: the kernel maps no less, and SplitZeroed cuts on pages.
   const bool huge = HugePages();
-  const std::size_t length = huge ? (total + kHugePage - 1) / kHugePage * kHugePage : total;
+  const std::size_t page = huge ? kHugePage : static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  const std::size_t length = (total + page - 1) / page * page;
   const std::size_t slack = huge ? kHugePage : 0;
   void* m =
     mmap(nullptr, length + slack, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
@@ -158,10 +181,20 @@ void UnmapBlock(char* block, std::size_t total)
 }
 } // namespace
 
+void SetMappedBlocks(int mode)
+{
+  ForcedMapping = mode;
+}
+
+void StartExecution()
+{
+  ++Executions;
+}
+
 void* AllocateZeroed(std::size_t bytes)
 {
   std::size_t total = bytes + kHeader;
-  char* block = total >= (HugePages() ? kHugeBlock : kMapped) ? MapBlock(total) : nullptr;
+  char* block = total >= MappedFrom() ? MapBlock(total) : nullptr;
   const bool mapped = block != nullptr;
   if (!block)
   {
@@ -199,6 +232,43 @@ void* ShrinkZeroed(void* p, std::size_t bytes)
   }
 #endif
   return p;
+}
+
+bool IsMappedZeroed(const void* p)
+{
+  return *reinterpret_cast<const std::size_t*>(static_cast<const char*>(p) - kHeader) != 0;
+}
+
+void* ZeroedTail(void* p, std::size_t inUse, std::size_t bytes)
+{
+#if defined(__linux__)
+  char* block = static_cast<char*>(p) - kHeader;
+  const std::size_t mappedLength = *reinterpret_cast<std::size_t*>(block);
+  const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  const std::size_t tailLength = (bytes + kHeader + page - 1) / page * page;
+  if (!mappedLength || tailLength > mappedLength)
+  {
+    return nullptr;
+  }
+  char* tailBlock = block + mappedLength - tailLength; // page-aligned: the block is
+  return tailBlock >= static_cast<char*>(p) + inUse ? tailBlock + kHeader : nullptr;
+#else
+  (void)p;
+  (void)inUse;
+  (void)bytes;
+  return nullptr;
+#endif
+}
+
+void SplitZeroed(void* p, std::size_t keep, void* tail)
+{
+  char* block = static_cast<char*>(p) - kHeader;
+  char* tailBlock = static_cast<char*>(tail) - kHeader;
+  std::size_t& mappedLength = *reinterpret_cast<std::size_t*>(block);
+  *reinterpret_cast<std::size_t*>(tailBlock) =
+    static_cast<std::size_t>(block + mappedLength - tailBlock);
+  mappedLength = static_cast<std::size_t>(tailBlock - block);
+  ShrinkZeroed(p, keep); // gives back the pages between
 }
 
 void FreeZeroed(void* p)

@@ -43,14 +43,34 @@ public:
   std::size_t Bytes;
 };
 
+/// Called once per filter execution, before its first block: from the
+/// second execution in a process on, blocks below 32 MiB come from malloc,
+/// which recycles them between executions (the first has nothing to recycle,
+/// and takes huge pages).
+void StartExecution();
+/// For tests (TestTangentOutputInPlace): SetMappedBlocks(0) takes every
+/// block from malloc, (1) maps every block in small pages, (2) in huge pages
+/// (small ones where the kernel refuses), (-1) restores the policy above.
+void SetMappedBlocks(int mode);
 /// `bytes` of zeroed memory; throws AllocationError when there is none.
 void* AllocateZeroed(std::size_t bytes);
+/// Whether p's block was mapped (and can be cut with SplitZeroed) rather
+/// than taken from malloc.
+bool IsMappedZeroed(const void* p);
 /// Frees what AllocateZeroed gave (null is fine): a vtkDataArray free function.
 void FreeZeroed(void* p);
 /// Keeps the first `bytes` of what AllocateZeroed gave and gives the rest
 /// back; returns where those bytes now are (the block may move), still to be
 /// freed with FreeZeroed. Never fails: a block that cannot shrink stays whole.
 void* ShrinkZeroed(void* p, std::size_t bytes);
+/// Where `bytes` at the end of p's block would start as a block of their own
+/// (see SplitZeroed), or null when p's block was not mapped or that block
+/// would not lie wholly after p's first `inUse` bytes.
+void* ZeroedTail(void* p, std::size_t inUse, std::size_t bytes);
+/// Splits p's block in two: p keeps its first `keep` bytes, and `tail`, from
+/// ZeroedTail and after those bytes, becomes a block of its own, freed with
+/// FreeZeroed; the pages between the two are given back.
+void SplitZeroed(void* p, std::size_t keep, void* tail);
 
 /// A fixed-size, zero-initialised array of a trivially copyable type.
 template <typename T>

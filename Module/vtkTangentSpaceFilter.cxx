@@ -189,18 +189,20 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
   {
     b.WeldTangents();
   }
-  b.ComputeTangents();
-  b.RepairTangents();
   const vtkIdType numOut = b.NumberOfOutputPoints();
   const int tangentComponents = opt.Handedness ? 4 : 3;
-  auto binormals = MakeFloatArray("Binormals", 3, opt.Binormals ? numOut : 0);
   auto outNormals = MakeFloatArray("Normals", 3, normals ? 0 : numOut);
-  const typename TangentSpaceBuilder<PT, UT, NT>::Output out{
-    tangentComponents, opt.Binormals ? binormals->GetPointer(0) : nullptr,
-    normals ? nullptr : outNormals->GetPointer(0)
-  };
   auto tangents = NamedFloatArray("Tangents", tangentComponents);
-  AdoptValues(tangents, numOut, b.WriteFrames(out));
+  auto binormals = NamedFloatArray("Binormals", 3);
+  b.ComputeTangents(
+    { tangentComponents, opt.Binormals, normals ? nullptr : outNormals->GetPointer(0) });
+  b.RepairTangents();
+  const auto written = b.WriteFrames();
+  AdoptValues(tangents, numOut, written.Tangents);
+  if (written.Binormals)
+  {
+    AdoptValues(binormals, numOut, written.Binormals);
+  }
   opt.Progress(0.95);
 
   // Output: the input as it is, plus split copies, plus the frame arrays.
@@ -290,6 +292,7 @@ int vtkTangentSpaceFilter::RequestData(vtkInformation*, vtkInformationVector** i
     output->Initialize(); // an empty piece of distributed data: nothing to do, no error
     return 1;
   }
+  planetshading::StartExecution(); // how the large buffers are taken (PlanetZeroedMemory.h)
   if (!this->ComputePiece(input, output))
   {
     return 0;

@@ -6,6 +6,7 @@ vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
   TestPlanetShaderComposer.cxx
   TestSunEphemeris.cxx
   TestTangentFrameBlocks.cxx
+  TestTangentOutputInPlace.cxx
   TestTangentSpacePlane.cxx
   TestTangentSpaceSeams.cxx
   TestTangentSpaceSphere.cxx
