@@ -3,17 +3,20 @@
 //
 // On this project's virtual machines a fresh page costs more than the maths
 // that fills it, so how the pages arrive matters:
-// - Where the kernel offers transparent huge pages for madvise, blocks from
-//   4 MiB on are mapped on 2 MiB boundaries in huge pages, and the kernel
-//   populates each thread's ranges in one call (MADV_POPULATE_WRITE, Linux
-//   5.14): one fault per 2 MiB. On the 2026-12-18 machine (AMD EPYC) this
-//   halved a fresh process's run on 1024x512 (docs/benchmarks.md).
-//   PLANETSHADING_HUGE_PAGES=0 turns it off.
-// - Otherwise, from 32 MiB (which glibc's malloc would map afresh anyway),
-//   mmap with the pages populated the same way, in small pages.
-// - Below that: malloc, then zeroed on all threads. malloc recycles such
-//   blocks without page faults, and a fresh page written before it is read
-//   takes one fault.
+// - Large blocks are mapped, and the kernel populates each thread's ranges in
+//   one call (MADV_POPULATE_WRITE, Linux 5.14) instead of one fault per page.
+//   Where the kernel offers transparent huge pages for madvise, they are
+//   mapped on 2 MiB boundaries in huge pages: one fault per 2 MiB
+//   (PLANETSHADING_HUGE_PAGES=0 turns that off). On the 2026-12-18 machine
+//   (AMD EPYC) huge pages and the output written over the work buffer
+//   (PlanetFrameOutput.cxx) more than halved a fresh process's run on
+//   1024x512 (docs/benchmarks.md, ninth session).
+// - Mapped are blocks from 32 MiB (which glibc's malloc would map afresh
+//   anyway), and in a process's first execution (StartExecution), with huge
+//   pages, from 4 MiB.
+// - The others come from malloc and are zeroed on all threads: malloc
+//   recycles them from one execution to the next without page faults, and a
+//   fresh page written before it is read takes one fault.
 // Pages are always written (or populated for writing) before anything reads
 // them: calloc's unwritten pages were faulted in as the shared zero page, then
 // copied on the first write, with a TLB flush that interrupts every other core

@@ -54,6 +54,14 @@
  *
  * Memory: when a buffer cannot be allocated the filter reports its size with
  * an error, leaves the output empty and fails the request (no partial output).
+ * The per-point work buffer of a large mesh (from 32 MiB, or 4 MiB in a
+ * process's first execution) is mapped, in transparent huge pages where the
+ * kernel offers them for madvise (PLANETSHADING_HUGE_PAGES=0 in the
+ * environment asks for small pages), and the "Tangents" and "Binormals"
+ * arrays are then written over it and cut from it, so they take no fresh
+ * pages; smaller buffers come from malloc, which recycles them between
+ * executions. The peak is 20-21 bytes per triangle on uv spheres of 4M and
+ * 17M triangles (docs/benchmarks.md).
  *
  * Choice of the default weighting (docs/benchmarks.md has the error against
  * run time table): on a 1024x512 uv sphere Angle weighting has a mean error of
