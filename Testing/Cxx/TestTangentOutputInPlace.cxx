@@ -7,8 +7,8 @@
 // byte for byte. The meshes are large enough for the parallel rounds of
 // RewriteInPlace (over 65536 points) and small enough for a block with no room
 // for the binormals (a dozen points); the rounds themselves are checked
-// against their bound. Under AddressSanitizer no block is
-// mapped: every run takes the first path, and the test checks only that.
+// against their bound. Under AddressSanitizer no block is mapped, every run
+// would take the first path: the test runs only that one there.
 #include "PlanetFrameBuilder.h"
 #include "PlanetZeroedMemory.h"
 #include "TangentTestUtilities.h"
@@ -27,6 +27,14 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define PLANET_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PLANET_ASAN 1
+#endif
+#endif
 
 using namespace tangent_test;
 
@@ -160,6 +168,9 @@ int TestTangentOutputInPlace(int, char*[])
       Check((own.Points > mesh.Data->GetNumberOfPoints()) == mesh.Splits && !own.Bytes[0].empty() &&
               own.Bytes[1].empty() != binormals,
             what + ": the output has its arrays");
+#if defined(PLANET_ASAN)
+      continue; // no block is mapped: the same path again
+#endif
       for (int mapped : { 1, 2 })
       {
         for (int threads : { 1, 2, 4 })
