@@ -250,7 +250,8 @@ void* ZeroedTail(void* p, std::size_t inUse, std::size_t bytes)
   {
     return nullptr;
   }
-  char* tailBlock = block + mappedLength - tailLength; // page-aligned: the block is
+  // Page-aligned: so are the block and its length (MapBlock).
+  char* tailBlock = block + mappedLength - tailLength;
   return tailBlock >= static_cast<char*>(p) + inUse ? tailBlock + kHeader : nullptr;
 #else
   (void)p;
