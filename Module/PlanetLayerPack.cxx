@@ -34,10 +34,12 @@ void CopySampling(vtkTexture* from, vtkTexture* to)
 
 bool SameSampling(vtkTexture* a, vtkTexture* b)
 {
+  // The border colour is sampled only with ClampToBorder.
   const float* ca = a->GetBorderColor();
   const float* cb = b->GetBorderColor();
+  const bool sameBorder = a->GetWrap() != vtkTexture::ClampToBorder || std::equal(ca, ca + 4, cb);
   return a->GetInterpolate() == b->GetInterpolate() && a->GetMipmap() == b->GetMipmap() &&
-    a->GetWrap() == b->GetWrap() && std::equal(ca, ca + 4, cb) &&
+    a->GetWrap() == b->GetWrap() && sameBorder &&
     a->GetMaximumAnisotropicFiltering() == b->GetMaximumAnisotropicFiltering();
 }
 

@@ -27,7 +27,8 @@ namespace planetshading
 /// Gives `to` the sampling of `from` (interpolation, mipmaps, wrapping,
 /// anisotropy), for a texture made from another's image.
 void CopySampling(vtkTexture* from, vtkTexture* to);
-/// Whether `a` and `b` are sampled alike (what CopySampling copies).
+/// Whether `a` and `b` are sampled alike (what CopySampling copies; their
+/// border colours only where the wrap mode samples them, ClampToBorder).
 bool SameSampling(vtkTexture* a, vtkTexture* b);
 /// The image's scalars when they are 8-bit, else null (also for no image).
 vtkUnsignedCharArray* EightBitScalars(vtkImageData* image);

@@ -196,6 +196,17 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   earth.Draw(true);
   Expect(Has(earth.Mapper->GetLayerKey(), "cloud shadows(night alpha)"),
          "sampled alike again: the density back in the night alpha");
+  // A border colour of its own matters only where it is sampled.
+  nightTexture->SetBorderColor(1.0f, 0.0f, 0.0f, 1.0f);
+  earth.Draw(true);
+  Expect(Has(earth.Mapper->GetLayerKey(), "cloud shadows(night alpha)"),
+         "a border colour of its own, wrapped with Repeat: the density still in the night alpha");
+  nightTexture->SetWrap(vtkTexture::ClampToBorder);
+  earth.Draw(true);
+  Expect(Has(earth.Mapper->GetLayerKey(), "cloud shadows(map)"),
+         "a border colour of its own, clamped to the border: the density in a map of its own");
+  nightTexture->SetWrap(vtkTexture::Repeat);
+  nightTexture->SetBorderColor(0.0f, 0.0f, 0.0f, 0.0f);
   earth.Mapper->SetCloudShadowStrength(0.0);
   earth.SunFrom(-30, 0);
 
