@@ -288,20 +288,24 @@ private:
     std::memcpy(UnitTangents + v * sizeof(dvec3), &t, sizeof t);
   }
   double Handedness(vtkIdType v) const { return Flags[v] & NEGATIVE_HANDEDNESS ? -1.0 : 1.0; }
+  /// Point v's output tangent t, Out.TangentComponents floats, at `to`.
+  void WriteTangent(vtkIdType v, const dvec3& t, float* to) const
+  {
+    to[0] = static_cast<float>(t.x);
+    to[1] = static_cast<float>(t.y);
+    to[2] = static_cast<float>(t.z);
+    if (Out.TangentComponents == 4)
+    {
+      to[3] = static_cast<float>(Handedness(v));
+    }
+  }
   /// Point v's frame into those arrays (any may be null: not written).
   void WritePoint(vtkIdType v, const dvec3& t, const dvec3& nv, float* tangents, float* binormals,
                   float* normals) const
   {
-    const int nc = Out.TangentComponents;
     if (tangents)
     {
-      tangents[nc * v] = static_cast<float>(t.x);
-      tangents[nc * v + 1] = static_cast<float>(t.y);
-      tangents[nc * v + 2] = static_cast<float>(t.z);
-      if (nc == 4)
-      {
-        tangents[nc * v + 3] = static_cast<float>(Handedness(v));
-      }
+      WriteTangent(v, t, tangents + Out.TangentComponents * v);
     }
     if (binormals)
     {
@@ -329,7 +333,7 @@ private:
   }
   /// The binormals and normals of every point (the in-place output).
   void WriteBinormalsAndNormals(float* binormals) const;
-  void WriteTangents(int components);
+  void WriteTangents();
 
   // Per output point: the weighted tangent sum, later the unit tangent. 40
   // bytes: these arrays are larger than the caches, and on a virtual machine

@@ -74,9 +74,10 @@ void TangentSpaceBuilder<PT, UT, NT>::WriteBinormalsAndNormals(float* binormals)
 }
 
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::WriteTangents(int components)
+void TangentSpaceBuilder<PT, UT, NT>::WriteTangents()
 {
-  RewriteInPlace(NumberOfOutputPoints(), sizeof(dvec3), components * sizeof(float),
+  const int nc = Out.TangentComponents;
+  RewriteInPlace(NumberOfOutputPoints(), sizeof(dvec3), nc * sizeof(float),
                  [&](vtkIdType begin, vtkIdType end)
                  {
                    float piece[kOutputPiece * 4];
@@ -85,19 +86,11 @@ void TangentSpaceBuilder<PT, UT, NT>::WriteTangents(int components)
                      const vtkIdType count = std::min(kOutputPiece, end - first);
                      for (vtkIdType i = 0; i < count; ++i)
                      {
-                       const dvec3 t = UnitTangent(first + i);
-                       float* tangent = piece + components * i;
-                       tangent[0] = static_cast<float>(t.x);
-                       tangent[1] = static_cast<float>(t.y);
-                       tangent[2] = static_cast<float>(t.z);
-                       if (components == 4)
-                       {
-                         tangent[3] = static_cast<float>(Handedness(first + i));
-                       }
+                       WriteTangent(first + i, UnitTangent(first + i), piece + nc * i);
                      }
                      // The whole piece is read: now over its unit tangents.
-                     std::memcpy(UnitTangents + first * components * sizeof(float), piece,
-                                 count * components * sizeof(float));
+                     std::memcpy(UnitTangents + first * nc * sizeof(float), piece,
+                                 count * nc * sizeof(float));
                    }
                  });
 }
@@ -120,7 +113,7 @@ typename TangentSpaceBuilder<PT, UT, NT>::Written TangentSpaceBuilder<PT, UT, NT
   {
     WriteBinormalsAndNormals(binormals);
   }
-  WriteTangents(Out.TangentComponents);
+  WriteTangents();
   char* tangents = UnitTangents;
   F.Release(); // its bytes are the output's now
   UnitTangents = nullptr;
@@ -129,12 +122,13 @@ typename TangentSpaceBuilder<PT, UT, NT>::Written TangentSpaceBuilder<PT, UT, NT
     SplitZeroed(tangents, tangentBytes, tail);
     return { reinterpret_cast<float*>(tangents), binormals };
   }
-  return { static_cast<float*>(ShrinkZeroed(tangents, tangentBytes)), binormals };
+  ShrinkZeroed(tangents, tangentBytes);
+  return { reinterpret_cast<float*>(tangents), binormals };
 }
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
   template void TangentSpaceBuilder<P, U, N>::WriteBinormalsAndNormals(float*) const;              \
-  template void TangentSpaceBuilder<P, U, N>::WriteTangents(int);                                  \
+  template void TangentSpaceBuilder<P, U, N>::WriteTangents();                                     \
   template TangentSpaceBuilder<P, U, N>::Written TangentSpaceBuilder<P, U, N>::WriteFrames();
 PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
 #undef PLANET_INSTANTIATE

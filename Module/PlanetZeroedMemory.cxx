@@ -213,25 +213,21 @@ void* AllocateZeroed(std::size_t bytes)
   return block + kHeader;
 }
 
-void* ShrinkZeroed(void* p, std::size_t bytes)
+void ShrinkZeroed(void* p, std::size_t bytes)
 {
+#if defined(__linux__)
   char* block = static_cast<char*>(p) - kHeader;
   std::size_t& mappedLength = *reinterpret_cast<std::size_t*>(block);
-  const std::size_t total = bytes + kHeader;
-  if (!mappedLength)
-  {
-    void* smaller = std::realloc(block, total);
-    return smaller ? static_cast<char*>(smaller) + kHeader : p;
-  }
-#if defined(__linux__)
   const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
-  const std::size_t kept = (total + page - 1) / page * page;
-  if (kept < mappedLength && munmap(block + kept, mappedLength - kept) == 0)
+  const std::size_t kept = (bytes + kHeader + page - 1) / page * page;
+  if (mappedLength && kept < mappedLength && munmap(block + kept, mappedLength - kept) == 0)
   {
     mappedLength = kept;
   }
+#else
+  (void)p;
+  (void)bytes;
 #endif
-  return p;
 }
 
 bool IsMappedZeroed(const void* p)

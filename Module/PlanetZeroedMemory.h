@@ -62,10 +62,10 @@ void* AllocateZeroed(std::size_t bytes);
 bool IsMappedZeroed(const void* p);
 /// Frees what AllocateZeroed gave (null is fine): a vtkDataArray free function.
 void FreeZeroed(void* p);
-/// Keeps the first `bytes` of what AllocateZeroed gave and gives the rest
-/// back; returns where those bytes now are (the block may move), still to be
-/// freed with FreeZeroed. Never fails: a block that cannot shrink stays whole.
-void* ShrinkZeroed(void* p, std::size_t bytes);
+/// Keeps the first `bytes` of a mapped block from AllocateZeroed and gives
+/// the pages after them back; p stays where it is, to be freed with
+/// FreeZeroed. A block from malloc, or one the kernel will not cut, stays whole.
+void ShrinkZeroed(void* p, std::size_t bytes);
 /// Where `bytes` at the end of p's block would start as a block of their own
 /// (see SplitZeroed), or null when p's block was not mapped or that block
 /// would not lie wholly after p's first `inUse` bytes.

@@ -19,6 +19,16 @@
 #include <string>
 #include <vector>
 
+// PLANET_ASAN: built with AddressSanitizer, which reserves terabytes of
+// address space and under which the filter maps no block.
+#if defined(__SANITIZE_ADDRESS__)
+#define PLANET_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PLANET_ASAN 1
+#endif
+#endif
+
 namespace tangent_test
 {
 inline int& Failures()

@@ -3,7 +3,7 @@
 // to the bit: every mesh and option here is run with every block from malloc
 // (the output in arrays of its own), then with every block mapped in small
 // pages and in huge pages (the output over the buffer, the binormals cut from
-// its end), on 1 and 2 threads, and every output array and point is compared
+// its end), on 1, 2 and 4 threads, and every output array and point is compared
 // byte for byte. The meshes are large enough for the parallel rounds of
 // RewriteInPlace (over 65536 points) and small enough for a block with no room
 // for the binormals (a dozen points); the rounds themselves are checked
@@ -27,14 +27,6 @@
 #include <cstring>
 #include <string>
 #include <vector>
-
-#if defined(__SANITIZE_ADDRESS__)
-#define PLANET_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define PLANET_ASAN 1
-#endif
-#endif
 
 using namespace tangent_test;
 

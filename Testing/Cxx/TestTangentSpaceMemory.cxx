@@ -17,14 +17,6 @@
 #include <cstdio>
 #include <fstream>
 
-#if defined(__SANITIZE_ADDRESS__)
-#define PLANET_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define PLANET_ASAN 1
-#endif
-#endif
-
 using namespace tangent_test;
 
 namespace
