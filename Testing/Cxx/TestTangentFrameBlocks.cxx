@@ -5,12 +5,16 @@
 // inputs, and for triangles that the fast path hands back to FrameOf (zero
 // area, zero uv determinant, NaN, infinities, 1e-200 and 1e+200 coordinates)
 // mixed into the same blocks as ordinary ones; 1e-30 and 1e+30 coordinates
-// stay on the vector path.
+// stay on the vector path. Then the whole filter: its output (tangents,
+// binormals, normals, every bit) with each vector width against the scalar
+// functions (lanes 1), on the same meshes, so the points' vector step
+// (PointFramesOf) is checked too.
 #include "PlanetFrameBuilder.h"
 #include "PlanetTriangleList.h"
 #include "TangentTestUtilities.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkTangentSpaceFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -22,6 +26,7 @@
 #include <iostream>
 #include <limits>
 #include <string>
+#include <vector>
 
 using namespace planetshading;
 using tangent_test::ScalePointsToDouble;
@@ -115,6 +120,29 @@ int CompareBlocks(const PT* p, const UT* uv, int uvStride, const NT* n, vtkIdTyp
   return mismatches;
 }
 
+/// The filter's output arrays, byte by byte, with `lanes` per vector.
+std::string FilterBytes(vtkPolyData* mesh, int weighting, int lanes)
+{
+  SetFrameBlockLanes(lanes);
+  vtkNew<vtkTangentSpaceFilter> f;
+  f->SetInputData(mesh);
+  f->SetWeighting(weighting);
+  f->GlobalWarningDisplayOff(); // the spoiled triangles are reported
+  f->Update();
+  std::string bytes;
+  for (const char* name : { "Tangents", "Binormals", "Normals" })
+  {
+    vtkDataArray* a = f->GetOutput()->GetPointData()->GetArray(name);
+    if (a)
+    {
+      bytes.append(static_cast<const char*>(a->GetVoidPointer(0)),
+                   a->GetNumberOfValues() * a->GetDataTypeSize());
+    }
+    bytes += '|';
+  }
+  return bytes;
+}
+
 template <typename T>
 const T* Pointer(vtkDataArray* a)
 {
@@ -190,6 +218,69 @@ int TestTangentFrameBlocks(int, char*[])
       check(mismatches == 0,
             lanes + "float sphere, " + weightings[w] + ": " + std::to_string(mismatches) + " of " +
               std::to_string(tris.Count) + " frames differ");
+    }
+  }
+
+  // The whole filter, every vector width against the scalar functions.
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> meshes;
+  for (double scale : { 1.0, 1e-30, 1e+30 })
+  {
+    char name[64];
+    std::snprintf(name, sizeof(name), "double sphere x %g", scale);
+    meshes.emplace_back(name, SpoiledSphere(scale));
+  }
+  // Sums (tangents of about 1e+150 and 1e-150: uv scaled against the points)
+  // and input normals (1e+-150, on a sphere whose normals are all usable, so
+  // that they are read, not repaired) beyond the points' fast range: those
+  // points take the scalar functions inside the vector blocks.
+  auto scaled = [](double points, double uv, double normals, bool spoiled = true)
+  {
+    auto mesh = SpoiledSphere(points);
+    if (!spoiled) // usable input normals everywhere: the points read them
+    {
+      mesh = TexturedSphere(48, 24);
+      ScalePointsToDouble(mesh, points);
+      vtkNew<vtkDoubleArray> n;
+      n->DeepCopy(mesh->GetPointData()->GetNormals());
+      mesh->GetPointData()->SetNormals(n);
+      vtkNew<vtkDoubleArray> t;
+      t->DeepCopy(mesh->GetPointData()->GetTCoords());
+      mesh->GetPointData()->SetTCoords(t);
+    }
+    for (auto* a : { mesh->GetPointData()->GetTCoords(), mesh->GetPointData()->GetNormals() })
+    {
+      const double by = a == mesh->GetPointData()->GetTCoords() ? uv : normals;
+      double* v = static_cast<double*>(a->GetVoidPointer(0));
+      for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+      {
+        v[i] *= by;
+      }
+    }
+    return mesh;
+  };
+  meshes.emplace_back("double sphere, points x 1e+60, uv x 1e-90", scaled(1e60, 1e-90, 1.0));
+  meshes.emplace_back("double sphere, points x 1e-60, uv x 1e+90", scaled(1e-60, 1e90, 1.0));
+  meshes.emplace_back("double sphere, normals x 1e-150", scaled(1.0, 1.0, 1e-150, false));
+  meshes.emplace_back("double sphere, normals x 1e+150", scaled(1.0, 1.0, 1e150, false));
+  meshes.emplace_back("float sphere", TexturedSphere(64, 32));
+  const char* weightings[3] = { "Uniform", "Area", "Angle" };
+  for (const auto& m : meshes)
+  {
+    for (int w = 0; w < 3; ++w)
+    {
+      const std::string scalar = FilterBytes(m.second, w, 1);
+      for (int requested : { 2, 4 })
+      {
+        SetFrameBlockLanes(requested);
+        if (FrameBlockLanes() != requested)
+        {
+          continue;
+        }
+        check(FilterBytes(m.second, w, requested) == scalar && scalar.size() > 3,
+              "filter output, " + m.first + ", " + weightings[w] + ", " +
+                std::to_string(requested) + " lanes: the same bytes as the scalar functions' (" +
+                std::to_string(scalar.size()) + ")");
+      }
     }
   }
   SetFrameBlockLanes(0);
