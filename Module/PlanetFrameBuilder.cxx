@@ -36,7 +36,7 @@ int FrameBlockLanes()
 #if defined(PLANET_HAS_PAIRS)
   if (RequestedLanes == 1)
   {
-    return 1; // the scalar functions, for the tests
+    return 1; // the scalar FrameOf, for the tests
   }
   return RequestedLanes != 2 && HasQuads() ? 4 : 2; // 4 asked for, or the processor's choice
 #else
@@ -204,113 +204,6 @@ __attribute__((target("avx2"))) void TangentSpaceBuilder<PT, UT, NT>::FramesOfBl
   vtkIdType first, TriangleFrame* frames) const
 {
   FramesOfLanes<Quad>(first, frames);
-}
-#endif
-#endif
-
-// The points' last step has, per point, two chains of a square root and a
-// division (the normal's, then the tangent's): PointFramesOfLanes runs them
-// for two or four points per vector, in the scalar functions' operations
-// (PlanetTangentMath.h), and leaves the lanes that need the scaled paths to
-// NormalOf and FinalTangent.
-template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::PointFramesOf(vtkIdType first, int count, dvec3* nv,
-                                                    dvec3* t) const
-{
-#if defined(PLANET_HAS_PAIRS)
-  if (count == kFrameBlock && BlockLanes > 1)
-  {
-#if defined(PLANET_HAS_QUADS)
-    if (BlockLanes == 4)
-    {
-      PointFramesOfBlockQuads(first, nv, t);
-      return;
-    }
-#endif
-    PointFramesOfLanes<Pair>(first, nv, t);
-    return;
-  }
-#endif
-  for (int i = 0; i < count; ++i)
-  {
-    nv[i] = NormalOf(first + i); // the last, partial block
-    if (t)
-    {
-      const Frame& f = F[first + i];
-      t[i] = FinalTangent(f.T, f.TanLength, nv[i]);
-    }
-  }
-}
-
-#if defined(PLANET_HAS_PAIRS)
-template <typename PT, typename UT, typename NT>
-template <typename V>
-PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::PointFramesOfLanes(vtkIdType first, dvec3* nv,
-                                                                       dvec3* t) const
-{
-  constexpr int L = LanesOf<V>();
-  const bool repairedNormals = N.size() > 0; // unit already
-  for (int i = 0; i < kFrameBlock; i += L)
-  {
-    const vtkIdType v0 = first + i;
-    Lanes3<V> n;
-    MaskOf<V> normalFast = MaskOf<V>{} == 0; // all set
-    if (repairedNormals)
-    {
-      for (int j = 0; j < L; ++j)
-      {
-        n.X[j] = N[v0 + j].x;
-        n.Y[j] = N[v0 + j].y;
-        n.Z[j] = N[v0 + j].z;
-      }
-    }
-    else
-    {
-      Lanes3<V> in;
-      for (int j = 0; j < L; ++j)
-      {
-        const NT* c = InN + 3 * SourceOf(v0 + j);
-        in.X[j] = double(c[0]);
-        in.Y[j] = double(c[1]);
-        in.Z[j] = double(c[2]);
-      }
-      n = SafeNormalizeLanes(in, normalFast);
-    }
-    for (int j = 0; j < L; ++j)
-    {
-      nv[i + j] = normalFast[j] ? dvec3(n.X[j], n.Y[j], n.Z[j]) : NormalOf(v0 + j);
-    }
-    if (!t)
-    {
-      continue;
-    }
-    Lanes3<V> sum;
-    V tanLength;
-    for (int j = 0; j < L; ++j)
-    {
-      const Frame& f = F[v0 + j];
-      sum.X[j] = f.T.x;
-      sum.Y[j] = f.T.y;
-      sum.Z[j] = f.T.z;
-      tanLength[j] = f.TanLength;
-    }
-    MaskOf<V> tangentFast;
-    const Lanes3<V> u = FinalTangentLanes(sum, tanLength, n, tangentFast);
-    for (int j = 0; j < L; ++j)
-    {
-      const Frame& f = F[v0 + j];
-      t[i + j] = normalFast[j] && tangentFast[j] ? dvec3(u.X[j], u.Y[j], u.Z[j])
-                                                 : FinalTangent(f.T, f.TanLength, nv[i + j]);
-    }
-  }
-}
-
-#if defined(PLANET_HAS_QUADS)
-template <typename PT, typename UT, typename NT>
-__attribute__((target("avx2"))) void TangentSpaceBuilder<PT, UT, NT>::PointFramesOfBlockQuads(
-  vtkIdType first, dvec3* nv, dvec3* t) const
-{
-  PointFramesOfLanes<Quad>(first, nv, t);
 }
 #endif
 #endif
@@ -542,16 +435,21 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
   RewriteInPlace(NumberOfOutputPoints(), sizeof(Frame), sizeof(dvec3),
                  [&](vtkIdType begin, vtkIdType end)
                  {
-                   // By blocks of points, in vectors (PointFramesOf).
+                   // By blocks of points, step by step: the square roots and
+                   // divisions of neighbouring points run side by side.
                    dvec3 nv[kFrameBlock], t[kFrameBlock];
                    for (vtkIdType first = begin; first < end; first += kFrameBlock)
                    {
                      const int count =
                        static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-                     PointFramesOf(first, count, nv, t);
+                     for (int i = 0; i < count; ++i)
+                     {
+                       nv[i] = NormalOf(first + i);
+                     }
                      for (int i = 0; i < count; ++i)
                      {
                        const Frame& f = F[first + i];
+                       t[i] = FinalTangent(f.T, f.TanLength, nv[i]);
                        Flags[first + i] |= (f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
                          ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
                          (t[i] == dvec3(0.0) ? TANGENT_MISSING : 0);
@@ -571,7 +469,6 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
   template void TangentSpaceBuilder<P, U, N>::FramesOf(vtkIdType, int, TriangleFrame*) const;      \
-  template void TangentSpaceBuilder<P, U, N>::PointFramesOf(vtkIdType, int, dvec3*, dvec3*) const; \
   template TangentSpaceBuilder<P, U, N>::RangeResult TangentSpaceBuilder<P, U, N>::SumRange(       \
     vtkIdType, vtkIdType);                                                                         \
   template void TangentSpaceBuilder<P, U, N>::Accumulate();                                        \

@@ -98,11 +98,11 @@ constexpr int kFrameBlock = 8;
 #define PLANET_HAS_QUADS 1 // FramesOf's four-lane AVX2 path, chosen at run time
 #endif
 
-/// How many triangles FramesOf (and points PointFramesOf) put in one vector:
-/// 4 where the processor has AVX2, else 2 (1 without vector extensions).
-/// SetFrameBlockLanes(1), (2) or (4) asks for one width (1: the scalar
-/// functions; 4 only where it runs), 0 for the processor's choice:
-/// TestTangentFrameBlocks checks the vector paths against the scalar ones.
+/// How many triangles FramesOf puts in one vector: 4 where the processor has
+/// AVX2, else 2 (1 without vector extensions). SetFrameBlockLanes(1), (2) or
+/// (4) asks for one width (1: FrameOf alone; 4 only where it runs), 0 for the
+/// processor's choice: TestTangentFrameBlocks checks the vector paths against
+/// FrameOf, block by block and in the whole filter's output.
 void SetFrameBlockLanes(int lanes);
 int FrameBlockLanes();
 
@@ -245,15 +245,6 @@ private:
   void FramesOfLanes(vtkIdType first, TriangleFrame* frames) const;
   void FramesOfBlockQuads(vtkIdType first,
                           TriangleFrame* frames) const; // FramesOfLanes<Quad>, AVX2
-  /// The unit normals nv (NormalOf) of points first .. first + count - 1
-  /// (count at most kFrameBlock) and, unless t is null, their unit tangents
-  /// t (FinalTangent of their sums): the same to the bit as point by point,
-  /// a whole block at a time in vectors (TestTangentFrameBlocks).
-  void PointFramesOf(vtkIdType first, int count, dvec3* nv, dvec3* t) const;
-  template <typename V>
-  void PointFramesOfLanes(vtkIdType first, dvec3* nv, dvec3* t) const;
-  void PointFramesOfBlockQuads(vtkIdType first, dvec3* nv,
-                               dvec3* t) const; // PointFramesOfLanes<Quad>, AVX2
   /// What SumRange finds for its points.
   struct RangeResult
   {

@@ -55,12 +55,16 @@ void TangentSpaceBuilder<PT, UT, NT>::WriteBinormalsAndNormals(float* binormals)
     0, NumberOfOutputPoints(),
     [&](vtkIdType begin, vtkIdType end)
     {
-      // By blocks of points: the normals in vectors (PointFramesOf).
+      // By blocks of points: the normals' square roots and
+      // divisions run side by side.
       dvec3 nv[kFrameBlock];
       for (vtkIdType first = begin; first < end; first += kFrameBlock)
       {
         const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-        PointFramesOf(first, count, nv, nullptr);
+        for (int i = 0; i < count; ++i)
+        {
+          nv[i] = NormalOf(first + i);
+        }
         for (int i = 0; i < count; ++i)
         {
           WritePoint(first + i, UnitTangent(first + i), nv[i], nullptr, binormals, Out.Normals);

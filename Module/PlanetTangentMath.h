@@ -221,52 +221,6 @@ PLANET_INLINE dvec3 FinalTangent(const dvec3& t, double tanLength, const dvec3& 
   const bool cancelled = !(std::sqrt(tt) > kParallelRelative * tanLength);
   return cancelled ? dvec3(0.0) : OrthogonalTangent(t, n);
 }
-
-#if defined(PLANET_HAS_PAIRS)
-/// Three coordinates per lane: one vector per axis.
-template <typename V>
-struct Lanes3
-{
-  V X, Y, Z;
-};
-
-/// glm::dot, lane by lane, in glm's order.
-template <typename V>
-PLANET_INLINE V DotLanes(const Lanes3<V>& a, const Lanes3<V>& b)
-{
-  return (a.X * b.X + a.Y * b.Y) + a.Z * b.Z;
-}
-
-/// SafeNormalize, lane by lane, the same to the bit where `fast` comes back
-/// set; the other lanes (magnitudes that need the scaled path, zero, NaN)
-/// are for the scalar function.
-template <typename V>
-PLANET_INLINE Lanes3<V> SafeNormalizeLanes(const Lanes3<V>& v, MaskOf<V>& fast)
-{
-  const V l2 = DotLanes(v, v);
-  fast = (l2 > 1e-280) & (l2 < 1e280);
-  const V inverse = 1.0 / Sqrt(fast ? l2 : Splat<V>(1.0));
-  return { v.X * inverse, v.Y * inverse, v.Z * inverse };
-}
-
-/// FinalTangent, lane by lane, the same to the bit where `fast` comes back
-/// set; the other lanes (extreme magnitudes) are for the scalar function.
-template <typename V>
-PLANET_INLINE Lanes3<V> FinalTangentLanes(const Lanes3<V>& t, const V& tanLength,
-                                          const Lanes3<V>& n, MaskOf<V>& fast)
-{
-  constexpr double r2 = kParallelRelative * kParallelRelative;
-  const V tt = DotLanes(t, t);
-  fast = (tt > 1e-280) & (tanLength < 1e140);
-  const V d = DotLanes(n, t);
-  const Lanes3<V> p{ t.X - d * n.X, t.Y - d * n.Y, t.Z - d * n.Z };
-  const V pp = DotLanes(p, p);
-  const MaskOf<V> kept = (tt > r2 * (tanLength * tanLength)) & (pp > r2 * tt);
-  const V inverse = 1.0 / Sqrt(kept ? pp : Splat<V>(1.0));
-  const V zero = Splat<V>(0.0);
-  return { kept ? p.X * inverse : zero, kept ? p.Y * inverse : zero, kept ? p.Z * inverse : zero };
-}
-#endif
 } // namespace planetshading
 
 #endif

@@ -6,9 +6,9 @@
 // area, zero uv determinant, NaN, infinities, 1e-200 and 1e+200 coordinates)
 // mixed into the same blocks as ordinary ones; 1e-30 and 1e+30 coordinates
 // stay on the vector path. Then the whole filter: its output (tangents,
-// binormals, normals, every bit) with each vector width against the scalar
-// functions (lanes 1), on the same meshes, so the points' vector step
-// (PointFramesOf) is checked too.
+// binormals, normals, every bit) with each vector width against FrameOf
+// alone (lanes 1), on the same meshes and on ones whose sums or normals
+// leave the usual range.
 #include "PlanetFrameBuilder.h"
 #include "PlanetTriangleList.h"
 #include "TangentTestUtilities.h"
@@ -221,7 +221,7 @@ int TestTangentFrameBlocks(int, char*[])
     }
   }
 
-  // The whole filter, every vector width against the scalar functions.
+  // The whole filter, every vector width against FrameOf alone.
   std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> meshes;
   for (double scale : { 1.0, 1e-30, 1e+30 })
   {
@@ -231,8 +231,7 @@ int TestTangentFrameBlocks(int, char*[])
   }
   // Sums (tangents of about 1e+150 and 1e-150: uv scaled against the points)
   // and input normals (1e+-150, on a sphere whose normals are all usable, so
-  // that they are read, not repaired) beyond the points' fast range: those
-  // points take the scalar functions inside the vector blocks.
+  // that they are read, not repaired) that need the scaled normalisations.
   auto scaled = [](double points, double uv, double normals, bool spoiled = true)
   {
     auto mesh = SpoiledSphere(points);
@@ -278,7 +277,7 @@ int TestTangentFrameBlocks(int, char*[])
         }
         check(FilterBytes(m.second, w, requested) == scalar && scalar.size() > 3,
               "filter output, " + m.first + ", " + weightings[w] + ", " +
-                std::to_string(requested) + " lanes: the same bytes as the scalar functions' (" +
+                std::to_string(requested) + " lanes: the same bytes as FrameOf's alone (" +
                 std::to_string(scalar.size()) + ")");
       }
     }
