@@ -49,12 +49,13 @@ vtk_module_add_module(PlanetShading::PlanetShading ${planetshading_force_static}
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereModel.cxx PlanetAtmosphereUniforms.cxx
                   PlanetCoincidentPoints.cxx PlanetDensityMap.cxx PlanetFrameBuilder.cxx
-                  PlanetFrameOutput.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx
+                  PlanetFrameOutput.cxx PlanetLayerArray.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx
                   PlanetMirrorSplit.cxx PlanetSeamCutter.cxx PlanetSeamWeld.cxx
                   PlanetTangentRepair.cxx PlanetTriangleList.cxx PlanetZeroedMemory.cxx
   PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereModel.h PlanetAtmosphereUniforms.h
                   PlanetCoincidentPoints.h PlanetDensityMap.h PlanetFrameBuilder.h
-                  PlanetLayerPack.h PlanetLayerShading.h PlanetSeamCutter.h PlanetTangentMath.h
+                  PlanetLayerArray.h PlanetLayerPack.h PlanetLayerShading.h PlanetSeamCutter.h
+                  PlanetTangentMath.h
                   PlanetTriangleList.h PlanetVertexModel.h PlanetZeroedMemory.h)
 
 # sqrt() as one instruction in the tangent maths (errno is never read).

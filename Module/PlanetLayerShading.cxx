@@ -2,6 +2,7 @@
 
 #include "PlanetAtmosphereUniforms.h"
 #include "PlanetDensityMap.h"
+#include "PlanetLayerArray.h"
 #include "PlanetLayerPack.h"
 
 #include "vtkActor.h"
@@ -13,6 +14,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkPlanetAtmosphere.h"
 #include "vtkPointData.h"
@@ -255,6 +257,7 @@ struct LayerShading::Packs
 {
   LayerPack Day, Clouds, Night;
   DensityMap Shadow;
+  LayerArray DayNight;
 };
 
 LayerShading::LayerShading()
@@ -353,6 +356,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
 
   this->UpdatePacks(settings->GetPackLayers(), textures);
   this->UpdateShadowMap(settings, textures);
+  this->UpdateDayNight(settings, prop, textures);
   if (this->PackedDay)
   {
     waterInDayAlpha = true; // the water mask now rides in the day texture's alpha
@@ -394,6 +398,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
   c->SetShadowDensityInNightAlpha(this->PackedNight != nullptr);
   c->SetSphericalTextureCoordinates(spherical);
   c->SetAtmosphere(settings->GetAtmosphere() != nullptr);
+  c->SetDayNightInOneRead(this->DayNightArray);
 
   // On spherical coordinates the normal map uses the sphere's own frame.
   const bool frames = used[Layers::NORMAL_MAP] && !spherical;
@@ -468,6 +473,29 @@ void LayerShading::UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textur
 }
 
 //------------------------------------------------------------------------------
+void LayerShading::UpdateDayNight(vtkPlanetMapper* settings, vtkProperty* prop,
+                                  vtkTexture* textures[])
+{
+  const bool* used = this->LayerUsed;
+  const double* ambient = prop->GetAmbientColor();
+  const bool lightsNightSide =
+    prop->GetAmbient() > 0.0 && (ambient[0] > 0.0 || ambient[1] > 0.0 || ambient[2] > 0.0);
+  // VTK declares the texture coordinates only when it binds a texture of
+  // its own: another layer must stay in its list.
+  const bool otherTexture =
+    used[Layers::CLOUDS] || this->ShadowMap || (used[Layers::SPECULAR_MASK] && !this->PackedDay);
+  std::string why;
+  this->DayNightArray = settings->GetPackLayers() && used[Layers::DAY] && used[Layers::NIGHT] &&
+    !used[Layers::NORMAL_MAP] && !this->PackedNight && !lightsNightSide && otherTexture &&
+    this->Packed->DayNight.Update(this->PackedDay ? this->PackedDay : textures[Layers::DAY],
+                                  textures[Layers::NIGHT], why);
+  if (!this->DayNightArray)
+  {
+    this->Packed->DayNight.Release(); // no copy of the layers left on the GPU
+  }
+}
+
+//------------------------------------------------------------------------------
 std::string LayerShading::UsedLayerNames() const
 {
   std::string names;
@@ -485,6 +513,10 @@ std::string LayerShading::UsedLayerNames() const
 //------------------------------------------------------------------------------
 void LayerShading::RenderPacks(vtkRenderer* renderer)
 {
+  this->DayNightUnit = this->DayNightArray
+    ? this->Packed->DayNight.Render(
+        static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow()))
+    : -1;
   for (vtkTexture* pack :
        { this->PackedDay, this->PackedClouds, this->PackedNight, this->ShadowMap })
   {
@@ -497,6 +529,10 @@ void LayerShading::RenderPacks(vtkRenderer* renderer)
 
 void LayerShading::PostRenderPacks(vtkRenderer* renderer)
 {
+  if (this->DayNightArray)
+  {
+    this->Packed->DayNight.PostRender();
+  }
   for (vtkTexture* pack :
        { this->PackedDay, this->PackedClouds, this->PackedNight, this->ShadowMap })
   {
@@ -544,6 +580,16 @@ void LayerShading::FilterTextures(std::vector<std::pair<vtkTexture*, std::string
   if (this->ShadowMap)
   {
     textures.emplace_back(this->ShadowMap, "planetShadowMap");
+  }
+  if (this->DayNightArray)
+  {
+    // Both are in the array (planetDayNight), which is this class's to bind.
+    const std::string day = vtkPlanetMapper::GetTextureName(Layers::DAY);
+    const std::string night = vtkPlanetMapper::GetTextureName(Layers::NIGHT);
+    textures.erase(std::remove_if(textures.begin(), textures.end(),
+                                  [&](const std::pair<vtkTexture*, std::string>& t)
+                                  { return t.second == day || t.second == night; }),
+                   textures.end());
   }
 }
 
@@ -675,6 +721,10 @@ bool LayerShading::ProgramCompiles(std::map<vtkShader::Type, vtkShader*>& shader
 void LayerShading::SetUniforms(vtkShaderProgram* program, vtkPlanetMapper* settings,
                                vtkRenderer* ren, vtkActor* act)
 {
+  if (program->IsUniformUsed("planetDayNight"))
+  {
+    program->SetUniformi("planetDayNight", this->DayNightUnit);
+  }
   if (program->IsUniformUsed("planetNightGain"))
   {
     program->SetUniformf("planetNightGain", static_cast<float>(settings->GetNightLightGain()));
@@ -714,6 +764,7 @@ void LayerShading::ReleaseGraphicsResources(vtkWindow* window)
   this->Packed->Clouds.ReleaseGraphicsResources(window);
   this->Packed->Night.ReleaseGraphicsResources(window);
   this->Packed->Shadow.ReleaseGraphicsResources(window);
+  this->Packed->DayNight.ReleaseGraphicsResources(window);
 }
 
 std::string LayerShading::GetKey() const

@@ -122,6 +122,14 @@ private:
    * lights' read), else a one-channel map of its own.
    */
   void UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textures[]);
+  /**
+   * Whether the day colour and the city lights come from one array texture
+   * this render (vtkPlanetShaderComposer::SetDayNightInOneRead): packing on,
+   * both layers of one size and sampling, no normal map, no ambient light on
+   * the unlit side, and the night texture not holding the cloud shadows'
+   * density.
+   */
+  void UpdateDayNight(vtkPlanetMapper* settings, vtkProperty* property, vtkTexture* textures[]);
   std::string UsedLayerNames() const;
   bool ProgramCompiles(std::map<vtkShader::Type, vtkShader*>& shaders, const std::string& layers,
                        vtkObject* reporter);
@@ -132,6 +140,8 @@ private:
   vtkTexture* PackedClouds = nullptr;
   vtkTexture* ShadowMap = nullptr; // this render's shadow density (owned by Packed)
   vtkTexture* PackedNight = nullptr; // the city lights with the shadow density in alpha
+  bool DayNightArray = false;        // day and night in Packed's array this render
+  int DayNightUnit = -1;             // its texture unit while bound
   vtkNew<vtkPlanetShaderComposer> Composer;
   bool LayerUsed[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
   std::string LastWarning;

@@ -296,6 +296,18 @@ public:
    * ("cloud shadows(night alpha)" in the key). Where a 2x2 pixel block
    * straddles the terminator, that read's mip level is coarser; those pixels
    * get almost no light (TestPlanetLayerPacking measures them).
+   *
+   * Without that, the day and night layers go into one two-layer array
+   * texture when they have the same size and sampling (8-bit RGB or RGBA
+   * images), and each fragment reads one layer: the night where no light is
+   * above the geometric horizon, the day elsewhere ("night(day's read)" in
+   * the key). It is exact because the city lights are 0 wherever a light is
+   * above the horizon, and the day colour gets no light where none is: so it
+   * is taken only without an ambient term (the property's Ambient or
+   * AmbientColor 0, VTK's default) and without a normal map, and when
+   * another layer (clouds, a water mask of its own) keeps a texture of VTK's.
+   * On llvmpipe this takes a quarter or more off the full Earth's frame
+   * (docs/benchmarks.md).
    */
   void SetPackLayers(bool pack);
   bool GetPackLayers() const { return this->PackLayers; }

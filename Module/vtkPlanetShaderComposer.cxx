@@ -174,6 +174,10 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   {
     code += Section(planet_night, "FSDec");
   }
+  if (this->ReadsDayNightTogether())
+  {
+    code += Section(planet_day, "FSDecDayNight");
+  }
   if (this->UsesModelPosition())
   {
     code += Section(planet_model_position, "FSDec");
@@ -270,9 +274,18 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
     }
   }
   const bool waterInDay = this->UsesGlint() && !this->SpecularMaskLayer;
-  code += !this->DayLayer ? Section(planet_lighting, "FSDefaultAlbedo")
-    : waterInDay          ? Section(planet_day, "FSImplWithWater")
-                          : Section(planet_day, "FSImpl");
+  const bool dayNight = this->ReadsDayNightTogether();
+  if (dayNight)
+  {
+    code += Section(planet_day, "FSImplDayNight") +
+      (waterInDay ? Section(planet_day, "FSWaterFromDayNight") : std::string());
+  }
+  else
+  {
+    code += !this->DayLayer ? Section(planet_lighting, "FSDefaultAlbedo")
+      : waterInDay          ? Section(planet_day, "FSImplWithWater")
+                            : Section(planet_day, "FSImpl");
+  }
   if (this->DecodesDay())
   {
     code += Section(planet_day, "FSDecode");
@@ -286,7 +299,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   if (this->NightLayer)
   {
     code += Section(planet_night, "FSImpl") +
-      Section(planet_night, this->ShadowsInNightRead() ? "FSReadWithShadow" : "FSRead");
+      Section(planet_night,
+              dayNight                       ? "FSReadWithDay"
+                : this->ShadowsInNightRead() ? "FSReadWithShadow"
+                                             : "FSRead");
     if (this->DecodesNight())
     {
       code += Section(planet_night, "FSDecode");
@@ -328,7 +344,10 @@ std::string vtkPlanetShaderComposer::GetKey() const
   };
   // "~" marks a layer whose sRGB values the shader decodes.
   add(this->DayLayer, this->DecodesDay() ? "day~" : "day");
-  add(this->NightLayer, this->DecodesNight() ? "night~" : "night");
+  add(this->NightLayer,
+      this->DecodesNight()              ? "night~"
+        : this->ReadsDayNightTogether() ? "night(day's read)"
+                                        : "night");
   add(this->CloudLayer,
       this->CloudMaskLayer                               ? "clouds(mask)"
         : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "clouds(alpha)"

@@ -158,6 +158,23 @@ public:
 
   ///@{
   /**
+   * The day colour and the city lights in one read: the 2D array texture
+   * "planetDayNight" (layer 0 the day image, 1 the night image) instead of
+   * two textures. Each fragment reads one layer: the night where no light is
+   * above the geometric horizon, the day elsewhere. It is exact when the
+   * unlit side shows no day colour (the ambient term 0, which the caller
+   * ensures) and no normal map lights it, since the city lights' weight is 0
+   * wherever a light is above the horizon: taken only with both layers on,
+   * both decoded by the GPU, no normal map, and the cloud shadows' density
+   * not in the night read. Default off.
+   */
+  vtkSetMacro(DayNightInOneRead, bool);
+  vtkGetMacro(DayNightInOneRead, bool);
+  vtkBooleanMacro(DayNightInOneRead, bool);
+  ///@}
+
+  ///@{
+  /**
    * The atmosphere's aerial perspective (needs light: the sun is light 0):
    * light 0 reaches the ground through the air, and the surface is seen
    * through it (colour T + S, then exposure and tone curve). Default off.
@@ -234,6 +251,7 @@ protected:
   bool GlintFromDayAlpha = false;
   bool SphericalTextureCoordinates = false;
   bool Atmosphere = false;
+  bool DayNightInOneRead = false;
 
 private:
   vtkPlanetShaderComposer(const vtkPlanetShaderComposer&) = delete;
@@ -280,6 +298,12 @@ private:
   {
     return this->UsesCloudShadows() && this->ShadowDensityInNightAlpha && this->NightLayer &&
       !this->DecodesNight() && !this->UsesNormalMap();
+  }
+  // Day and night from one array texture (SetDayNightInOneRead).
+  bool ReadsDayNightTogether() const
+  {
+    return this->DayNightInOneRead && this->DayLayer && this->NightLayer && !this->DecodesDay() &&
+      !this->DecodesNight() && !this->UsesNormalMap() && !this->ShadowsInNightRead();
   }
   // Per layer: is it on, and does the shader decode its sRGB values?
   bool DecodesDay() const { return this->DayLayer && this->DecodeDayInShader; }

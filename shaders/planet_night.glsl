@@ -13,6 +13,9 @@ uniform float planetTwilightWidth;
 //@section FSReadWithShadow
   // read with light 0's cloud shadow (planet_cloud_shadows.glsl, FSPerLightShadowFromNight)
   vec3 planetNightLights = planetNightTexel.rgb;
+//@section FSReadWithDay
+  // read with the day colour (planet_day.glsl, FSImplDayNight)
+  vec3 planetNightLights = planetDayNightTexel.rgb;
 //@section FSDecode
   planetNightLights = planetSRGBToLinear(planetNightLights); // texture not 8-bit
 //@section FSComposite

@@ -322,6 +322,17 @@ int main(int argc, char* argv[])
       return m;
     };
   };
+  // An ambient term lights the day colour on the unlit side too, so day and
+  // night cannot share one read there: the previous session's three-read
+  // layout, with the same shader otherwise.
+  auto withAmbient = [&](Options options)
+  {
+    return [&, options](vtkActor* a) -> vtkSmartPointer<vtkMapper>
+    {
+      a->GetProperty()->SetAmbient(0.02);
+      return planet(earth, true, options)(a);
+    };
+  };
   const Options glintFromAlpha = [](vtkPlanetMapper* m) { m->SetGlintFromDayAlpha(true); };
   const Options lunarLambert = [](vtkPlanetMapper* m) { m->SetPhotometryToLunarLambert(); };
   const Options sphericalUV = [](vtkPlanetMapper* m) { m->SetSphericalTextureCoordinates(true); };
@@ -337,7 +348,8 @@ int main(int argc, char* argv[])
     { "vtkPlanetMapper day only", planet(dayLayer) },
     { "vtkPlanetMapper day + night", planet(dayNight) },
     { "vtkPlanetMapper day + night + clouds (no mask)", planet(dayNightClouds) },
-    { "vtkPlanetMapper full Earth (4 layers; the mask packed into the clouds' alpha)",
+    { "vtkPlanetMapper full Earth (4 layers; the mask in the clouds' alpha, day and night in one "
+      "array read)",
       planet(earth) },
     // Stellarium's Moon map stores green pointing down the image.
     { "vtkPlanetMapper Moon, normal-mapped", planet(moonLayers, false) },
@@ -369,6 +381,10 @@ int main(int argc, char* argv[])
       planet(earth, true, shadowsUnpacked) },
     { "bound: the lit side's reads (day, clouds + mask: 2 reads)", planet(litSide) },
     { "bound: the lit side's reads with cloud shadows (3 reads)", planet(litSide, true, shadows) },
+    { "full Earth, a faint ambient term (the day colour on the unlit side: day and night apart, "
+      "3 reads)",
+      withAmbient(Options()) },
+    { "full Earth + cloud shadows, a faint ambient term", withAmbient(shadows) },
   };
   enum
   {
@@ -391,7 +407,9 @@ int main(int argc, char* argv[])
     EARTH_CLAMPED_NIGHT,
     EARTH_SHADOWS_UNPACKED,
     LIT_SIDE,
-    LIT_SIDE_SHADOWS
+    LIT_SIDE_SHADOWS,
+    EARTH_AMBIENT,
+    EARTH_AMBIENT_SHADOWS
   };
 
   std::printf(
@@ -502,7 +520,11 @@ int main(int argc, char* argv[])
   ratio("full Earth unpacked (4 reads) / stock", EARTH_UNPACKED, STOCK, "");
   ratio("reference: full Earth shader with 4x2 textures / stock", TINY_EARTH, STOCK, "");
   ratio("Moon / VTK built-in normal mapping", MOON, VTK_NORMAL_MAPPING, "<= 1.2");
+  ratio("full Earth, faint ambient (day and night apart: 3 reads) / stock", EARTH_AMBIENT, STOCK,
+        "");
   ratio("cloud shadows / full Earth", EARTH_SHADOWS, EARTH, "<= 1.2");
+  ratio("cloud shadows / full Earth of 3 reads (faint ambient; shadows there too)",
+        EARTH_AMBIENT_SHADOWS, EARTH_AMBIENT, "");
   ratio("cloud shadows, density map of its own / the same Earth without them", EARTH_SHADOWS_MAP,
         EARTH_CLAMPED_NIGHT, "");
   ratio("bound: the lit side's 2 reads / stock (a full Earth of fewer reads)", LIT_SIDE, STOCK, "");

@@ -8,6 +8,7 @@
 // its own alpha) stay separate.
 #include "PlanetTestScene.h"
 
+#include "vtkImageShrink3D.h"
 #include "vtkUnsignedShortArray.h"
 
 namespace
@@ -33,15 +34,15 @@ struct Earth : planet_test::Scene
     Mask->DeepCopy(Clouds);
     SetLayer(vtkPlanetMapper::DAY, Day);
     SetLayer(vtkPlanetMapper::SPECULAR_MASK, Water);
-    SetLayer(vtkPlanetMapper::NIGHT,
-             planet_test::ReadImage(argc, argv, "Textures/earth_night.jpg"));
+    Night = planet_test::ReadImage(argc, argv, "Textures/earth_night.jpg");
+    SetLayer(vtkPlanetMapper::NIGHT, Night);
     SetLayer(vtkPlanetMapper::CLOUDS, Clouds);
     SetLayer(vtkPlanetMapper::CLOUD_MASK, Mask);
     Actor->GetProperty()->SetSpecular(0.0);
     LookFrom(-20, -5);
     SunFrom(-30, 0);
   }
-  vtkSmartPointer<vtkImageData> Day, Water, Clouds, Mask;
+  vtkSmartPointer<vtkImageData> Day, Water, Night, Clouds, Mask;
 
   vtkSmartPointer<vtkImageData> Draw(bool pack)
   {
@@ -54,7 +55,7 @@ struct Earth : planet_test::Scene
 int TestPlanetLayerPacking(int argc, char* argv[])
 {
   Earth earth(argc, argv);
-  if (!earth.Day || !earth.Water || !earth.Clouds)
+  if (!earth.Day || !earth.Water || !earth.Night || !earth.Clouds)
   {
     return EXIT_FAILURE;
   }
@@ -94,7 +95,64 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   Expect(planet_test::MaxDifference(changed, changedUnpacked, 1) <= 1,
          "the repacked mask draws as the unpacked one");
 
-  // 3. The cloud shadows, packed: their density rides in the night texture's
+  // 3. The day colour and the city lights in one array texture (packed,
+  //    without cloud shadows): each fragment reads the day layer where the
+  //    sun is above the horizon, the night layer elsewhere; the terminator
+  //    crosses the disc with city lights beyond it. The same pixels as the
+  //    unpacked Earth's (two textures), everywhere, the band included (the
+  //    layer is chosen per fragment, the mip level from the coordinates).
+  earth.SunFrom(70, 0);
+  auto dayNightUnpacked = earth.Draw(false);
+  auto dayNight = earth.Draw(true);
+  const std::string dayNightKey = earth.Mapper->GetLayerKey();
+  const int worstDayNight = planet_test::MaxDifference(dayNight, dayNightUnpacked, 1);
+  std::cout << "  day and night: " << dayNightKey << ": largest difference " << worstDayNight
+            << " levels\n";
+  Expect(Has(dayNightKey, "night(day's read)"), "packed: day and night in one read");
+  Expect(worstDayNight <= 1, "day and night in one read = two textures, within 1 level");
+  earth.Mapper->SetNightLightGain(0.0);
+  Expect(planet_test::MaxDifference(earth.Draw(true), dayNight, 8) > 8,
+         "the city lights show beyond the terminator (the array's night layer)");
+  earth.Mapper->SetNightLightGain(1.0);
+  // A night image changed after the first render: its northern half dark.
+  vtkImageData* nightImage = earth.Night;
+  auto* lights = static_cast<unsigned char*>(nightImage->GetScalarPointer());
+  int nightDims[3];
+  nightImage->GetDimensions(nightDims);
+  const int rowBytes = nightDims[0] * nightImage->GetNumberOfScalarComponents();
+  const std::vector<unsigned char> savedLights(lights, lights + rowBytes * nightDims[1]);
+  std::fill(lights + rowBytes * (nightDims[1] / 2), lights + rowBytes * nightDims[1], 0);
+  nightImage->Modified();
+  auto darkNorth = earth.Draw(true);
+  auto darkNorthUnpacked = earth.Draw(false);
+  Expect(planet_test::MaxDifference(darkNorth, dayNight, 8) > 8,
+         "changing the night image after the first render changes the picture");
+  Expect(planet_test::MaxDifference(darkNorth, darkNorthUnpacked, 1) <= 1,
+         "the re-uploaded array draws as the two textures");
+  std::copy(savedLights.begin(), savedLights.end(), lights);
+  nightImage->Modified();
+  // An ambient term lights the day colour on the unlit side: two reads there.
+  earth.Actor->GetProperty()->SetAmbient(0.05);
+  auto ambientPacked = earth.Draw(true);
+  const std::string ambientKey = earth.Mapper->GetLayerKey();
+  Expect(!Has(ambientKey, "day's read") &&
+           planet_test::MaxDifference(ambientPacked, earth.Draw(false), 1) <= 1,
+         "an ambient term: day and night in textures of their own, as unpacked");
+  earth.Actor->GetProperty()->SetAmbient(0.0);
+  // A night image of another size cannot share the day's array.
+  vtkNew<vtkImageShrink3D> half;
+  half->SetInputData(nightImage);
+  half->SetShrinkFactors(2, 2, 1);
+  half->Update();
+  earth.SetLayer(vtkPlanetMapper::NIGHT, half->GetOutput());
+  earth.Draw(true);
+  Expect(!Has(earth.Mapper->GetLayerKey(), "day's read"),
+         "a night image of another size: day and night separate");
+  earth.SetLayer(vtkPlanetMapper::NIGHT, nightImage);
+  Expect(Has((earth.Draw(true), earth.Mapper->GetLayerKey()), "day's read"),
+         "the same size again: one read");
+
+  // 4. The cloud shadows, packed: their density rides in the night texture's
   //    alpha, and light 0's shadow shares the city lights' read (at the
   //    shadow caster on the lit side, at the point itself beyond). They draw
   //    as the shadows read from the mask (unpacked) within 1 level, except in
@@ -102,7 +160,6 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   //    unlit pixels: there the read's mip level follows the jump between the
   //    two coordinates. The sun is placed so that the terminator crosses the
   //    disc, with city lights beyond it.
-  earth.SunFrom(70, 0);
   auto noShadows = earth.Draw(true);
   earth.Mapper->SetCloudShadowStrength(0.8);
   auto shadowsUnpacked = earth.Draw(false);
@@ -210,7 +267,7 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   earth.Mapper->SetCloudShadowStrength(0.0);
   earth.SunFrom(-30, 0);
 
-  // 4. What cannot be packed without loss stays separate.
+  // 5. What cannot be packed without loss stays separate.
   auto smallMask =
     planet_test::MakeImage(512, 256, 1, [](double, double, unsigned char* p) { p[0] = 200; });
   earth.SetLayer(vtkPlanetMapper::CLOUD_MASK, smallMask);

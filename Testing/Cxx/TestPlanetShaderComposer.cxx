@@ -252,6 +252,62 @@ int TestPlanetShaderComposer(int, char*[])
            "cloud shadows without clouds: no code");
   }
 
+  // The day colour and the city lights in one array texture: one read, the
+  // layer by the side of the horizon; not with a normal map, undecoded
+  // layers or the cloud shadows' density in the night read; off: as before.
+  {
+    vtkNew<vtkPlanetShaderComposer> c;
+    c->DayLayerOn();
+    c->NightLayerOn();
+    c->CloudLayerOn();
+    c->SetLightComplexity(2);
+    c->SetNumberOfLights(2);
+    const std::string separate = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+    c->DayNightInOneReadOn();
+    const std::string together = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+    Expect(Count(together,
+                 "texture(planetDayNight, vec3(planetTexCoord, planetSunFacing > 0.0 "
+                 "? 0.0 : 1.0))") == 1 &&
+             Has(together, "uniform sampler2DArray planetDayNight;") &&
+             !Has(together, "planetDay,") && !Has(together, "texture(planetNight") &&
+             Has(together, "planetNightLights = planetDayNightTexel.rgb;") &&
+             Has(c->GetKey(), "night(day's read)"),
+           "day and night in one read: one array texture, no 2D reads of either");
+    Expect(together.find("planetSunFacing = max(planetSunFacing, dot(planetNg, planetLightVC1))") <
+             together.find("texture(planetDayNight"),
+           "the layer is chosen after every light's elevation is known");
+    c->GlintFromDayAlphaOn();
+    Expect(Has(c->GetFragmentImplementation(), "float planetWater = planetDayNightTexel.a;"),
+           "the glint's water mask from the day layer's alpha");
+    c->GlintFromDayAlphaOff();
+    c->NormalMapLayerOn();
+    Expect(!Has(c->GetFragmentImplementation(), "planetDayNight") &&
+             !Has(c->GetKey(), "day's read"),
+           "with a normal map (the unlit side can be lit): two reads");
+    c->NormalMapLayerOff();
+    c->DecodeNightInShaderOn();
+    Expect(!Has(c->GetFragmentImplementation(), "planetDayNight"),
+           "a layer the shader decodes: two reads");
+    c->DecodeNightInShaderOff();
+    c->CloudShadowsOn();
+    c->ShadowDensityInNightAlphaOn();
+    Expect(!Has(c->GetFragmentImplementation(), "planetDayNight"),
+           "the cloud shadows' density in the night read: that read stays the night's");
+    c->ShadowDensityInNightAlphaOff();
+    c->ShadowDensityMapOn();
+    Expect(Has(c->GetFragmentImplementation(), "texture(planetDayNight"),
+           "the cloud shadows from a map of their own: day and night still in one read");
+    c->CloudShadowsOff();
+    c->ShadowDensityMapOff();
+    c->DayNightInOneReadOff();
+    Expect(c->GetFragmentDeclarations() + c->GetFragmentImplementation() == separate,
+           "the flag off: the code as before");
+    c->NightLayerOff();
+    c->DayNightInOneReadOn();
+    Expect(!Has(c->GetFragmentImplementation(), "planetDayNight"),
+           "no night layer: nothing to share");
+  }
+
   // Spherical texture coordinates: from the model-space position, and the
   // normal map on the sphere's own frame, with no tangent attributes.
   {

@@ -1,0 +1,233 @@
+#include "PlanetLayerArray.h"
+
+#include "PlanetLayerPack.h" // EightBitScalars, SameSampling, ChangedAt
+
+#include "vtkImageData.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkTexture.h"
+#include "vtkUnsignedCharArray.h"
+
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace planetshading
+{
+namespace
+{
+/// The image's 8-bit RGB or RGBA scalars, else null.
+vtkUnsignedCharArray* ColourScalars(vtkTexture* texture)
+{
+  vtkUnsignedCharArray* s = EightBitScalars(texture ? texture->GetInput() : nullptr);
+  const int n = s ? s->GetNumberOfComponents() : 0;
+  return n == 3 || n == 4 ? s : nullptr;
+}
+
+int Components(vtkTexture* texture)
+{
+  return ColourScalars(texture)->GetNumberOfComponents();
+}
+} // namespace
+
+LayerArray::~LayerArray()
+{
+  this->ReleaseGraphicsResources(this->Window); // while its window lives
+}
+
+//------------------------------------------------------------------------------
+bool LayerArray::Update(vtkTexture* first, vtkTexture* second, std::string& why)
+{
+  int d0[3] = { 0, 0, 0 }, d1[3] = { 0, 0, 0 };
+  if (!ColourScalars(first) || !ColourScalars(second))
+  {
+    why = "an image is not 8-bit RGB or RGBA";
+  }
+  else
+  {
+    first->GetInput()->GetDimensions(d0);
+    second->GetInput()->GetDimensions(d1);
+    why = !std::equal(d0, d0 + 3, d1) ? "the sizes differ"
+      : d0[2] != 1                    ? "the images are not 2D"
+      : !SameSampling(first, second)  ? "the textures are sampled differently"
+      : first->GetUseSRGBColorSpace() != second->GetUseSRGBColorSpace()
+      ? "one texture is sRGB, the other not"
+      : "";
+  }
+  if (!why.empty())
+  {
+    this->First = this->Second = nullptr;
+    return false;
+  }
+  if (first != this->First || second != this->Second)
+  {
+    this->First = first;
+    this->Second = second;
+    this->UploadedAt = 0;
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool LayerArray::IsStale() const
+{
+  return this->UploadedAt == 0 || ChangedAt(this->First) > this->UploadedAt ||
+    ChangedAt(this->Second) > this->UploadedAt;
+}
+
+//------------------------------------------------------------------------------
+int LayerArray::Render(vtkOpenGLRenderWindow* window)
+{
+  if (!this->First || !this->Second)
+  {
+    return -1;
+  }
+  if (window != this->Window)
+  {
+    this->ReleaseGraphicsResources(this->Window);
+    this->Handle = 0; // (the old window gone: its context took the texture)
+    this->UploadedAt = 0;
+    this->Window = window;
+  }
+  if (this->Handle && window->GetContextCreationTime() > this->UploadTime)
+  {
+    this->Handle = 0; // a new context: the old one took the texture with it
+    this->UploadedAt = 0;
+  }
+  if (!this->Handle || this->IsStale())
+  {
+    this->Upload(window);
+  }
+  this->Object->Activate();
+  return this->Object->GetTextureUnit();
+}
+
+void LayerArray::PostRender()
+{
+  if (this->Handle)
+  {
+    this->Object->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void LayerArray::Upload(vtkOpenGLRenderWindow* window)
+{
+  // Both layers in the wider format: an RGB layer next to an RGBA one gets
+  // an opaque alpha (the shader reads no alpha from it).
+  const int components = std::max(Components(this->First), Components(this->Second));
+  int dims[3];
+  this->First->GetInput()->GetDimensions(dims);
+  const std::size_t texels = static_cast<std::size_t>(dims[0]) * dims[1];
+  this->Pixels.assign(2 * texels * components, 255);
+  vtkTexture* layers[2] = { this->First, this->Second };
+  for (int layer = 0; layer < 2; ++layer)
+  {
+    vtkUnsignedCharArray* s = ColourScalars(layers[layer]);
+    const int n = s->GetNumberOfComponents();
+    const unsigned char* from = s->GetPointer(0);
+    unsigned char* to = this->Pixels.data() + layer * texels * components;
+    if (n == components)
+    {
+      std::memcpy(to, from, texels * components);
+      continue;
+    }
+    for (std::size_t i = 0; i < texels; ++i)
+    {
+      std::memcpy(to + i * components, from + i * n, n);
+    }
+  }
+
+  if (!this->Handle)
+  {
+    window->MakeCurrent();
+    glGenTextures(1, &this->Handle);
+    this->Object->SetContext(window);
+    this->Object->AssignToExistingTexture(this->Handle, GL_TEXTURE_2D_ARRAY);
+  }
+  this->Object->Activate(); // a unit of VTK's, the array bound to it
+  vtkOpenGLState* state = window->GetState();
+  GLint alignment = 4;
+  glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  const bool srgb = this->First->GetUseSRGBColorSpace();
+  const GLint internal =
+    components == 4 ? (srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : (srgb ? GL_SRGB8 : GL_RGB8);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, internal, dims[0], dims[1], 2, 0,
+               components == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, this->Pixels.data());
+  state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
+  this->SetSampling();
+  const int levels = static_cast<int>(std::floor(std::log2(std::max(dims[0], dims[1])))) + 1;
+  if (this->First->GetInterpolate() && this->First->GetMipmap() && levels > 1)
+  {
+    glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  }
+  this->Object->Deactivate();
+  this->Pixels.clear();
+  this->Pixels.shrink_to_fit(); // the GPU holds them now
+  this->UploadedAt = std::max(ChangedAt(this->First), ChangedAt(this->Second));
+  this->UploadTime.Modified();
+}
+
+//------------------------------------------------------------------------------
+// As vtkOpenGLTexture sets a 2D texture's sampling from its vtkTexture.
+void LayerArray::SetSampling()
+{
+  vtkTexture* t = this->First;
+  vtkTextureObject* o = this->Object;
+  int dims[3];
+  t->GetInput()->GetDimensions(dims);
+  const int levels = static_cast<int>(std::floor(std::log2(std::max(dims[0], dims[1])))) + 1;
+  if (t->GetInterpolate())
+  {
+    o->SetMagnificationFilter(vtkTextureObject::Linear);
+    if (t->GetMipmap() && levels > 1)
+    {
+      o->SetMinificationFilter(vtkTextureObject::LinearMipmapLinear);
+      o->SetMaxLevel(levels - 1);
+      o->SetMaximumAnisotropicFiltering(t->GetMaximumAnisotropicFiltering());
+    }
+    else
+    {
+      o->SetMinificationFilter(vtkTextureObject::Linear);
+    }
+  }
+  else
+  {
+    o->SetMinificationFilter(vtkTextureObject::Nearest);
+    o->SetMagnificationFilter(vtkTextureObject::Nearest);
+  }
+  // vtkTexture's wrap modes are vtkTextureObject's, value for value.
+  o->SetWrapS(t->GetWrap());
+  o->SetWrapT(t->GetWrap());
+  o->SetWrapR(t->GetWrap());
+  o->SetBorderColor(t->GetBorderColor());
+  o->SendParameters();
+}
+
+//------------------------------------------------------------------------------
+void LayerArray::Release()
+{
+  this->ReleaseGraphicsResources(this->Window);
+  this->First = this->Second = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void LayerArray::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (!window || window != this->Window.GetPointer())
+  {
+    return; // another window's resources, or none: the array lives in its own
+  }
+  if (this->Handle)
+  {
+    this->Object->ReleaseGraphicsResources(window); // frees its unit, not the texture
+    static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
+    glDeleteTextures(1, &this->Handle);
+  }
+  this->Handle = 0;
+  this->UploadedAt = 0;
+}
+} // namespace planetshading

@@ -1,0 +1,70 @@
+// Two colour layers of one size in one 2D array texture, so that the shader
+// reads one texture where each fragment shows only one of them: the day
+// colour on the lit side, the city lights on the other
+// (vtkPlanetShaderComposer::SetDayNightInOneRead). A private unit of the
+// module.
+//
+// On a software rasteriser a mipmapped texture read costs about a quarter of
+// a plain textured frame whatever the texture's size, so a read saved is a
+// quarter of a frame. The array holds the two images' pixels as they are,
+// sampled as the first layer's texture is (VTK 9.1's vtkTexture makes only 2D
+// and cube textures, so the array is made here with the same filters, mipmaps
+// and wrapping as vtkOpenGLTexture gives a 2D texture); it is remade when
+// either image changes (its MTime or its texture's).
+#ifndef PlanetLayerArray_h
+#define PlanetLayerArray_h
+
+#include "vtkNew.h"
+#include "vtkTextureObject.h"
+#include "vtkTimeStamp.h"
+#include "vtkType.h"
+#include "vtkWeakPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkOpenGLRenderWindow;
+class vtkTexture;
+class vtkWindow;
+
+namespace planetshading
+{
+class LayerArray
+{
+public:
+  LayerArray() = default;
+  ~LayerArray();
+
+  /**
+   * Takes `first` and `second` (textures with their images) as the array's
+   * layers 0 and 1; false, with the reason in `why`, when they cannot share
+   * one without loss: images that are not 8-bit RGB or RGBA, sizes that
+   * differ, or textures sampled differently.
+   */
+  bool Update(vtkTexture* first, vtkTexture* second, std::string& why);
+
+  /// Uploads the layers where they changed, and binds the array to a free
+  /// texture unit of `window`: the unit for the sampler, -1 on failure.
+  int Render(vtkOpenGLRenderWindow* window);
+  void PostRender();
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+  /// Frees the array and forgets its layers (when a render does not use it).
+  void Release();
+
+private:
+  bool IsStale() const;
+  void Upload(vtkOpenGLRenderWindow* window);
+  void SetSampling();
+
+  vtkWeakPointer<vtkTexture> First, Second;
+  vtkMTimeType UploadedAt = 0; // the sources' newest change at the upload
+  vtkTimeStamp UploadTime;     // against the context's creation
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
+  vtkNew<vtkTextureObject> Object; // binds the array as VTK binds its textures
+  unsigned int Handle = 0;
+  std::vector<unsigned char> Pixels;
+};
+} // namespace planetshading
+
+#endif
