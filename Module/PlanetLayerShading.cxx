@@ -480,13 +480,9 @@ void LayerShading::UpdateDayNight(vtkPlanetMapper* settings, vtkProperty* prop,
   const double* ambient = prop->GetAmbientColor();
   const bool lightsNightSide =
     prop->GetAmbient() > 0.0 && (ambient[0] > 0.0 || ambient[1] > 0.0 || ambient[2] > 0.0);
-  // VTK declares the texture coordinates only when it binds a texture of
-  // its own: another layer must stay in its list.
-  const bool otherTexture =
-    used[Layers::CLOUDS] || this->ShadowMap || (used[Layers::SPECULAR_MASK] && !this->PackedDay);
   std::string why;
   this->DayNightArray = settings->GetPackLayers() && used[Layers::DAY] && used[Layers::NIGHT] &&
-    !used[Layers::NORMAL_MAP] && !this->PackedNight && !lightsNightSide && otherTexture &&
+    !used[Layers::NORMAL_MAP] && !this->PackedNight && !lightsNightSide &&
     this->Packed->DayNight.Update(this->PackedDay ? this->PackedDay : textures[Layers::DAY],
                                   textures[Layers::NIGHT], why);
   if (!this->DayNightArray)
@@ -645,6 +641,19 @@ void LayerShading::ReplaceShaderValues(
     ok = Insert(vs, "//VTK::Light::Dec", vsDec, true, layers, reporter);
   }
   vtkPass(shaders);
+  // VTK 9.1 passes the mesh's texture coordinates on only for textures of
+  // its own; with day and night in our array and no other layer it binds
+  // none, and the layers declare them themselves (the buffers hold them).
+  vtkShader* gs = shaders[vtkShader::Geometry];
+  if (ok && fragmentCode.find("tcoordVCVSOutput") != std::string::npos &&
+      vs->GetSource().find("tcoordVCVSOutput") == std::string::npos &&
+      (!gs || gs->GetSource().empty()))
+  {
+    ok = Insert(vs, "//VTK::TCoord::Dec", "in vec2 tcoord;\nout vec2 tcoordVCVSOutput;", true,
+                layers, reporter) &&
+      Insert(vs, "//VTK::TCoord::Impl", "  tcoordVCVSOutput = tcoord;", true, layers, reporter) &&
+      Insert(fs, "//VTK::TCoord::Dec", "in vec2 tcoordVCVSOutput;", true, layers, reporter);
+  }
   // After it: our shading replaces VTK's lighting result.
   if (ok)
   {

@@ -304,9 +304,8 @@ public:
    * the key). It is exact because the city lights are 0 wherever a light is
    * above the horizon, and the day colour gets no light where none is: so it
    * is taken only without an ambient term (the property's Ambient or
-   * AmbientColor 0, VTK's default) and without a normal map, and when
-   * another layer (clouds, a water mask of its own) keeps a texture of VTK's.
-   * On llvmpipe this takes a quarter or more off the full Earth's frame
+   * AmbientColor 0, VTK's default) and without a normal map. On llvmpipe
+   * this takes a fifth or more off the full Earth's frame
    * (docs/benchmarks.md).
    */
   void SetPackLayers(bool pack);

@@ -49,6 +49,18 @@ struct Earth : planet_test::Scene
     Mapper->SetPackLayers(pack);
     return Capture();
   }
+
+  /// After a source image changed: the packed picture differs from the one
+  /// `before` it and is the unpacked one. Returns the packed picture.
+  vtkSmartPointer<vtkImageData> ExpectRedrawn(vtkImageData* before, const std::string& changed,
+                                              const std::string& redrawn)
+  {
+    auto after = Draw(true);
+    auto unpacked = Draw(false);
+    Expect(planet_test::MaxDifference(after, before, 8) > 8, changed);
+    Expect(planet_test::MaxDifference(after, unpacked, 1) <= 1, redrawn);
+    return after;
+  }
 };
 } // namespace
 
@@ -88,12 +100,8 @@ int TestPlanetLayerPacking(int argc, char* argv[])
     std::fill(m + j * dims[0], m + (j + 1) * dims[0], 0);
   }
   earth.Mask->Modified();
-  auto changed = earth.Draw(true);
-  auto changedUnpacked = earth.Draw(false);
-  Expect(planet_test::MaxDifference(changed, packed, 8) > 8,
-         "changing the mask image after the first render changes the picture");
-  Expect(planet_test::MaxDifference(changed, changedUnpacked, 1) <= 1,
-         "the repacked mask draws as the unpacked one");
+  earth.ExpectRedrawn(packed, "changing the mask image after the first render changes the picture",
+                      "the repacked mask draws as the unpacked one");
 
   // 3. The day colour and the city lights in one array texture (packed,
   //    without cloud shadows): each fragment reads the day layer where the
@@ -123,12 +131,9 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   const std::vector<unsigned char> savedLights(lights, lights + rowBytes * nightDims[1]);
   std::fill(lights + rowBytes * (nightDims[1] / 2), lights + rowBytes * nightDims[1], 0);
   nightImage->Modified();
-  auto darkNorth = earth.Draw(true);
-  auto darkNorthUnpacked = earth.Draw(false);
-  Expect(planet_test::MaxDifference(darkNorth, dayNight, 8) > 8,
-         "changing the night image after the first render changes the picture");
-  Expect(planet_test::MaxDifference(darkNorth, darkNorthUnpacked, 1) <= 1,
-         "the re-uploaded array draws as the two textures");
+  earth.ExpectRedrawn(dayNight,
+                      "changing the night image after the first render changes the picture",
+                      "the re-uploaded array draws as the two textures");
   std::copy(savedLights.begin(), savedLights.end(), lights);
   nightImage->Modified();
   // An ambient term lights the day colour on the unlit side: two reads there.
@@ -151,6 +156,20 @@ int TestPlanetLayerPacking(int argc, char* argv[])
   earth.SetLayer(vtkPlanetMapper::NIGHT, nightImage);
   Expect(Has((earth.Draw(true), earth.Mapper->GetLayerKey()), "day's read"),
          "the same size again: one read");
+  // Day and night alone: VTK binds no texture of its own then, and the
+  // layers pass the texture coordinates on themselves.
+  earth.SetLayer(vtkPlanetMapper::CLOUDS, nullptr);
+  earth.SetLayer(vtkPlanetMapper::CLOUD_MASK, nullptr);
+  earth.SetLayer(vtkPlanetMapper::SPECULAR_MASK, nullptr);
+  auto aloneUnpacked = earth.Draw(false);
+  auto alone = earth.Draw(true);
+  Expect(earth.Mapper->GetLayerKey() == "day+night(day's read)|lights 3x1" &&
+           planet_test::MaxDifference(alone, aloneUnpacked, 1) <= 1 &&
+           planet_test::MaxDifference(alone, dayNight, 8) > 8,
+         "day and night alone: one read, as the two textures draw them");
+  earth.SetLayer(vtkPlanetMapper::SPECULAR_MASK, earth.Water);
+  earth.SetLayer(vtkPlanetMapper::CLOUDS, earth.Clouds);
+  earth.SetLayer(vtkPlanetMapper::CLOUD_MASK, earth.Mask);
 
   // 4. The cloud shadows, packed: their density rides in the night texture's
   //    alpha, and light 0's shadow shares the city lights' read (at the

@@ -43,19 +43,28 @@ bool SameFrame(const TriangleFrame& a, const TriangleFrame& b)
     a.State == b.State;
 }
 
-/// A 48x24 sphere in double precision, with every 23rd triangle's first
-/// corner spoiled one way or another among its ordinary neighbours.
-vtkSmartPointer<vtkPolyData> SpoiledSphere(double scale)
+/// A 48x24 sphere in double precision (points scaled by `scale`).
+vtkSmartPointer<vtkPolyData> DoubleSphere(double scale)
 {
   auto mesh = TexturedSphere(48, 24);
   ScalePointsToDouble(mesh, scale);
-  vtkPoints* points = mesh->GetPoints();
   vtkNew<vtkDoubleArray> uv;
   uv->DeepCopy(mesh->GetPointData()->GetTCoords());
   mesh->GetPointData()->SetTCoords(uv);
   vtkNew<vtkDoubleArray> normals;
   normals->DeepCopy(mesh->GetPointData()->GetNormals());
   mesh->GetPointData()->SetNormals(normals);
+  return mesh;
+}
+
+/// The same with every 23rd triangle's first corner spoiled one way or
+/// another among its ordinary neighbours.
+vtkSmartPointer<vtkPolyData> SpoiledSphere(double scale)
+{
+  auto mesh = DoubleSphere(scale);
+  vtkPoints* points = mesh->GetPoints();
+  vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   vtkIdType npts;
@@ -234,18 +243,8 @@ int TestTangentFrameBlocks(int, char*[])
   // that they are read, not repaired) that need the scaled normalisations.
   auto scaled = [](double points, double uv, double normals, bool spoiled = true)
   {
-    auto mesh = SpoiledSphere(points);
-    if (!spoiled) // usable input normals everywhere: the points read them
-    {
-      mesh = TexturedSphere(48, 24);
-      ScalePointsToDouble(mesh, points);
-      vtkNew<vtkDoubleArray> n;
-      n->DeepCopy(mesh->GetPointData()->GetNormals());
-      mesh->GetPointData()->SetNormals(n);
-      vtkNew<vtkDoubleArray> t;
-      t->DeepCopy(mesh->GetPointData()->GetTCoords());
-      mesh->GetPointData()->SetTCoords(t);
-    }
+    // Unspoiled: usable input normals everywhere, so that they are read.
+    auto mesh = spoiled ? SpoiledSphere(points) : DoubleSphere(points);
     for (auto* a : { mesh->GetPointData()->GetTCoords(), mesh->GetPointData()->GetNormals() })
     {
       const double by = a == mesh->GetPointData()->GetTCoords() ? uv : normals;
