@@ -146,8 +146,9 @@ void LayerArray::Upload(vtkOpenGLRenderWindow* window)
     glGenTextures(1, &this->Handle);
     this->Object->SetContext(window);
     this->Object->AssignToExistingTexture(this->Handle, GL_TEXTURE_2D_ARRAY);
+    this->Object->AutoParametersOff(); // SetSampling sends them
   }
-  this->Object->Activate(); // a unit of VTK's, the array bound to it
+  this->Object->Activate(); // a unit of VTK's, the array bound to it (no checks of VTK's)
   vtkOpenGLState* state = window->GetState();
   GLint alignment = 4;
   glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
@@ -158,12 +159,7 @@ void LayerArray::Upload(vtkOpenGLRenderWindow* window)
   glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, internal, dims[0], dims[1], 2, 0,
                components == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, this->Pixels.data());
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
-  this->SetSampling();
-  const int levels = static_cast<int>(std::floor(std::log2(std::max(dims[0], dims[1])))) + 1;
-  if (this->First->GetInterpolate() && this->First->GetMipmap() && levels > 1)
-  {
-    glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
-  }
+  this->SetSampling(static_cast<int>(std::floor(std::log2(std::max(dims[0], dims[1])))) + 1);
   this->Object->Deactivate();
   this->Pixels.clear();
   this->Pixels.shrink_to_fit(); // the GPU holds them now
@@ -172,39 +168,43 @@ void LayerArray::Upload(vtkOpenGLRenderWindow* window)
 }
 
 //------------------------------------------------------------------------------
-// As vtkOpenGLTexture sets a 2D texture's sampling from its vtkTexture.
-void LayerArray::SetSampling()
+// The parameters vtkOpenGLTexture gives a 2D texture from its vtkTexture, as
+// vtkTextureObject::SendParameters sends them, set here directly: VTK's
+// texture object knows no array target (its checks abort on one in builds
+// with assertions, such as ParaView's).
+void LayerArray::SetSampling(int levels)
 {
   vtkTexture* t = this->First;
-  vtkTextureObject* o = this->Object;
-  int dims[3];
-  t->GetInput()->GetDimensions(dims);
-  const int levels = static_cast<int>(std::floor(std::log2(std::max(dims[0], dims[1])))) + 1;
-  if (t->GetInterpolate())
+  const bool mipmaps = t->GetInterpolate() && t->GetMipmap() && levels > 1;
+  const GLint magnification = t->GetInterpolate() ? GL_LINEAR : GL_NEAREST;
+  const GLint minification =
+    mipmaps ? GL_LINEAR_MIPMAP_LINEAR : (t->GetInterpolate() ? GL_LINEAR : GL_NEAREST);
+  // vtkTexture's wrap modes, in the order of its enumeration.
+  const GLint wraps[] = { GL_CLAMP_TO_EDGE, GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_BORDER };
+  const GLint wrap = wraps[std::min(std::max(t->GetWrap(), 0), 3)];
+  const GLenum target = GL_TEXTURE_2D_ARRAY;
+  glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
+  glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
+  glTexParameteri(target, GL_TEXTURE_WRAP_R, wrap);
+  glTexParameteri(target, GL_TEXTURE_MIN_FILTER, minification);
+  glTexParameteri(target, GL_TEXTURE_MAG_FILTER, magnification);
+  glTexParameterfv(target, GL_TEXTURE_BORDER_COLOR, t->GetBorderColor());
+  glTexParameteri(target, GL_TEXTURE_COMPARE_MODE, GL_NONE);
+  if (GLEW_EXT_texture_filter_anisotropic)
   {
-    o->SetMagnificationFilter(vtkTextureObject::Linear);
-    if (t->GetMipmap() && levels > 1)
-    {
-      o->SetMinificationFilter(vtkTextureObject::LinearMipmapLinear);
-      o->SetMaxLevel(levels - 1);
-      o->SetMaximumAnisotropicFiltering(t->GetMaximumAnisotropicFiltering());
-    }
-    else
-    {
-      o->SetMinificationFilter(vtkTextureObject::Linear);
-    }
+    float most = 1.0f;
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY_EXT, &most);
+    const float asked = mipmaps ? t->GetMaximumAnisotropicFiltering() : 1.0f;
+    glTexParameterf(target, GL_TEXTURE_MAX_ANISOTROPY_EXT, std::min(asked, most));
   }
-  else
+  glTexParameterf(target, GL_TEXTURE_MIN_LOD, -1000.0f);
+  glTexParameterf(target, GL_TEXTURE_MAX_LOD, 1000.0f);
+  glTexParameteri(target, GL_TEXTURE_BASE_LEVEL, 0);
+  glTexParameteri(target, GL_TEXTURE_MAX_LEVEL, mipmaps ? levels - 1 : 1000);
+  if (mipmaps)
   {
-    o->SetMinificationFilter(vtkTextureObject::Nearest);
-    o->SetMagnificationFilter(vtkTextureObject::Nearest);
+    glGenerateMipmap(target);
   }
-  // vtkTexture's wrap modes are vtkTextureObject's, value for value.
-  o->SetWrapS(t->GetWrap());
-  o->SetWrapT(t->GetWrap());
-  o->SetWrapR(t->GetWrap());
-  o->SetBorderColor(t->GetBorderColor());
-  o->SendParameters();
 }
 
 //------------------------------------------------------------------------------

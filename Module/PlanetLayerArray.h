@@ -55,13 +55,13 @@ public:
 private:
   bool IsStale() const;
   void Upload(vtkOpenGLRenderWindow* window);
-  void SetSampling();
+  void SetSampling(int levels);
 
   vtkWeakPointer<vtkTexture> First, Second;
   vtkMTimeType UploadedAt = 0; // the sources' newest change at the upload
   vtkTimeStamp UploadTime;     // against the context's creation
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
-  vtkNew<vtkTextureObject> Object; // binds the array as VTK binds its textures
+  vtkNew<vtkTextureObject> Object; // binds the array to a unit as VTK binds its textures
   unsigned int Handle = 0;
   std::vector<unsigned char> Pixels;
 };

@@ -324,7 +324,7 @@ void CompileFailure()
   }
   t += errors->GetErrorMessage();
   const std::size_t ours =
-    t.find("The fragment shader for the layers day+night|lights 3x1 does not compile");
+    t.find("The fragment shader for the layers day+night(day's read)|lights 3x1 does not compile");
   Expect(ours != std::string::npos, "the error names the layer set");
   Expect(ours != std::string::npos && t.find("undefinedThing", ours) != std::string::npos &&
            t.find("(", ours) != std::string::npos,
