@@ -481,6 +481,18 @@ int main(int argc, char* argv[])
       std::fflush(stdout);
     }
   }
+  // What each variant's shader reads (the layer key), to tell the paths apart.
+  std::printf("\n| variant | layer key |\n|---|---|\n");
+  for (std::size_t v = 0; v < variants.size(); ++v)
+  {
+    auto* pm = vtkPlanetMapper::SafeDownCast(mappers[v]);
+    std::string key = pm ? pm->GetLayerKey() : "(VTK's)";
+    for (std::size_t at = key.find('|'); at != std::string::npos; at = key.find('|', at + 2))
+    {
+      key.replace(at, 1, "\\|"); // a Markdown table cell
+    }
+    std::printf("| %s | %s |\n", variants[v].Name, key.c_str());
+  }
   // Shader compile time per variant, without uploads: a second light changes
   // every variant's shader source (VTK and this mapper emit code per light),
   // so the first frame after adding it compiles a new program; the rest of
