@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <vector>
 
 namespace planetshading
 {
@@ -49,9 +50,14 @@ bool LayerArray::Update(vtkTexture* first, vtkTexture* second, std::string& why)
   {
     first->GetInput()->GetDimensions(d0);
     second->GetInput()->GetDimensions(d1);
-    why = !std::equal(d0, d0 + 3, d1) ? "the sizes differ"
-      : d0[2] != 1                    ? "the images are not 2D"
-      : !SameSampling(first, second)  ? "the textures are sampled differently"
+    // Update runs in a render, its context current. VTK resamples a 2D
+    // texture beyond the largest size; the array would fail.
+    GLint largest = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
+    why = !std::equal(d0, d0 + 3, d1)    ? "the sizes differ"
+      : d0[2] != 1                       ? "the images are not 2D"
+      : std::max(d0[0], d0[1]) > largest ? "the images exceed GL_MAX_TEXTURE_SIZE"
+      : !SameSampling(first, second)     ? "the textures are sampled differently"
       : first->GetUseSRGBColorSpace() != second->GetUseSRGBColorSpace()
       ? "one texture is sRGB, the other not"
       : "";
@@ -115,31 +121,6 @@ void LayerArray::PostRender()
 //------------------------------------------------------------------------------
 void LayerArray::Upload(vtkOpenGLRenderWindow* window)
 {
-  // Both layers in the wider format: an RGB layer next to an RGBA one gets
-  // an opaque alpha (the shader reads no alpha from it).
-  const int components = std::max(Components(this->First), Components(this->Second));
-  int dims[3];
-  this->First->GetInput()->GetDimensions(dims);
-  const std::size_t texels = static_cast<std::size_t>(dims[0]) * dims[1];
-  this->Pixels.assign(2 * texels * components, 255);
-  vtkTexture* layers[2] = { this->First, this->Second };
-  for (int layer = 0; layer < 2; ++layer)
-  {
-    vtkUnsignedCharArray* s = ColourScalars(layers[layer]);
-    const int n = s->GetNumberOfComponents();
-    const unsigned char* from = s->GetPointer(0);
-    unsigned char* to = this->Pixels.data() + layer * texels * components;
-    if (n == components)
-    {
-      std::memcpy(to, from, texels * components);
-      continue;
-    }
-    for (std::size_t i = 0; i < texels; ++i)
-    {
-      std::memcpy(to + i * components, from + i * n, n);
-    }
-  }
-
   if (!this->Handle)
   {
     window->MakeCurrent();
@@ -149,20 +130,45 @@ void LayerArray::Upload(vtkOpenGLRenderWindow* window)
     this->Object->AutoParametersOff(); // SetSampling sends them
   }
   this->Object->Activate(); // a unit of VTK's, the array bound to it (no checks of VTK's)
+  // Both layers in the wider format: an RGB layer next to an RGBA one gets
+  // an opaque alpha (the shader reads no alpha from it).
+  const int components = std::max(Components(this->First), Components(this->Second));
+  const GLenum format = components == 4 ? GL_RGBA : GL_RGB;
+  const bool srgb = this->First->GetUseSRGBColorSpace();
+  const GLint internal =
+    components == 4 ? (srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : (srgb ? GL_SRGB8 : GL_RGB8);
+  int dims[3];
+  this->First->GetInput()->GetDimensions(dims);
   vtkOpenGLState* state = window->GetState();
   GLint alignment = 4;
   glGetIntegerv(GL_UNPACK_ALIGNMENT, &alignment);
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  const bool srgb = this->First->GetUseSRGBColorSpace();
-  const GLint internal =
-    components == 4 ? (srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8) : (srgb ? GL_SRGB8 : GL_RGB8);
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, internal, dims[0], dims[1], 2, 0,
-               components == 4 ? GL_RGBA : GL_RGB, GL_UNSIGNED_BYTE, this->Pixels.data());
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, internal, dims[0], dims[1], 2, 0, format, GL_UNSIGNED_BYTE,
+               nullptr);
+  const std::size_t texels = static_cast<std::size_t>(dims[0]) * dims[1];
+  vtkTexture* layers[2] = { this->First, this->Second };
+  for (int layer = 0; layer < 2; ++layer)
+  {
+    // The image's own pixels where the formats agree; else a widened copy.
+    vtkUnsignedCharArray* scalars = ColourScalars(layers[layer]);
+    const int n = scalars->GetNumberOfComponents();
+    const unsigned char* pixels = scalars->GetPointer(0);
+    std::vector<unsigned char> widened;
+    if (n != components)
+    {
+      widened.assign(texels * components, 255);
+      for (std::size_t i = 0; i < texels; ++i)
+      {
+        std::memcpy(&widened[i * components], pixels + i * n, n);
+      }
+      pixels = widened.data();
+    }
+    glTexSubImage3D(GL_TEXTURE_2D_ARRAY, 0, 0, 0, layer, dims[0], dims[1], 1, format,
+                    GL_UNSIGNED_BYTE, pixels);
+  }
   state->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, alignment);
   this->SetSampling(static_cast<int>(std::floor(std::log2(std::max(dims[0], dims[1])))) + 1);
   this->Object->Deactivate();
-  this->Pixels.clear();
-  this->Pixels.shrink_to_fit(); // the GPU holds them now
   this->UploadedAt = std::max(ChangedAt(this->First), ChangedAt(this->Second));
   this->UploadTime.Modified();
 }

@@ -21,7 +21,6 @@
 #include "vtkWeakPointer.h"
 
 #include <string>
-#include <vector>
 
 class vtkOpenGLRenderWindow;
 class vtkTexture;
@@ -39,7 +38,8 @@ public:
    * Takes `first` and `second` (textures with their images) as the array's
    * layers 0 and 1; false, with the reason in `why`, when they cannot share
    * one without loss: images that are not 8-bit RGB or RGBA, sizes that
-   * differ, or textures sampled differently.
+   * differ or exceed GL_MAX_TEXTURE_SIZE (VTK resamples those), or textures
+   * sampled differently. Called in a render (it asks the current context).
    */
   bool Update(vtkTexture* first, vtkTexture* second, std::string& why);
 
@@ -63,7 +63,6 @@ private:
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
   vtkNew<vtkTextureObject> Object; // binds the array to a unit as VTK binds its textures
   unsigned int Handle = 0;
-  std::vector<unsigned char> Pixels;
 };
 } // namespace planetshading
 

@@ -81,6 +81,15 @@ void HugeTexture()
   auto image = s.Capture();
   Expect(PixelNear(image, 80, 80, 200, 100, 50, 3),
          "a texture wider than GL_MAX_TEXTURE_SIZE is drawn (resampled), not black");
+  // Day and night that wide cannot share one array texture: two textures,
+  // which VTK resamples, rather than an array the GPU refuses.
+  s.SetLayer(vtkPlanetMapper::NIGHT,
+             MakeImage(maxSize + 64, 4, 3,
+                       [](double, double, unsigned char* p) { p[0] = p[1] = p[2] = 255; }));
+  image = s.Capture();
+  Expect(s.Mapper->GetLayerKey().find("day's read") == std::string::npos &&
+           PixelNear(image, 80, 80, 200, 100, 50, 3),
+         "day and night wider than GL_MAX_TEXTURE_SIZE: two textures (resampled), not black");
 }
 
 void MaskChannels()
