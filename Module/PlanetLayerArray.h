@@ -4,13 +4,13 @@
 // (vtkPlanetShaderComposer::SetDayNightInOneRead). A private unit of the
 // module.
 //
-// On a software rasteriser a mipmapped texture read costs about a quarter of
-// a plain textured frame whatever the texture's size, so a read saved is a
-// quarter of a frame. The array holds the two images' pixels as they are,
-// sampled as the first layer's texture is (VTK 9.1's vtkTexture makes only 2D
-// and cube textures, so the array is made here with the same filters, mipmaps
-// and wrapping as vtkOpenGLTexture gives a 2D texture); it is remade when
-// either image changes (its MTime or its texture's).
+// On a software rasteriser the frame follows the number of texture reads,
+// whatever the textures' sizes (docs/benchmarks.md, tenth session), so a
+// read saved is a large part of a frame. The array holds the two images'
+// pixels as they are, sampled as the first layer's texture is (VTK 9.1's
+// vtkTexture makes only 2D and cube textures, so the array is made here with
+// the filters, mipmaps and wrapping vtkOpenGLTexture gives a 2D texture); it
+// is remade when either image changes (its MTime or its texture's).
 #ifndef PlanetLayerArray_h
 #define PlanetLayerArray_h
 
