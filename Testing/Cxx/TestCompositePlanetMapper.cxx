@@ -1,7 +1,8 @@
 // vtkCompositePlanetMapper: a multiblock of planet pieces draws the pixels of
 // vtkPlanetMapper on the whole mesh (within 1 level) with every layer (day,
 // night, clouds, water glint, a normal map on the blocks' own tangent frames,
-// cloud shadows), a single vtkPolyData input too; the settings object's
+// cloud shadows) and with day and night in one array read, a single
+// vtkPolyData input too; the settings object's
 // parameters reach the blocks; block visibility hides a block; a block
 // without tangent frames turns the normal map off with one warning that
 // counts the blocks; a warning that two block groups give in one render is
@@ -128,7 +129,24 @@ int TestCompositePlanetMapper(int argc, char* argv[])
   Expect(planet_test::MaxDifference(dark, darkSingle, 1) <= 1, "... as it changes the single one");
   earth.Mapper->SetNightLightGain(1.5);
 
-  // 4. Block visibility: the hidden southern block leaves background.
+  // 4. Without the normal map and the cloud shadows, day and night share one
+  //    array texture: the blocks' helpers bind it as the single mapper does.
+  vtkSmartPointer<vtkTexture> relief = earth.Actor->GetProperty()->GetTexture(
+    vtkPlanetMapper::GetTextureName(vtkPlanetMapper::NORMAL_MAP));
+  vtkPlanetMapper::SetLayerTexture(earth.Actor->GetProperty(), vtkPlanetMapper::NORMAL_MAP,
+                                   nullptr);
+  earth.Mapper->SetCloudShadowStrength(0.0);
+  auto arraySingle = earth.DrawWith(earth.Mapper);
+  const std::string arrayKey = earth.Mapper->GetLayerKey();
+  auto arrayBlocks = earth.DrawWith(earth.Composite);
+  Expect(arrayKey.find("day's read") != std::string::npos &&
+           earth.Composite->GetLayerKey() == arrayKey &&
+           planet_test::MaxDifference(arrayBlocks, arraySingle, 1) <= 1,
+         "day and night in one read: 2 blocks = the single mapper, within 1 level");
+  vtkPlanetMapper::SetLayerTexture(earth.Actor->GetProperty(), vtkPlanetMapper::NORMAL_MAP, relief);
+  earth.Mapper->SetCloudShadowStrength(0.8);
+
+  // 5. Block visibility: the hidden southern block leaves background.
   vtkNew<vtkCompositeDataDisplayAttributes> attributes;
   earth.Composite->SetCompositeDataDisplayAttributes(attributes);
   earth.Composite->SetBlockVisibility(2, false); // flat index: root 0, blocks 1 and 2
@@ -142,7 +160,7 @@ int TestCompositePlanetMapper(int argc, char* argv[])
          "a hidden block is not drawn (background where the south was)");
   earth.Composite->RemoveBlockVisibilities();
 
-  // 5. A block without tangent frames: no normal map, one warning counting blocks.
+  // 6. A block without tangent frames: no normal map, one warning counting blocks.
   vtkNew<vtkPolyData> bare;
   bare->DeepCopy(earth.Blocks->GetBlock(1));
   bare->GetPointData()->RemoveArray("Tangents");
@@ -161,7 +179,7 @@ int TestCompositePlanetMapper(int argc, char* argv[])
   Expect(!earth.Composite->GetLayerUsed(vtkPlanetMapper::NORMAL_MAP),
          "the normal map is off on that block group");
 
-  // 6. Two block groups (VTK groups blocks by their arrays: one without
+  // 7. Two block groups (VTK groups blocks by their arrays: one without
   // normals) with the same warning, the atmosphere's radius check: once.
   vtkNew<vtkPolyData> noNormals;
   noNormals->DeepCopy(earth.Blocks->GetBlock(0));
@@ -186,7 +204,7 @@ int TestCompositePlanetMapper(int argc, char* argv[])
   Expect(radiusWarnings == 1, "a warning both groups give is reported once");
   earth.Mapper->SetAtmosphere(nullptr);
 
-  // 7. VTK shifts and scales the points it uploads (a composite's helpers
+  // 8. VTK shifts and scales the points it uploads (a composite's helpers
   // always do, over all their blocks; a lone mapper when the points lie far
   // from the origin for their size, as ParaView's pieces of a distributed
   // planet): the shaders' model positions undo it, so the atmosphere, which
@@ -210,7 +228,7 @@ int TestCompositePlanetMapper(int argc, char* argv[])
                         "(the atmosphere, within 1 level)");
   earth.Mapper->SetAtmosphere(nullptr);
 
-  // 8. vtkPlanetMapper's error for a composite input names this mapper.
+  // 9. vtkPlanetMapper's error for a composite input names this mapper.
   vtkNew<vtkPlanetMapper> wrong;
   wrong->SetInputDataObject(earth.Blocks);
   vtkNew<vtkTest::ErrorObserver> errors;
