@@ -39,30 +39,29 @@ LayerArray::~LayerArray()
 }
 
 //------------------------------------------------------------------------------
-bool LayerArray::Update(vtkTexture* first, vtkTexture* second, std::string& why)
+bool LayerArray::CanShare(vtkTexture* first, vtkTexture* second)
 {
-  int d0[3] = { 0, 0, 0 }, d1[3] = { 0, 0, 0 };
   if (!ColourScalars(first) || !ColourScalars(second))
   {
-    why = "an image is not 8-bit RGB or RGBA";
+    return false;
   }
-  else
+  int d0[3], d1[3];
+  first->GetInput()->GetDimensions(d0);
+  second->GetInput()->GetDimensions(d1);
+  if (!this->LargestSize)
   {
-    first->GetInput()->GetDimensions(d0);
-    second->GetInput()->GetDimensions(d1);
-    // Update runs in a render, its context current. VTK resamples a 2D
-    // texture beyond the largest size; the array would fail.
-    GLint largest = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &largest);
-    why = !std::equal(d0, d0 + 3, d1)    ? "the sizes differ"
-      : d0[2] != 1                       ? "the images are not 2D"
-      : std::max(d0[0], d0[1]) > largest ? "the images exceed GL_MAX_TEXTURE_SIZE"
-      : !SameSampling(first, second)     ? "the textures are sampled differently"
-      : first->GetUseSRGBColorSpace() != second->GetUseSRGBColorSpace()
-      ? "one texture is sRGB, the other not"
-      : "";
+    // Asked once: Update runs in a render, its context current.
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &this->LargestSize);
   }
-  if (!why.empty())
+  // VTK resamples a 2D texture beyond the largest size; the array would fail.
+  return std::equal(d0, d0 + 3, d1) && d0[2] == 1 && std::max(d0[0], d0[1]) <= this->LargestSize &&
+    SameSampling(first, second) && first->GetUseSRGBColorSpace() == second->GetUseSRGBColorSpace();
+}
+
+//------------------------------------------------------------------------------
+bool LayerArray::Update(vtkTexture* first, vtkTexture* second)
+{
+  if (!this->CanShare(first, second))
   {
     this->First = this->Second = nullptr;
     return false;

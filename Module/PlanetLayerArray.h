@@ -20,8 +20,6 @@
 #include "vtkType.h"
 #include "vtkWeakPointer.h"
 
-#include <string>
-
 class vtkOpenGLRenderWindow;
 class vtkTexture;
 class vtkWindow;
@@ -36,12 +34,12 @@ public:
 
   /**
    * Takes `first` and `second` (textures with their images) as the array's
-   * layers 0 and 1; false, with the reason in `why`, when they cannot share
-   * one without loss: images that are not 8-bit RGB or RGBA, sizes that
-   * differ or exceed GL_MAX_TEXTURE_SIZE (VTK resamples those), or textures
-   * sampled differently. Called in a render (it asks the current context).
+   * layers 0 and 1; false when they cannot share one without loss: images
+   * that are not 8-bit RGB or RGBA, sizes that differ or exceed
+   * GL_MAX_TEXTURE_SIZE (VTK resamples those), or textures sampled
+   * differently. Called in a render (the context's limit is asked once).
    */
-  bool Update(vtkTexture* first, vtkTexture* second, std::string& why);
+  bool Update(vtkTexture* first, vtkTexture* second);
 
   /// Uploads the layers where they changed, and binds the array to a free
   /// texture unit of `window`: the unit for the sampler, -1 on failure.
@@ -53,6 +51,7 @@ public:
   void Release();
 
 private:
+  bool CanShare(vtkTexture* first, vtkTexture* second);
   bool IsStale() const;
   void Upload(vtkOpenGLRenderWindow* window);
   void SetSampling(int levels);
@@ -63,6 +62,7 @@ private:
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
   vtkNew<vtkTextureObject> Object; // binds the array to a unit as VTK binds its textures
   unsigned int Handle = 0;
+  int LargestSize = 0; // GL_MAX_TEXTURE_SIZE, once asked
 };
 } // namespace planetshading
 

@@ -480,11 +480,10 @@ void LayerShading::UpdateDayNight(vtkPlanetMapper* settings, vtkProperty* prop,
   const double* ambient = prop->GetAmbientColor();
   const bool lightsNightSide =
     prop->GetAmbient() > 0.0 && (ambient[0] > 0.0 || ambient[1] > 0.0 || ambient[2] > 0.0);
-  std::string why;
   this->DayNightArray = settings->GetPackLayers() && used[Layers::DAY] && used[Layers::NIGHT] &&
     !used[Layers::NORMAL_MAP] && !this->PackedNight && !lightsNightSide &&
     this->Packed->DayNight.Update(this->PackedDay ? this->PackedDay : textures[Layers::DAY],
-                                  textures[Layers::NIGHT], why);
+                                  textures[Layers::NIGHT]);
   if (!this->DayNightArray)
   {
     this->Packed->DayNight.Release(); // no copy of the layers left on the GPU
