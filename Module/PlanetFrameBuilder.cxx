@@ -116,8 +116,10 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
     // L triangles per vector (PlanetTangentMath.h), triangle i + j in lane
     // j, each lane IEEE arithmetic like the scalar code's.
     const vtkIdType* ca = Tris.Corners + 3 * (first + i);
-    auto edge = [&](int k, int axis) { return EdgeLanes<V>(P, 3, ca, k, axis); };
-    auto uvEdge = [&](int k, int axis) { return EdgeLanes<V>(UV, UVStride, ca, k, axis); };
+    auto edge = [&](int k, int axis) PLANET_INLINE_LAMBDA
+    { return EdgeLanes<V>(P, 3, ca, k, axis); };
+    auto uvEdge = [&](int k, int axis) PLANET_INLINE_LAMBDA
+    { return EdgeLanes<V>(UV, UVStride, ca, k, axis); };
     const V ax = edge(1, 0), ay = edge(1, 1), az = edge(1, 2);
     const V bx = edge(2, 0), by = edge(2, 1), bz = edge(2, 2);
     const V ux = uvEdge(1, 0), uy = uvEdge(1, 1), vx = uvEdge(2, 0), vy = uvEdge(2, 1);
@@ -126,7 +128,7 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
     if (InN)
     {
       // FrameOf's normal sum (n0 + n1) + n2, for each triangle.
-      auto normalSum = [&](int axis)
+      auto normalSum = [&](int axis) PLANET_INLINE_LAMBDA
       {
         return GatherLanes<V>(InN, 3, ca, 0, axis) + GatherLanes<V>(InN, 3, ca, 1, axis) +
           GatherLanes<V>(InN, 3, ca, 2, axis);

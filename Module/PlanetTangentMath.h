@@ -14,8 +14,13 @@
 // The per-triangle helpers are small and hot: make sure they are inlined.
 #if defined(__GNUC__) || defined(__clang__)
 #define PLANET_INLINE inline __attribute__((always_inline))
+// For lambdas that take or return vectors: a call between code compiled for
+// different vector widths (AVX2 and the baseline) would pass them in
+// registers the other side does not read.
+#define PLANET_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define PLANET_INLINE inline
+#define PLANET_INLINE_LAMBDA
 #endif
 
 namespace planetshading
