@@ -64,8 +64,18 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     PlanetSeamWeld.cxx PlanetTangentRepair.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
   # The frame builder's four-lane path is compiled for AVX2 inside a file that
   # is not: GCC notes that passing those vectors would change the ABI, but
-  # every function that takes or returns them is inlined into that path.
+  # every function and lambda that takes or returns them is forced inline into
+  # that path (PLANET_INLINE, PLANET_INLINE_LAMBDA; scripts/test-debug.sh runs
+  # the suite where nothing else is inlined).
   set_property(SOURCE PlanetFrameBuilder.cxx APPEND PROPERTY COMPILE_OPTIONS "-Wno-psabi")
+  # The tangent maths as written, whatever -march a build adds: a fused
+  # multiply-add rounds once where the code rounds twice, so with FMA the
+  # vector and scalar frame paths, which must agree to the bit, would not, and
+  # a plane's tangent would no longer be +x exactly (both found with
+  # -march=native; CI's sanitizer build uses it).
+  set_property(SOURCE vtkTangentSpaceFilter.cxx PlanetFrameBuilder.cxx PlanetFrameOutput.cxx
+    PlanetMirrorSplit.cxx PlanetSeamWeld.cxx PlanetTangentRepair.cxx PlanetCoincidentPoints.cxx
+    PlanetSeamCutter.cxx APPEND PROPERTY COMPILE_OPTIONS "-ffp-contract=off")
 endif ()
 
 # GLM is header-only and used only inside the .cxx files.

@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
 # The sanitizer and fuzzing stage: builds the module, the C++ tests and the
 # libFuzzer target with clang 14, AddressSanitizer and UndefinedBehaviorSanitizer
-# in build-asan/, runs the unit tests and rendering tests under Xvfb, then
-# fuzzes vtkTangentSpaceFilter for FUZZ_SECONDS (default 60) from the committed
-# corpus. Installs clang-14 and libclang-rt-14-dev with apt when missing.
+# for this machine's processor (-march=native) in build-asan/, runs the unit
+# tests and rendering tests under Xvfb, then fuzzes vtkTangentSpaceFilter for
+# FUZZ_SECONDS (default 60) from the committed corpus. Installs clang-14 and
+# libclang-rt-14-dev with apt when missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/install-packages.sh clang-14 libclang-rt-14-dev
 
+# -march=native: this build also checks that the module's results do not
+# change where the compiler may fuse multiplies and adds (FMA), which the
+# default build for baseline x86-64 never does (Module/CMakeLists.txt).
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
+flags="$flags -march=native"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \

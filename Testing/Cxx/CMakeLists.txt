@@ -15,6 +15,13 @@ vtk_add_test_cxx(PlanetShadingCxxTests unit_tests
   TestTangentSpacePieces.cxx
   TestTangentSpaceThreads.cxx)
 
+# These compare the module's frames with the builder's own inline maths,
+# compiled here: the same maths as written, as Module/CMakeLists.txt compiles it.
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(TestTangentFrameBlocks.cxx TestTangentOutputInPlace.cxx
+    PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+endif ()
+
 # Rendering tests that measure pixels instead of comparing with a baseline.
 vtk_add_test_cxx(PlanetShadingCxxTests property_tests
   NO_VALID NO_OUTPUT
