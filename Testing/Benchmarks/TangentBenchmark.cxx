@@ -11,6 +11,8 @@
 //        search against vtkStaticPointLocator::MergePoints; default 7)
 //        TangentBenchmark --phases [RUNS]  (the default mode's time per phase, from
 //        the filter's progress events, in fresh processes; default 5)
+//        TangentBenchmark --warm-phases [RUNS]  (the same in one process, warm,
+//        alternating with vtkPolyDataTangents; default 9)
 #include "vtkTangentSpaceFilter.h"
 
 #include "PlanetCoincidentPoints.h"
@@ -511,13 +513,10 @@ const char* const kPhaseNames[] = { "seam cut",           "triangle list",
 constexpr int kPhases = 6;
 const double kPhaseEnds[kPhases] = { 0.05, 0.1, 0.6, 0.75, 0.95, 1.0 };
 
-/// One default-mode run in this process: prints the phases' ms, then the
-/// total, on one line.
-int OnePhasedRun(int threads, int theta, int phi)
+/// One default-mode run of the filter on `mesh`: the phases' ms, then the
+/// total; empty when a progress event was missing.
+std::vector<double> PhasedRun(vtkPolyData* mesh)
 {
-  vtkObject::GlobalWarningDisplayOff();
-  vtkSMPTools::Initialize(threads);
-  auto mesh = Sphere(theta, phi);
   struct Clock
   {
     std::chrono::steady_clock::time_point Start, At[kPhases];
@@ -542,29 +541,49 @@ int OnePhasedRun(int threads, int theta, int phi)
   vtkNew<vtkTangentSpaceFilter> f;
   f->AddObserver(vtkCommand::ProgressEvent, progress);
   f->SetInputData(mesh);
+  f->GlobalWarningDisplayOff();
   clock.Start = std::chrono::steady_clock::now();
   f->Update();
   const auto end = std::chrono::steady_clock::now();
+  std::vector<double> ms;
   auto last = clock.Start;
   for (int i = 0; i < kPhases; ++i)
   {
     if (!clock.Seen[i])
     {
       std::fprintf(stderr, "no progress event at %g\n", kPhaseEnds[i]);
-      return 1;
+      return {};
     }
-    std::printf("%.3f ", std::chrono::duration<double, std::milli>(clock.At[i] - last).count());
+    ms.push_back(std::chrono::duration<double, std::milli>(clock.At[i] - last).count());
     last = clock.At[i];
   }
-  std::printf("%.3f\n", std::chrono::duration<double, std::milli>(end - clock.Start).count());
+  ms.push_back(std::chrono::duration<double, std::milli>(end - clock.Start).count());
+  return ms;
+}
+
+/// One default-mode run in this process: prints the phases' ms, then the
+/// total, on one line.
+int OnePhasedRun(int threads, int theta, int phi)
+{
+  vtkObject::GlobalWarningDisplayOff();
+  vtkSMPTools::Initialize(threads);
+  auto mesh = Sphere(theta, phi);
+  const std::vector<double> ms = PhasedRun(mesh);
+  if (ms.empty())
+  {
+    return 1;
+  }
+  for (double m : ms)
+  {
+    std::printf("%.3f ", m);
+  }
+  std::printf("\n");
   return 0;
 }
 
-/// Medians of the phases over `runs` fresh processes, with VTK's filter's
-/// fresh run for scale.
-int PhasesInFreshProcesses(const char* self, int runs)
+/// The table head of the phase tables.
+void PrintPhaseHeader()
 {
-  std::printf("The default mode's phases (fresh processes, %d runs, medians, ms)\n\n", runs);
   std::printf("| sphere | threads |");
   for (const char* name : kPhaseNames)
   {
@@ -576,6 +595,66 @@ int PhasesInFreshProcesses(const char* self, int runs)
     std::printf("---|");
   }
   std::printf("\n");
+}
+
+/// The phases in one process after a first run of each (warm: malloc
+/// recycles the buffers), the default mode and vtkPolyDataTangents
+/// alternating, `repeats` runs each, medians: where the default spends what
+/// VTK's filter does not.
+int WarmPhases(int repeats)
+{
+  vtkObject::GlobalWarningDisplayOff();
+  std::printf("The default mode's phases (warm, one process, %d runs alternating with "
+              "vtkPolyDataTangents, medians, ms)\n\n",
+              repeats);
+  PrintPhaseHeader();
+  const int sizes[2][2] = { { 1024, 512 }, { 2048, 1024 } };
+  for (const auto& size : sizes)
+  {
+    auto mesh = Sphere(size[0], size[1]);
+    for (int threads : { 1, 2 })
+    {
+      vtkSMPTools::Initialize(threads);
+      std::vector<std::vector<double>> columns(kPhases + 2);
+      for (int r = 0; r <= repeats; ++r) // run 0 warms up
+      {
+        const std::vector<double> ms = PhasedRun(mesh);
+        const auto t0 = std::chrono::steady_clock::now();
+        RunVTK(mesh);
+        const double vtk =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        if (ms.empty())
+        {
+          return 1;
+        }
+        for (int i = 0; r > 0 && i <= kPhases; ++i)
+        {
+          columns[i].push_back(ms[i]);
+        }
+        if (r > 0)
+        {
+          columns[kPhases + 1].push_back(vtk);
+        }
+      }
+      std::printf("| %dx%d | %d |", size[0], size[1], threads);
+      for (auto& column : columns)
+      {
+        std::sort(column.begin(), column.end());
+        std::printf(" %.1f |", column[column.size() / 2]);
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}
+
+/// Medians of the phases over `runs` fresh processes, with VTK's filter's
+/// fresh run for scale.
+int PhasesInFreshProcesses(const char* self, int runs)
+{
+  std::printf("The default mode's phases (fresh processes, %d runs, medians, ms)\n\n", runs);
+  PrintPhaseHeader();
   auto read = [self](const std::string& args, int values, std::vector<double>& out)
   {
     FILE* pipe = popen((std::string("'") + self + "' " + args).c_str(), "r");
@@ -719,6 +798,10 @@ int main(int argc, char* argv[])
   if (argc >= 2 && std::strcmp(argv[1], "--phases") == 0)
   {
     return PhasesInFreshProcesses(argv[0], argc >= 3 ? std::max(1, std::atoi(argv[2])) : 5);
+  }
+  if (argc >= 2 && std::strcmp(argv[1], "--warm-phases") == 0)
+  {
+    return WarmPhases(argc >= 3 ? std::max(1, std::atoi(argv[2])) : 9);
   }
   if (argc >= 2 && std::strcmp(argv[1], "--fresh") == 0)
   {
