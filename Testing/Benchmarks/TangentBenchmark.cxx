@@ -597,6 +597,19 @@ void PrintPhaseHeader()
   std::printf("\n");
 }
 
+/// One row of a phase table: the medians of each column.
+void PrintPhaseRow(int theta, int phi, int threads, std::vector<std::vector<double>>& columns)
+{
+  std::printf("| %dx%d | %d |", theta, phi, threads);
+  for (auto& column : columns)
+  {
+    std::sort(column.begin(), column.end());
+    std::printf(" %.1f |", column[column.size() / 2]);
+  }
+  std::printf("\n");
+  std::fflush(stdout);
+}
+
 /// The phases in one process after a first run of each (warm: malloc
 /// recycles the buffers), the default mode and vtkPolyDataTangents
 /// alternating, `repeats` runs each, medians: where the default spends what
@@ -636,14 +649,7 @@ int WarmPhases(int repeats)
           columns[kPhases + 1].push_back(vtk);
         }
       }
-      std::printf("| %dx%d | %d |", size[0], size[1], threads);
-      for (auto& column : columns)
-      {
-        std::sort(column.begin(), column.end());
-        std::printf(" %.1f |", column[column.size() / 2]);
-      }
-      std::printf("\n");
-      std::fflush(stdout);
+      PrintPhaseRow(size[0], size[1], threads, columns);
     }
   }
   return 0;
@@ -693,14 +699,7 @@ int PhasesInFreshProcesses(const char* self, int runs)
         }
         columns[kPhases + 1].push_back(vtk[0]);
       }
-      std::printf("| %dx%d | %d |", size[0], size[1], threads);
-      for (auto& column : columns)
-      {
-        std::sort(column.begin(), column.end());
-        std::printf(" %.1f |", column[column.size() / 2]);
-      }
-      std::printf("\n");
-      std::fflush(stdout);
+      PrintPhaseRow(size[0], size[1], threads, columns);
     }
   }
   return 0;
