@@ -60,8 +60,9 @@ vtk_module_add_module(PlanetShading::PlanetShading ${planetshading_force_static}
 
 # sqrt() as one instruction in the tangent maths (errno is never read).
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set_source_files_properties(vtkTangentSpaceFilter.cxx PlanetFrameBuilder.cxx PlanetMirrorSplit.cxx
-    PlanetSeamWeld.cxx PlanetTangentRepair.cxx PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+  set(tangent_maths vtkTangentSpaceFilter.cxx PlanetFrameBuilder.cxx PlanetMirrorSplit.cxx
+    PlanetSeamWeld.cxx PlanetTangentRepair.cxx)
+  set_source_files_properties(${tangent_maths} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
   # The frame builder's four-lane path is compiled for AVX2 inside a file that
   # is not: GCC notes that passing those vectors would change the ABI, but
   # every function and lambda that takes or returns them is forced inline into
@@ -73,8 +74,7 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # vector and scalar frame paths, which must agree to the bit, would not, and
   # a plane's tangent would no longer be +x exactly (both found with
   # -march=native; CI's sanitizer build uses it).
-  set_property(SOURCE vtkTangentSpaceFilter.cxx PlanetFrameBuilder.cxx PlanetFrameOutput.cxx
-    PlanetMirrorSplit.cxx PlanetSeamWeld.cxx PlanetTangentRepair.cxx PlanetCoincidentPoints.cxx
+  set_property(SOURCE ${tangent_maths} PlanetFrameOutput.cxx PlanetCoincidentPoints.cxx
     PlanetSeamCutter.cxx APPEND PROPERTY COMPILE_OPTIONS "-ffp-contract=off")
 endif ()
 

@@ -640,14 +640,15 @@ int WarmPhases(int repeats)
         {
           return 1;
         }
-        for (int i = 0; r > 0 && i <= kPhases; ++i)
+        if (r == 0)
+        {
+          continue;
+        }
+        for (int i = 0; i <= kPhases; ++i)
         {
           columns[i].push_back(ms[i]);
         }
-        if (r > 0)
-        {
-          columns[kPhases + 1].push_back(vtk);
-        }
+        columns[kPhases + 1].push_back(vtk);
       }
       PrintPhaseRow(size[0], size[1], threads, columns);
     }
