@@ -141,18 +141,25 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
     const V detScale = Abs(ux * vy) + Abs(uy * vx);
     // Each test fails on NaN and on infinities in the inputs, which FrameOf
     // then reports; an infinite facing is NaN after the subtraction.
-    const Mask solvable = (nn > r2 * (aa * bb)) & (nn < 1e280) &
-      (Abs(d) > kDegenerateRelative * detScale) & (face - face == 0.0);
-    // The division only where it is FrameOf's: no division by zero elsewhere.
-    const V inverse = 1.0 / (solvable ? d : Splat<V>(1.0));
+    const Mask areaOk = (nn > r2 * (aa * bb)) & (nn < 1e280);
+    const Mask detOk = Abs(d) > kDegenerateRelative * detScale;
+    const Mask solvable = areaOk & detOk & (face - face == 0.0);
+    // The block's time is the latency of three chains (the tangent, the
+    // area's square root, the angles), so each starts as soon as its own
+    // inputs are there: a division waits only for the test that keeps its
+    // divisor nonzero, a square root (of a sum of squares: no exception) for
+    // none. Lanes that fail a later test compute what they may; FrameOf
+    // takes them over, and the others get FrameOf's values to the bit.
+    const V inverse = 1.0 / (detOk ? d : Splat<V>(1.0));
     const V rx = (vy * ax - uy * bx) * inverse, ry = (vy * ay - uy * by) * inverse,
             rz = (vy * az - uy * bz) * inverse;
     const V tt = rx * rx + ry * ry + rz * rz;
     // Finite, and in SafeNormalize's fast range.
     const Mask ok = solvable & (tt > 1e-280) & (tt < 1e280);
-    const V len = Sqrt(ok ? tt : Splat<V>(1.0));
-    const V root = Sqrt(ok ? nn : Splat<V>(1.0));
-    const V unitX = rx * (1.0 / len), unitY = ry * (1.0 / len), unitZ = rz * (1.0 / len);
+    const V len = Sqrt(tt);
+    const V root = Sqrt(nn);
+    const V inverseLength = 1.0 / (ok ? len : Splat<V>(1.0));
+    const V unitX = rx * inverseLength, unitY = ry * inverseLength, unitZ = rz * inverseLength;
     const Mask positive = (d > 0.0) == (face >= 0.0);
     V w0 = Splat<V>(1.0), w1 = w0, w2 = w0;
     V outX = rx, outY = ry, outZ = rz, tanLength = len; // UNIFORM
@@ -161,8 +168,8 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
       // AnglesFromSinCos's operations, for one corner of each triangle.
       const V dot12 = ax * bx + ay * by + az * bz;
       const V minusDot1 = -(ax * (bx - ax) + ay * (by - ay) + az * (bz - az));
-      w0 = CornerAngles(root, dot12, ok);
-      w1 = CornerAngles(root, minusDot1, ok);
+      w0 = CornerAngles(root, dot12, areaOk);
+      w1 = CornerAngles(root, minusDot1, areaOk);
       w2 = M_PI - w0 - w1;
       w2 = 0.0 < w2 ? w2 : Splat<V>(0.0); // std::max(0.0, w2)
       outX = unitX;
