@@ -44,6 +44,48 @@ int FrameBlockLanes()
 #endif
 }
 
+#if defined(PLANET_HAS_PAIRS)
+namespace
+{
+/// A vector type as a value (a vector itself, passed to code compiled for
+/// another width, would change the calling convention).
+template <typename V>
+struct LanesOfType
+{
+  using Type = V;
+};
+
+#if defined(PLANET_HAS_QUADS)
+/// fn(LanesOfType<Quad>()) compiled for AVX2 (without FMA, whose fused roundings would
+/// change the bits): fn and what it inlines become AVX2 code here. Called
+/// only where the processor has AVX2.
+template <typename Fn>
+__attribute__((target("avx2"))) void OnQuads(const Fn& fn)
+{
+  fn(LanesOfType<Quad>());
+}
+#endif
+
+/// fn(LanesOfType<V>()) for the vector type of `lanes` (FrameBlockLanes: 2 or 4) lanes.
+/// fn must be PLANET_INLINE_LAMBDA: code compiled for AVX2 and the baseline
+/// pass vectors in different registers, so nothing that takes or returns
+/// them may stay a call.
+template <typename Fn>
+void OnLanes(int lanes, const Fn& fn)
+{
+#if defined(PLANET_HAS_QUADS)
+  if (lanes == 4)
+  {
+    OnQuads(fn);
+    return;
+  }
+#endif
+  (void)lanes;
+  fn(LanesOfType<Pair>());
+}
+} // namespace
+#endif
+
 // One triangle's frame is a long chain of dependent operations (two square
 // roots and three divisions among them), too long for the processor to
 // overlap with the next triangle's. FramesOfLanes computes kFrameBlock
@@ -60,14 +102,9 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
 #if defined(PLANET_HAS_PAIRS)
   if (count == kFrameBlock && BlockLanes > 1)
   {
-#if defined(PLANET_HAS_QUADS)
-    if (BlockLanes == 4)
-    {
-      FramesOfBlockQuads(first, frames);
-      return;
-    }
-#endif
-    FramesOfLanes<Pair>(first, frames);
+    OnLanes(BlockLanes,
+            [&](auto lanes) PLANET_INLINE_LAMBDA
+            { FramesOfLanes<typename decltype(lanes)::Type>(first, frames); });
     return;
   }
 #endif
@@ -204,18 +241,143 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
   }
 }
 
-#if defined(PLANET_HAS_QUADS)
-// The same maths four triangles per vector, compiled for AVX2 (without FMA,
-// whose fused roundings would change the bits); FramesOf calls it only where
-// the processor has AVX2.
+#endif
+
+// A point's normal and final tangent are two chains of a square root and a
+// division each, one after the other: TangentsOf runs a block's points side
+// by side, like FramesOf, in SafeNormalize's and FinalTangent's operations
+// and order; a point outside their fast ranges is left to them.
 template <typename PT, typename UT, typename NT>
-__attribute__((target("avx2"))) void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlockQuads(
-  vtkIdType first, TriangleFrame* frames) const
+void TangentSpaceBuilder<PT, UT, NT>::TangentsOf(vtkIdType first, int count, dvec3* normals,
+                                                 dvec3* tangents) const
 {
-  FramesOfLanes<Quad>(first, frames);
+#if defined(PLANET_HAS_PAIRS)
+  if (count == kFrameBlock && BlockLanes > 1)
+  {
+    OnLanes(BlockLanes,
+            [&](auto lanes) PLANET_INLINE_LAMBDA
+            { TangentsOfLanes<typename decltype(lanes)::Type>(first, normals, tangents); });
+    return;
+  }
+#endif
+  for (int i = 0; i < count; ++i)
+  {
+    const Frame& f = F[first + i];
+    normals[i] = NormalOf(first + i);
+    tangents[i] = FinalTangent(f.T, f.TanLength, normals[i]);
+  }
+}
+
+#if defined(PLANET_HAS_PAIRS)
+/// The unit normals of points v0 .. v0 + L - 1 in lanes; `fast` false where
+/// SafeNormalize would take its scaled path (NormalOf has it).
+template <typename PT, typename UT, typename NT>
+template <typename V>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::NormalLanes(vtkIdType v0, V n[3],
+                                                                MaskOf<V>& fast) const
+{
+  fast = Splat<V>(0.0) == 0.0; // every lane
+  if (N.size())                // unit normals already
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      n[axis] = MakeLanes<V>([&](int j) PLANET_INLINE_LAMBDA { return N[v0 + j][axis]; });
+    }
+    return;
+  }
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    n[axis] = MakeLanes<V>([&](int j) PLANET_INLINE_LAMBDA
+                           { return double(InN[3 * SourceOf(v0 + j) + axis]); });
+  }
+  // SafeNormalize's fast path.
+  const V l2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+  fast = (l2 > 1e-280) & (l2 < 1e280);
+  const V inverse = 1.0 / (fast ? Sqrt(l2) : Splat<V>(1.0));
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    n[axis] = n[axis] * inverse;
+  }
+}
+
+template <typename PT, typename UT, typename NT>
+template <typename V>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::TangentsOfLanes(vtkIdType first, dvec3* normals,
+                                                                    dvec3* tangents) const
+{
+  using Mask = MaskOf<V>;
+  constexpr int L = LanesOf<V>();
+  constexpr double r2 = kParallelRelative * kParallelRelative;
+  for (int i = 0; i < kFrameBlock; i += L)
+  {
+    const vtkIdType v0 = first + i;
+    const Frame* f = &F[v0];
+    auto frameLanes = [&](int axis) PLANET_INLINE_LAMBDA
+    { return MakeLanes<V>([&](int j) PLANET_INLINE_LAMBDA { return f[j].T[axis]; }); };
+    const V tx = frameLanes(0), ty = frameLanes(1), tz = frameLanes(2);
+    const V tanLength = MakeLanes<V>([&](int j) PLANET_INLINE_LAMBDA { return f[j].TanLength; });
+    V n[3];
+    Mask fast;
+    NormalLanes(v0, n, fast);
+    // FinalTangent: zero where the contributions cancel, or t is parallel to n.
+    const V tt = tx * tx + ty * ty + tz * tz;
+    fast = fast & (tanLength < 1e140) & (tt > 1e-280);
+    const V dn = n[0] * tx + n[1] * ty + n[2] * tz;
+    const V px = tx - dn * n[0], py = ty - dn * n[1], pz = tz - dn * n[2];
+    const V pp = px * px + py * py + pz * pz;
+    const Mask kept = (tt > r2 * (tanLength * tanLength)) & (pp > r2 * tt);
+    const V inverse = 1.0 / (kept ? Sqrt(pp) : Splat<V>(1.0));
+    const V ux = px * inverse, uy = py * inverse, uz = pz * inverse;
+    for (int j = 0; j < L; ++j)
+    {
+      if (!fast[j])
+      {
+        normals[i + j] = NormalOf(v0 + j);
+        tangents[i + j] = FinalTangent(f[j].T, f[j].TanLength, normals[i + j]);
+        continue;
+      }
+      normals[i + j] = dvec3(n[0][j], n[1][j], n[2][j]);
+      tangents[i + j] = kept[j] ? dvec3(ux[j], uy[j], uz[j]) : dvec3(0.0);
+    }
+  }
+}
+
+template <typename PT, typename UT, typename NT>
+template <typename V>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::NormalsOfLanes(vtkIdType first,
+                                                                   dvec3* normals) const
+{
+  constexpr int L = LanesOf<V>();
+  for (int i = 0; i < kFrameBlock; i += L)
+  {
+    V n[3];
+    MaskOf<V> fast;
+    NormalLanes(first + i, n, fast);
+    for (int j = 0; j < L; ++j)
+    {
+      normals[i + j] = fast[j] ? dvec3(n[0][j], n[1][j], n[2][j]) : NormalOf(first + i + j);
+    }
+  }
 }
 #endif
+
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::NormalsOf(vtkIdType first, int count, dvec3* normals) const
+{
+#if defined(PLANET_HAS_PAIRS)
+  if (count == kFrameBlock && BlockLanes > 1)
+  {
+    OnLanes(BlockLanes,
+            [&](auto lanes) PLANET_INLINE_LAMBDA
+            { NormalsOfLanes<typename decltype(lanes)::Type>(first, normals); });
+    return;
+  }
 #endif
+  for (int i = 0; i < count; ++i)
+  {
+    normals[i] = NormalOf(first + i);
+  }
+}
 
 /// Adds every triangle's contribution to those of its corners that are
 /// points lo .. hi - 1, in triangle order; counts the skipped triangles whose
@@ -438,8 +600,9 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
   if (!InPlace)
   {
     const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
-    DirectTangents = ZeroedArray<float>(n * out.TangentComponents);
-    DirectBinormals = ZeroedArray<float>(out.Binormals ? 3 * n : 0);
+    // ComputeTangents and RepairTangents write every point.
+    DirectTangents = ZeroedArray<float>(n * out.TangentComponents, true);
+    DirectBinormals = ZeroedArray<float>(out.Binormals ? 3 * n : 0, true);
   }
   RewriteInPlace(NumberOfOutputPoints(), sizeof(Frame), sizeof(dvec3),
                  [&](vtkIdType begin, vtkIdType end)
@@ -451,14 +614,10 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
                    {
                      const int count =
                        static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-                     for (int i = 0; i < count; ++i)
-                     {
-                       nv[i] = NormalOf(first + i);
-                     }
+                     TangentsOf(first, count, nv, t);
                      for (int i = 0; i < count; ++i)
                      {
                        const Frame& f = F[first + i];
-                       t[i] = FinalTangent(f.T, f.TanLength, nv[i]);
                        Flags[first + i] |= (f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
                          ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
                          (t[i] == dvec3(0.0) ? TANGENT_MISSING : 0);
@@ -478,6 +637,8 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
   template void TangentSpaceBuilder<P, U, N>::FramesOf(vtkIdType, int, TriangleFrame*) const;      \
+  template void TangentSpaceBuilder<P, U, N>::TangentsOf(vtkIdType, int, dvec3*, dvec3*) const;    \
+  template void TangentSpaceBuilder<P, U, N>::NormalsOf(vtkIdType, int, dvec3*) const;             \
   template TangentSpaceBuilder<P, U, N>::RangeResult TangentSpaceBuilder<P, U, N>::SumRange(       \
     vtkIdType, vtkIdType);                                                                         \
   template void TangentSpaceBuilder<P, U, N>::Accumulate();                                        \

@@ -243,8 +243,18 @@ private:
   // A whole block in vectors, two or four triangles per vector.
   template <typename V>
   void FramesOfLanes(vtkIdType first, TriangleFrame* frames) const;
-  void FramesOfBlockQuads(vtkIdType first,
-                          TriangleFrame* frames) const; // FramesOfLanes<Quad>, AVX2
+  /// NormalOf(v) and the FinalTangent of F[v] for points first .. first +
+  /// count - 1 (count at most kFrameBlock), the same to the bit, a whole
+  /// block at a time in vectors like FramesOf.
+  void TangentsOf(vtkIdType first, int count, dvec3* normals, dvec3* tangents) const;
+  template <typename V>
+  void TangentsOfLanes(vtkIdType first, dvec3* normals, dvec3* tangents) const;
+  /// NormalOf for points first .. first + count - 1 in the same way.
+  void NormalsOf(vtkIdType first, int count, dvec3* normals) const;
+  template <typename V>
+  void NormalsOfLanes(vtkIdType first, dvec3* normals) const;
+  template <typename V>
+  void NormalLanes(vtkIdType v0, V n[3], MaskOf<V>& fast) const;
   /// What SumRange finds for its points.
   struct RangeResult
   {

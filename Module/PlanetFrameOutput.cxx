@@ -61,10 +61,7 @@ void TangentSpaceBuilder<PT, UT, NT>::WriteBinormalsAndNormals(float* binormals)
       for (vtkIdType first = begin; first < end; first += kFrameBlock)
       {
         const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-        for (int i = 0; i < count; ++i)
-        {
-          nv[i] = NormalOf(first + i);
-        }
+        NormalsOf(first, count, nv);
         for (int i = 0; i < count; ++i)
         {
           WritePoint(first + i, UnitTangent(first + i), nv[i], nullptr, binormals, Out.Normals);

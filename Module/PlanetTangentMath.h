@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 // The per-triangle helpers are small and hot: make sure they are inlined.
 #if defined(__GNUC__) || defined(__clang__)
@@ -112,6 +113,20 @@ template <typename V>
 constexpr int LanesOf()
 {
   return static_cast<int>(sizeof(V) / sizeof(double));
+}
+
+/// The vector whose lane j is f(j): built in registers (element-wise
+/// assignment would go through memory, and the vector's load then waits for
+/// the elements' stores).
+template <typename V, typename F, std::size_t... J>
+PLANET_INLINE V MakeLanesOf(F&& f, std::index_sequence<J...>)
+{
+  return V{ f(static_cast<int>(J))... };
+}
+template <typename V, typename F>
+PLANET_INLINE V MakeLanes(F&& f)
+{
+  return MakeLanesOf<V>(f, std::make_index_sequence<LanesOf<V>()>());
 }
 
 /// x in every lane.

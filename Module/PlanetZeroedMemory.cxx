@@ -191,7 +191,7 @@ void StartExecution()
   ++Executions;
 }
 
-void* AllocateZeroed(std::size_t bytes)
+void* AllocateZeroed(std::size_t bytes, bool written)
 {
   std::size_t total = bytes + kHeader;
   char* block = total >= MappedFrom() ? MapBlock(total) : nullptr;
@@ -204,7 +204,7 @@ void* AllocateZeroed(std::size_t bytes)
   {
     throw AllocationError(bytes);
   }
-  if (!ZeroOnAllThreads(block, total, mapped))
+  if (!(written && !mapped) && !ZeroOnAllThreads(block, total, mapped))
   {
     UnmapBlock(block, total);
     throw AllocationError(bytes);

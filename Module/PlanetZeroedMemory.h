@@ -56,7 +56,10 @@ void StartExecution();
 /// (small ones where the kernel refuses), (-1) restores the policy above.
 void SetMappedBlocks(int mode);
 /// `bytes` of zeroed memory; throws AllocationError when there is none.
-void* AllocateZeroed(std::size_t bytes);
+/// `written`: the caller writes every byte before it reads any (the output
+/// arrays), so a block from malloc is not zeroed first (mapped ones are
+/// zero anyway): on 1024x512, 15 MB less to write per execution.
+void* AllocateZeroed(std::size_t bytes, bool written = false);
 /// Whether p's block was mapped (and can be cut with SplitZeroed) rather
 /// than taken from malloc.
 bool IsMappedZeroed(const void* p);
@@ -75,14 +78,15 @@ void* ZeroedTail(void* p, std::size_t inUse, std::size_t bytes);
 /// FreeZeroed; the pages between the two are given back.
 void SplitZeroed(void* p, std::size_t keep, void* tail);
 
-/// A fixed-size, zero-initialised array of a trivially copyable type.
+/// A fixed-size, zero-initialised array of a trivially copyable type (not
+/// initialised when `written`, see AllocateZeroed).
 template <typename T>
 class ZeroedArray
 {
 public:
   ZeroedArray() = default;
-  explicit ZeroedArray(std::size_t n)
-    : Data(static_cast<T*>(AllocateZeroed(std::max<std::size_t>(n, 1) * sizeof(T))))
+  explicit ZeroedArray(std::size_t n, bool written = false)
+    : Data(static_cast<T*>(AllocateZeroed(std::max<std::size_t>(n, 1) * sizeof(T), written)))
     , Size(n)
   {
   }
