@@ -96,21 +96,41 @@ void OnLanes(int lanes, const Fn& fn)
 // (TestTangentFrameBlocks); a triangle that FrameOf's checks might turn away,
 // or whose magnitudes need its scaled normalisation, is left to FrameOf.
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count,
-                                               TriangleFrame* frames) const
+void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count, TriangleFrame* frames,
+                                               SeamMarks* marks) const
 {
 #if defined(PLANET_HAS_PAIRS)
   if (count == kFrameBlock && BlockLanes > 1)
   {
     OnLanes(BlockLanes,
             [&](auto lanes) PLANET_INLINE_LAMBDA
-            { FramesOfLanes<typename decltype(lanes)::Type>(first, frames); });
+            { FramesOfLanes<typename decltype(lanes)::Type>(first, frames, marks); });
     return;
   }
 #endif
   for (int i = 0; i < count; ++i)
   {
     frames[i] = FrameOf(first + i, true); // the last, partial block
+    if (marks)
+    {
+      MarkSeams(first, i, *marks);
+    }
+  }
+}
+
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::MarkSeams(vtkIdType first, int i, SeamMarks& marks) const
+{
+  const vtkIdType* c = Tris.Corners + 3 * (first + i);
+  for (int axis = 0; axis < (Check.InV ? 2 : 1); ++axis)
+  {
+    const bool wraps = SpansWrapExtent(UV[UVStride * c[0] + axis], UV[UVStride * c[1] + axis],
+                                       UV[UVStride * c[2] + axis]);
+    marks.Wrapping |= unsigned(wraps) << i;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    marks.PoleCorners |= unsigned(IsPoleCoordinate(UV[UVStride * c[k] + 1])) << (3 * i + k);
   }
 }
 
@@ -138,16 +158,39 @@ PLANET_INLINE V EdgeLanes(const T* base, int stride, const vtkIdType* ca, int k,
 }
 } // namespace
 
+/// Whether MarkSeams may mark one of the triangles of a vector, whose
+/// texture coordinates are u[k] and v[k] at corner k (the same tests, any
+/// lane: MarkSeams then marks the block exactly).
+template <typename PT, typename UT, typename NT>
+template <typename V>
+PLANET_INLINE MaskOf<V> TangentSpaceBuilder<PT, UT, NT>::MayMarkSeams(const V* u, const V* v) const
+{
+  auto wraps = [](const V* x) PLANET_INLINE_LAMBDA
+  { return Max(x[0], Max(x[1], x[2])) - Min(x[0], Min(x[1], x[2])) > kWrapExtent; };
+  MaskOf<V> any = wraps(u);
+  if (Check.InV)
+  {
+    any |= wraps(v);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    any |= (Abs(v[k]) < kPoleTolerance) | (Abs(v[k] - 1.0) < kPoleTolerance);
+  }
+  return any;
+}
+
 template <typename PT, typename UT, typename NT>
 template <typename V>
 PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType first,
-                                                                  TriangleFrame* frames) const
+                                                                  TriangleFrame* frames,
+                                                                  SeamMarks* marks) const
 {
   using Mask = MaskOf<V>;
   constexpr int L = LanesOf<V>();
   const bool angles =
     Weighting != vtkTangentSpaceFilter::UNIFORM && Weighting != vtkTangentSpaceFilter::AREA;
   constexpr double r2 = kDegenerateRelative * kDegenerateRelative;
+  Mask seams = Splat<V>(0.0) != 0.0; // lanes MarkSeams may mark
   for (int i = 0; i < kFrameBlock; i += L)
   {
     // L triangles per vector (PlanetTangentMath.h), triangle i + j in lane
@@ -155,11 +198,19 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
     const vtkIdType* ca = Tris.Corners + 3 * (first + i);
     auto edge = [&](int k, int axis) PLANET_INLINE_LAMBDA
     { return EdgeLanes<V>(P, 3, ca, k, axis); };
-    auto uvEdge = [&](int k, int axis) PLANET_INLINE_LAMBDA
-    { return EdgeLanes<V>(UV, UVStride, ca, k, axis); };
+    V tu[3], tv[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      tu[k] = GatherLanes<V>(UV, UVStride, ca, k, 0);
+      tv[k] = GatherLanes<V>(UV, UVStride, ca, k, 1);
+    }
+    if (marks)
+    {
+      seams |= MayMarkSeams(tu, tv);
+    }
     const V ax = edge(1, 0), ay = edge(1, 1), az = edge(1, 2);
     const V bx = edge(2, 0), by = edge(2, 1), bz = edge(2, 2);
-    const V ux = uvEdge(1, 0), uy = uvEdge(1, 1), vx = uvEdge(2, 0), vy = uvEdge(2, 1);
+    const V ux = tu[1] - tu[0], uy = tv[1] - tv[0], vx = tu[2] - tu[0], vy = tv[2] - tv[0];
     const V cx = ay * bz - by * az, cy = az * bx - bz * ax, cz = ax * by - bx * ay;
     V face = Splat<V>(1.0);
     if (InN)
@@ -237,6 +288,13 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
       f.TanLength = tanLength[j];
       f.Sign = positive[j] ? 1 : -1;
       f.State = TriangleFrame::USED;
+    }
+  }
+  if (marks && LaneBits(seams))
+  {
+    for (int i = 0; i < kFrameBlock; ++i) // rare: pole rows, seam columns
+    {
+      MarkSeams(first, i, *marks);
     }
   }
 }
@@ -415,7 +473,24 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
     {
       continue; // another chunk's triangles
     }
-    FramesOf(first, count, frames);
+    if (!Check.On)
+    {
+      FramesOf(first, count, frames);
+    }
+    else
+    {
+      SeamMarks marks;
+      FramesOf(first, count, frames, &marks);
+      if ((marks.Wrapping || marks.PoleCorners) &&
+          !ListPoleTriangles(first, marks, inside, count, result))
+      {
+        SeamStop = true;
+      }
+      if (SeamStop.load(std::memory_order_relaxed)) // here, or another chunk
+      {
+        return result;
+      }
+    }
     for (int i = 0; i < count; ++i)
     {
       if (!inside[i])
@@ -481,12 +556,37 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
   return result;
 }
 
+/// The seam check of one block: false when a triangle wraps (the seams may
+/// need cutting); else the triangles with a corner at a pole that the range
+/// owns (by corner 0, like the unused ones) are listed, up to a limit.
+template <typename PT, typename UT, typename NT>
+bool TangentSpaceBuilder<PT, UT, NT>::ListPoleTriangles(vtkIdType first, const SeamMarks& marks,
+                                                        const unsigned* inside, int count,
+                                                        RangeResult& result) const
+{
+  if (marks.Wrapping)
+  {
+    return false;
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    if (((marks.PoleCorners >> (3 * i)) & 7u) && (inside[i] & 1u))
+    {
+      result.PoleTriangles.push_back(first + i);
+    }
+  }
+  // Many points at v = 0 or 1 (a mesh in the texture's edge): cut first.
+  return result.PoleTriangles.size() <= static_cast<std::size_t>(Tris.Count / 16);
+}
+
 // Each thread owns a contiguous range of points and visits all triangles in
 // order, adding only to its own points: every point sums its triangles in
 // triangle order whatever the number of threads, so results are bit-identical.
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
+void TangentSpaceBuilder<PT, UT, NT>::Accumulate(const SeamCheck& check)
 {
+  Check = check;
+  SeamStop = false;
   const vtkIdType n = NumberOfOutputPoints();
   F = ZeroedArray<Frame>(n);
   Flags = ZeroedArray<std::uint8_t>(n);
@@ -503,6 +603,16 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate()
                        results[chunk] = SumRange(n * chunk / chunks, n * (chunk + 1) / chunks);
                      }
                    });
+  if (SeamStop)
+  {
+    return; // the seams may need cutting: the sums are made again on the cut mesh
+  }
+  PoleTriangles.clear();
+  for (const RangeResult& r : results)
+  {
+    PoleTriangles.insert(PoleTriangles.end(), r.PoleTriangles.begin(), r.PoleTriangles.end());
+  }
+  std::sort(PoleTriangles.begin(), PoleTriangles.end()); // chunks own them by corner 0
   Mirrored = false;
   WeldCandidates.clear();
   Unused.clear();
@@ -636,12 +746,14 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 }
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
-  template void TangentSpaceBuilder<P, U, N>::FramesOf(vtkIdType, int, TriangleFrame*) const;      \
+  template void TangentSpaceBuilder<P, U, N>::FramesOf(vtkIdType, int, TriangleFrame*, SeamMarks*) \
+    const;                                                                                         \
+  template void TangentSpaceBuilder<P, U, N>::MarkSeams(vtkIdType, int, SeamMarks&) const;         \
   template void TangentSpaceBuilder<P, U, N>::TangentsOf(vtkIdType, int, dvec3*, dvec3*) const;    \
   template void TangentSpaceBuilder<P, U, N>::NormalsOf(vtkIdType, int, dvec3*) const;             \
   template TangentSpaceBuilder<P, U, N>::RangeResult TangentSpaceBuilder<P, U, N>::SumRange(       \
     vtkIdType, vtkIdType);                                                                         \
-  template void TangentSpaceBuilder<P, U, N>::Accumulate();                                        \
+  template void TangentSpaceBuilder<P, U, N>::Accumulate(const SeamCheck&);                        \
   template void TangentSpaceBuilder<P, U, N>::SumFaceNormals();                                    \
   template void TangentSpaceBuilder<P, U, N>::ComputeNormals();                                    \
   template void TangentSpaceBuilder<P, U, N>::ComputeTangents(const Output&);

@@ -12,6 +12,7 @@
 #ifndef PlanetFrameBuilder_h
 #define PlanetFrameBuilder_h
 
+#include "PlanetSeamCutter.h"
 #include "PlanetTangentMath.h"
 #include "PlanetTriangleList.h"
 #include "PlanetZeroedMemory.h"
@@ -23,6 +24,7 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -93,6 +95,23 @@ struct TriangleFrame
 
 /// Triangles whose frames are computed together (FramesOf).
 constexpr int kFrameBlock = 8;
+
+/// Whether the sums check the seams (when the filter has not cut them: see
+/// vtkTangentSpaceFilter::ComputePiece), and in v too.
+struct SeamCheck
+{
+  bool On = false;
+  bool InV = false;
+};
+
+/// What the seam check finds in one block of FramesOf: bit i of Wrapping,
+/// triangle first + i spans more than kWrapExtent in u (or v); bit 3 i + k of
+/// PoleCorners, its corner k is at a pole (IsPoleCoordinate).
+struct SeamMarks
+{
+  unsigned Wrapping = 0;
+  unsigned PoleCorners = 0;
+};
 
 #if defined(PLANET_HAS_PAIRS) && (defined(__x86_64__) || defined(__i386__))
 #define PLANET_HAS_QUADS 1 // FramesOf's four-lane AVX2 path, chosen at run time
@@ -168,10 +187,17 @@ public:
   /// FrameOf(t, true) for triangles first .. first + count - 1 (count at most
   /// kFrameBlock), the same to the bit, a whole block at a time in vectors
   /// (PlanetFrameBuilder.cxx; TestTangentFrameBlocks compares the two).
-  void FramesOf(vtkIdType first, int count, TriangleFrame* frames) const;
+  void FramesOf(vtkIdType first, int count, TriangleFrame* frames,
+                SeamMarks* marks = nullptr) const;
 
   void SplitMirroredPoints();
-  void Accumulate();
+  /// The per-point sums. With check.On they stop as soon as a triangle
+  /// wraps (StoppedForSeams: the mesh's seams may need cutting, and the sums
+  /// are to be made again on the cut mesh), and list the triangles with a
+  /// corner at a pole (PoleTrianglesFound, for HasPoleToCut).
+  void Accumulate(const SeamCheck& check = SeamCheck());
+  bool StoppedForSeams() const { return SeamStop; }
+  const std::vector<vtkIdType>& PoleTrianglesFound() const { return PoleTriangles; }
   /// Whether a point saw triangles of both handednesses (mirrored uv), as of
   /// the last Accumulate.
   bool HasMirroredPoints() const { return Mirrored; }
@@ -242,7 +268,11 @@ private:
   }
   // A whole block in vectors, two or four triangles per vector.
   template <typename V>
-  void FramesOfLanes(vtkIdType first, TriangleFrame* frames) const;
+  void FramesOfLanes(vtkIdType first, TriangleFrame* frames, SeamMarks* marks) const;
+  /// The seam check's marks for triangle first + i.
+  void MarkSeams(vtkIdType first, int i, SeamMarks& marks) const;
+  template <typename V>
+  MaskOf<V> MayMarkSeams(const V* u, const V* v) const;
   /// NormalOf(v) and the FinalTangent of F[v] for points first .. first +
   /// count - 1 (count at most kFrameBlock), the same to the bit, a whole
   /// block at a time in vectors like FramesOf.
@@ -263,7 +293,10 @@ private:
     std::vector<vtkIdType> WeldCandidates; // in point order
     std::vector<vtkIdType> Unused;         // unused triangles, in order (see Unused below)
     bool TooManyUnused = false;
+    std::vector<vtkIdType> PoleTriangles; // the seam check's, in order
   };
+  bool ListPoleTriangles(vtkIdType first, const SeamMarks& marks, const unsigned* inside, int count,
+                         RangeResult& result) const;
   RangeResult SumRange(vtkIdType lo, vtkIdType hi);
   void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
                        const dvec2& d2, double det, double nn) const;
@@ -276,6 +309,9 @@ private:
   const TriangleList& Tris;
   int Weighting;
   const int BlockLanes = FrameBlockLanes(); // FramesOf's vector width, chosen once
+  SeamCheck Check;
+  std::atomic<bool> SeamStop{ false };
+  std::vector<vtkIdType> PoleTriangles; // in order
 
   std::vector<std::int8_t> FaceSide;  // per face: -1 mirrored, +1 (only when splitting)
   std::vector<vtkIdType> SplitCopy;   // per input point: its mirrored copy, or -1

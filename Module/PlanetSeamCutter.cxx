@@ -16,13 +16,13 @@
 #include <atomic>
 #include <cmath>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 namespace planetshading
 {
 namespace
 {
-constexpr double kPoleTolerance = 1e-9;
 
 /// Calls f(cellId, npts, pts) for every cell; `triangles64`: the cells are
 /// all triangles with 64-bit ids, read straight from the connectivity.
@@ -122,8 +122,7 @@ double Extent(const UV& uv, vtkIdType npts, const vtkIdType* pts, int axis)
 
 bool AtPole(const UV& uv, vtkIdType p)
 {
-  const double v = uv.At(p, 1);
-  return std::abs(v) < kPoleTolerance || std::abs(v - 1.0) < kPoleTolerance;
+  return IsPoleCoordinate(uv.At(p, 1));
 }
 
 /// Which of triangles begin .. end - 1 are wider than half the texture in u,
@@ -144,8 +143,7 @@ void ClassifyRange(const vtkIdType* ids, const T* uv, int stride, bool inV,
     bool isWide = false;
     for (int axis = 0; axis < (inV ? 2 : 1); ++axis)
     {
-      const double x = a[axis], y = b[axis], z = d[axis];
-      isWide = isWide || std::max(x, std::max(y, z)) - std::min(x, std::min(y, z)) > 0.5;
+      isWide = isWide || SpansWrapExtent(a[axis], b[axis], d[axis]);
     }
     if (isWide)
     {
@@ -171,9 +169,7 @@ std::vector<unsigned char> MarkPoles(const T* uv, int stride, vtkIdType numPoint
                      unsigned char found = 0;
                      for (vtkIdType p = begin; p < end; ++p)
                      {
-                       const double v = uv[stride * p + 1];
-                       poles[p] =
-                         (std::abs(v) < kPoleTolerance) | (std::abs(v - 1.0) < kPoleTolerance);
+                       poles[p] = IsPoleCoordinate(uv[stride * p + 1]);
                        found |= poles[p];
                      }
                      if (found)
@@ -233,6 +229,60 @@ void ClassifyTriangles(vtkCellArray* polys, const UV& uv, vtkIdType numPoints, b
   }
 }
 
+/// The poles among the corners of poleCells (the polygons with a corner at
+/// v = 0 or 1, cornersOf(c) their point ids): points at v = 0 or 1 that three
+/// polygons or more share (poleUses) and whose polygons' other corners go
+/// more than half way round in u; the edge of a plane's texture is not one.
+template <typename CornersOf>
+std::unordered_set<vtkIdType> FindPoles(const UV& uv, const std::vector<vtkIdType>& poleCells,
+                                        const std::unordered_map<vtkIdType, int>& poleUses,
+                                        CornersOf&& cornersOf)
+{
+  std::unordered_map<vtkIdType, std::vector<double>> around; // pole -> its neighbours' u
+  for (vtkIdType c : poleCells)
+  {
+    const std::vector<vtkIdType> pts = cornersOf(c);
+    for (vtkIdType p : pts)
+    {
+      auto uses = poleUses.find(p);
+      if (!AtPole(uv, p) || uses == poleUses.end() || uses->second < 3)
+      {
+        continue;
+      }
+      std::vector<double>& us = around[p];
+      for (vtkIdType q : pts)
+      {
+        if (!AtPole(uv, q))
+        {
+          us.push_back(uv.At(q, 0) - std::floor(uv.At(q, 0)));
+        }
+      }
+    }
+  }
+  // Round the circle of u (a seam's neighbours at 0.98 and 0.02 are close):
+  // a pole's neighbours cover more than half of it.
+  std::unordered_set<vtkIdType> poles;
+  for (auto& pole : around)
+  {
+    std::vector<double>& us = pole.second;
+    if (us.size() < 3)
+    {
+      continue;
+    }
+    std::sort(us.begin(), us.end());
+    double gap = 1.0 - us.back() + us.front();
+    for (std::size_t i = 1; i < us.size(); ++i)
+    {
+      gap = std::max(gap, us[i] - us[i - 1]);
+    }
+    if (1.0 - gap > 0.5)
+    {
+      poles.insert(pole.first);
+    }
+  }
+  return poles;
+}
+
 /// One corner's new point: which input point, and its texture coordinates.
 struct Copy
 {
@@ -240,6 +290,25 @@ struct Copy
   double U, V;
 };
 } // namespace
+
+//------------------------------------------------------------------------------
+bool HasPoleToCut(vtkDataArray* tcoords, const vtkIdType* corners,
+                  const std::vector<vtkIdType>& poleTriangles)
+{
+  const UV uv(tcoords);
+  std::unordered_map<vtkIdType, int> poleUses;
+  for (vtkIdType t : poleTriangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      poleUses[corners[3 * t + k]] += AtPole(uv, corners[3 * t + k]);
+    }
+  }
+  return !FindPoles(uv, poleTriangles, poleUses,
+                    [&](vtkIdType t)
+                    { return std::vector<vtkIdType>(corners + 3 * t, corners + 3 * t + 3); })
+            .empty();
+}
 
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, SeamCounts& counts)
@@ -255,7 +324,7 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
   const std::vector<int> zeros(64, 0);
   ForEachCell(input->GetStrips(), false,
               [&](vtkIdType, vtkIdType npts, const vtkIdType* pts)
-              { counts.SeamStrips += npts >= 3 && Extent(uv, npts, pts, 0) > 0.5; });
+              { counts.SeamStrips += npts >= 3 && Extent(uv, npts, pts, 0) > kWrapExtent; });
   if (polys->GetNumberOfCells() == 0)
   {
     return input;
@@ -279,7 +348,8 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
                   {
                     return;
                   }
-                  if (Extent(uv, npts, pts, 0) > 0.5 || (inV && Extent(uv, npts, pts, 1) > 0.5))
+                  if (Extent(uv, npts, pts, 0) > kWrapExtent ||
+                      (inV && Extent(uv, npts, pts, 1) > kWrapExtent))
                   {
                     wide.push_back(c);
                   }
@@ -353,48 +423,10 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
                 });
   }
 
-  // Shared poles: each polygon its own pole point, at its mid-longitude. A
-  // pole is a point at v = 0 or 1 whose polygons' other corners go all the
-  // way round in u (more than half the texture); the edge of a plane's
-  // texture is not one.
-  std::unordered_map<vtkIdType, std::vector<double>> around; // pole -> its neighbours' u
-  for (vtkIdType c : poleCells)
-  {
-    const std::vector<vtkIdType>& pts = corners[c];
-    for (vtkIdType p : pts)
-    {
-      if (!AtPole(uv, p) || poleUses[p] < 3)
-      {
-        continue;
-      }
-      std::vector<double>& us = around[p];
-      for (vtkIdType q : pts)
-      {
-        if (!AtPole(uv, q))
-        {
-          us.push_back(uv.At(q, 0) - std::floor(uv.At(q, 0)));
-        }
-      }
-    }
-  }
-  // Round the circle of u (a seam's neighbours at 0.98 and 0.02 are close):
-  // a pole's neighbours cover more than half of it.
-  auto isPole = [&](vtkIdType p)
-  {
-    auto found = around.find(p);
-    if (found == around.end() || found->second.size() < 3)
-    {
-      return false;
-    }
-    std::vector<double> us = found->second;
-    std::sort(us.begin(), us.end());
-    double gap = 1.0 - us.back() + us.front();
-    for (std::size_t i = 1; i < us.size(); ++i)
-    {
-      gap = std::max(gap, us[i] - us[i - 1]);
-    }
-    return 1.0 - gap > 0.5;
-  };
+  // Shared poles: each polygon its own pole point, at its mid-longitude.
+  const std::unordered_set<vtkIdType> poles =
+    FindPoles(uv, poleCells, poleUses, [&](vtkIdType c) { return corners[c]; });
+  auto isPole = [&](vtkIdType p) { return poles.count(p) > 0; };
   // Seams: the cells oriented against the mesh that one period's shift of
   // their low corners turns right get copies of those corners.
   const vtkIdType numPoints = input->GetNumberOfPoints();
@@ -414,7 +446,7 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
     for (int axis = 0; axis < (inV ? 2 : 1); ++axis)
     {
       std::vector<int>& shift = axis == 0 ? su : sv;
-      if (Extent(uv, npts, pts.data(), axis) > 0.5)
+      if (Extent(uv, npts, pts.data(), axis) > kWrapExtent)
       {
         flips = -flips;
         for (vtkIdType k = 0; k < npts; ++k)
@@ -428,8 +460,8 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
       continue; // not turned over as a wrapped cell is: a cell that really spans the texture
     }
     if (SignedArea(uv, npts, pts.data(), su.data(), sv.data()) * majority <= 0.0 ||
-        Extent(uv, npts, pts.data(), 0, su.data()) > 0.5 ||
-        (inV && Extent(uv, npts, pts.data(), 1, sv.data()) > 0.5))
+        Extent(uv, npts, pts.data(), 0, su.data()) > kWrapExtent ||
+        (inV && Extent(uv, npts, pts.data(), 1, sv.data()) > kWrapExtent))
     {
       continue;
     }

@@ -23,8 +23,17 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 namespace planetshading
 {
+/// A texture coordinate v this close to 0 or 1 is at a pole.
+constexpr double kPoleTolerance = 1e-9;
+/// A polygon whose u (or v) spans more than this may cross a periodic seam.
+constexpr double kWrapExtent = 0.5;
+
 struct SeamCounts
 {
   vtkIdType SeamCells = 0;  ///< polygons that crossed a periodic seam
@@ -39,6 +48,33 @@ struct SeamCounts
  * Needs 2- or 3-component point texture coordinates.
  */
 vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, SeamCounts& counts);
+
+/**
+ * What CutPeriodicSeams cuts: polygons wider than kWrapExtent in u (or in v
+ * when `inV`), and points at a pole (IsPoleCoordinate) that three polygons
+ * or more share, whose other corners go more than half way round in u. For a
+ * mesh of triangles only, vtkTangentSpaceFilter's sums check the first on
+ * the way and list the triangles with a corner at a pole, and the mesh is cut
+ * only when they find a wide triangle or HasPoleToCut.
+ */
+template <typename T>
+bool SpansWrapExtent(T a, T b, T c)
+{
+  // The cutter's extent, max - min, in its order of operations.
+  const double x = a, y = b, z = c;
+  return std::max(x, std::max(y, z)) - std::min(x, std::min(y, z)) > kWrapExtent;
+}
+template <typename T>
+bool IsPoleCoordinate(T v)
+{
+  return std::abs(double(v)) < kPoleTolerance || std::abs(double(v) - 1.0) < kPoleTolerance;
+}
+
+/// Whether CutPeriodicSeams would give pole points of their own to some of
+/// `poleTriangles`, every triangle of a mesh of triangles (corners at
+/// corners + 3 t) that has a corner at a pole, in order.
+bool HasPoleToCut(vtkDataArray* tcoords, const vtkIdType* corners,
+                  const std::vector<vtkIdType>& poleTriangles);
 } // namespace planetshading
 
 #endif

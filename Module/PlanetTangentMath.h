@@ -147,6 +147,30 @@ PLANET_INLINE V Abs(V x)
   return x;
 }
 
+/// std::max and std::min per lane (the same operands returned for NaN).
+template <typename V>
+PLANET_INLINE V Max(const V& a, const V& b)
+{
+  return a < b ? b : a;
+}
+template <typename V>
+PLANET_INLINE V Min(const V& a, const V& b)
+{
+  return b < a ? b : a;
+}
+
+/// Bit j set where lane j of the mask is true.
+template <typename M>
+PLANET_INLINE unsigned LaneBits(const M& m)
+{
+  unsigned bits = 0;
+  for (int j = 0; j < static_cast<int>(sizeof(M) / sizeof(m[0])); ++j)
+  {
+    bits |= unsigned(m[j] != 0) << j;
+  }
+  return bits;
+}
+
 template <typename V>
 PLANET_INLINE V Sqrt(const V& x)
 {

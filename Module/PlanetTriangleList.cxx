@@ -11,13 +11,19 @@
 
 namespace planetshading
 {
+bool TriangleList::IsInputConnectivity(vtkPolyData* input)
+{
+  vtkCellArray* polys = input->GetPolys();
+  return input->GetNumberOfStrips() == 0 && polys->GetNumberOfCells() > 0 &&
+    polys->IsStorage64Bit() && polys->IsHomogeneous() == 3 &&
+    sizeof(vtkIdType) == sizeof(vtkTypeInt64);
+}
+
 void TriangleList::Build(vtkPolyData* input)
 {
   vtkCellArray* polys = input->GetPolys();
   NumberOfFaces = input->GetNumberOfPolys() + input->GetNumberOfStrips();
-  // All triangles, 64-bit storage: use the connectivity as it is.
-  if (input->GetNumberOfStrips() == 0 && polys->GetNumberOfCells() > 0 && polys->IsStorage64Bit() &&
-      polys->IsHomogeneous() == 3 && sizeof(vtkIdType) == sizeof(vtkTypeInt64))
+  if (IsInputConnectivity(input)) // all triangles, 64-bit: the connectivity as it is
   {
     Corners = reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
     Count = polys->GetNumberOfCells();

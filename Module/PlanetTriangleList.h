@@ -29,6 +29,9 @@ struct TriangleList
   vtkIdType FaceOf(vtkIdType t) const { return Face.empty() ? t : Face[t]; }
 
   void Build(vtkPolyData* input);
+  /// Whether Build takes input's connectivity as it is: triangles only (no
+  /// strips), with 64-bit ids.
+  static bool IsInputConnectivity(vtkPolyData* input);
 
 private:
   void AppendCell(vtkIdType npts, const vtkIdType* pts, vtkIdType face, bool isStrip,

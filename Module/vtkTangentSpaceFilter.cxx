@@ -146,19 +146,29 @@ struct Options
   int Weighting;
   bool Split, Weld, Handedness, Binormals;
   std::function<void(double)> Progress; // the filter's UpdateProgress
+  planetshading::SeamCheck Seams;       // when the seams are not cut yet
 };
 
 /// Runs the builder and fills the output; returns the error message, empty on
-/// success, and the counts.
+/// success, and the counts. With opt.Seams.On, stops when the sums find seams
+/// that may need cutting (seamsToCut), the output untouched.
 template <typename PT, typename UT, typename NT>
 std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* output,
                           const TriangleList& tris, const PT* points, const UT* uv, int uvStride,
-                          const NT* normals, Counts& counts)
+                          const NT* normals, Counts& counts, bool& seamsToCut)
 {
   const vtkIdType numPoints = input->GetNumberOfPoints();
 
   TangentSpaceBuilder<PT, UT, NT> b(points, uv, uvStride, normals, numPoints, tris, opt.Weighting);
-  b.Accumulate();
+  b.Accumulate(opt.Seams);
+  seamsToCut = b.StoppedForSeams() ||
+    (!b.PoleTrianglesFound().empty() &&
+     planetshading::HasPoleToCut(input->GetPointData()->GetTCoords(), tris.Corners,
+                                 b.PoleTrianglesFound()));
+  if (seamsToCut)
+  {
+    return std::string();
+  }
   if (opt.Split && b.HasMirroredPoints())
   {
     // Rare: mirrored uv. Split those points, then sum again with the copies.
@@ -297,8 +307,9 @@ int vtkTangentSpaceFilter::RequestData(vtkInformation*, vtkInformationVector** i
   {
     return 0;
   }
-  this->FinishPiece(input, output, pieces,
-                    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()));
+  this->FinishPiece(
+    input, output, pieces,
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS()));
   if (this->RepairCountsInFieldData)
   {
     this->AddRepairCounts(output);
@@ -321,12 +332,13 @@ void vtkTangentSpaceFilter::FinishPiece(vtkPolyData* input, vtkPolyData* output,
   if (pieces > 1 && !this->ReportedMissingGhostCells)
   {
     this->ReportedMissingGhostCells = true;
-    vtkWarningMacro("Piece " << input->GetInformation()->Get(vtkDataObject::DATA_PIECE_NUMBER())
-                             << " of " << pieces
-                             << " has no ghost cells: points on the boundary between pieces sum "
-                                "only their own piece's triangles, so their frames may differ "
-                                "from a single-process run. Generate one level of ghost cells "
-                                "upstream (vtkGhostCellsGenerator, ParaView's Ghost Cells filter).");
+    vtkWarningMacro(
+      "Piece " << input->GetInformation()->Get(vtkDataObject::DATA_PIECE_NUMBER()) << " of "
+               << pieces
+               << " has no ghost cells: points on the boundary between pieces sum "
+                  "only their own piece's triangles, so their frames may differ "
+                  "from a single-process run. Generate one level of ghost cells "
+                  "upstream (vtkGhostCellsGenerator, ParaView's Ghost Cells filter).");
   }
 }
 
@@ -389,24 +401,29 @@ int vtkTangentSpaceFilter::ComputePiece(vtkPolyData* input, vtkPolyData* output)
   try
   {
     // Periodic seams and shared poles first: the frames then see a
-    // continuous parametrisation (PlanetSeamCutter.h).
-    planetshading::SeamCounts seams;
-    vtkSmartPointer<vtkPolyData> mesh = this->CutPeriodicSeams
-      ? planetshading::CutPeriodicSeams(input, this->CutPeriodicSeamsInV, seams)
+    // continuous parametrisation (PlanetSeamCutter.h). Most meshes have
+    // neither, and finding that out took the cutter a pass over every
+    // triangle, a tenth of the run: for a mesh of triangles only the sums
+    // check the seams on the way, and stop where the mesh may need cutting;
+    // it is then cut, and the frames computed on the cut mesh.
+    const bool checkInSums = this->CutPeriodicSeams && TriangleList::IsInputConnectivity(input);
+    vtkSmartPointer<vtkPolyData> mesh = this->CutPeriodicSeams && !checkInSums
+      ? this->CutSeams(input)
       : vtkSmartPointer<vtkPolyData>(input);
-    this->NumberOfSeamCells = seams.SeamCells;
-    this->NumberOfSeamPoints = seams.SeamPoints;
-    this->NumberOfPolePoints = seams.PolePoints;
-    if (seams.SeamStrips > 0)
-    {
-      vtkWarningMacro(<< seams.SeamStrips
-                      << " triangle strips cross a periodic seam of the texture coordinates and "
-                         "are not cut: their frames point the wrong way. Triangulate them first "
-                         "(vtkTriangleFilter).");
-    }
     this->UpdateProgress(0.05);
-    return this->ComputeOutput(mesh, output, mesh->GetPointData()->GetTCoords(),
-                               inNormals ? mesh->GetPointData()->GetNormals() : nullptr);
+    auto compute = [&](bool checkSeams)
+    {
+      return this->ComputeOutput(mesh, output, mesh->GetPointData()->GetTCoords(),
+                                 inNormals ? mesh->GetPointData()->GetNormals() : nullptr,
+                                 checkSeams);
+    };
+    const int status = compute(checkInSums);
+    if (status != SEAMS_TO_CUT)
+    {
+      return status;
+    }
+    mesh = this->CutSeams(input);
+    return compute(false);
   }
   catch (const std::bad_alloc& e)
   {
@@ -422,8 +439,28 @@ int vtkTangentSpaceFilter::ComputePiece(vtkPolyData* input, vtkPolyData* output)
 }
 
 //------------------------------------------------------------------------------
+vtkSmartPointer<vtkPolyData> vtkTangentSpaceFilter::CutSeams(vtkPolyData* input)
+{
+  planetshading::SeamCounts seams;
+  vtkSmartPointer<vtkPolyData> mesh =
+    planetshading::CutPeriodicSeams(input, this->CutPeriodicSeamsInV, seams);
+  this->NumberOfSeamCells = seams.SeamCells;
+  this->NumberOfSeamPoints = seams.SeamPoints;
+  this->NumberOfPolePoints = seams.PolePoints;
+  if (seams.SeamStrips > 0)
+  {
+    vtkWarningMacro(<< seams.SeamStrips
+                    << " triangle strips cross a periodic seam of the texture coordinates and "
+                       "are not cut: their frames point the wrong way. Triangulate them first "
+                       "(vtkTriangleFilter).");
+  }
+  return mesh;
+}
+
+//------------------------------------------------------------------------------
 int vtkTangentSpaceFilter::ComputeOutput(vtkPolyData* input, vtkPolyData* output,
-                                         vtkDataArray* tcoords, vtkDataArray* inNormals)
+                                         vtkDataArray* tcoords, vtkDataArray* inNormals,
+                                         bool checkSeams)
 {
   TriangleList tris;
   tris.Build(input);
@@ -439,13 +476,16 @@ int vtkTangentSpaceFilter::ComputeOutput(vtkPolyData* input, vtkPolyData* output
   const auto points = AsReal(input->GetPoints()->GetData());
   const auto uv = AsReal(tcoords);
   const auto normals = AsReal(inNormals);
-  const Options opt{
-    this->Weighting,        this->SplitMirroredVertices,
-    this->WeldSeams,        this->TangentsWithHandedness,
-    this->ComputeBinormals, [this](double progress) { this->UpdateProgress(progress); }
-  };
+  const Options opt{ this->Weighting,
+                     this->SplitMirroredVertices,
+                     this->WeldSeams,
+                     this->TangentsWithHandedness,
+                     this->ComputeBinormals,
+                     [this](double progress) { this->UpdateProgress(progress); },
+                     { checkSeams, this->CutPeriodicSeamsInV } };
   Counts counts;
   std::string error;
+  bool seamsToCut = false;
   WithRealPointer(points,
                   [&](auto* p)
                   {
@@ -453,13 +493,19 @@ int vtkTangentSpaceFilter::ComputeOutput(vtkPolyData* input, vtkPolyData* output
                                     [&](auto* t)
                                     {
                                       WithRealPointer(normals,
-                                                      [&](auto* n) {
+                                                      [&](auto* n)
+                                                      {
                                                         error = ComputeFrames(
                                                           opt, input, output, tris, p, t,
-                                                          uv->GetNumberOfComponents(), n, counts);
+                                                          uv->GetNumberOfComponents(), n, counts,
+                                                          seamsToCut);
                                                       });
                                     });
                   });
+  if (seamsToCut)
+  {
+    return SEAMS_TO_CUT;
+  }
   this->NumberOfSkippedTriangles = counts.Skipped;
   this->NumberOfNonFiniteTriangles = counts.NonFinite;
   if (!error.empty())

@@ -249,9 +249,18 @@ protected:
    */
   void FinishPiece(vtkPolyData* input, vtkPolyData* output, int pieces, int ghostLevels);
   void AddRepairCounts(vtkPolyData* output) const;
-  /// The work of RequestData on validated input (throws std::bad_alloc).
+  /// The input with its periodic seams cut (PlanetSeamCutter.h), counted.
+  vtkSmartPointer<vtkPolyData> CutSeams(vtkPolyData* input);
+  /// ComputeOutput's result when `checkSeams` found seams that may need
+  /// cutting: the output is untouched.
+  static constexpr int SEAMS_TO_CUT = 2;
+  /**
+   * The work of RequestData on validated input (throws std::bad_alloc): 1 on
+   * success, 0 on error, or SEAMS_TO_CUT when `checkSeams` (the seams are
+   * not cut yet) and the sums found a triangle that wraps or a shared pole.
+   */
   int ComputeOutput(vtkPolyData* input, vtkPolyData* output, vtkDataArray* tcoords,
-                    vtkDataArray* inNormals);
+                    vtkDataArray* inNormals, bool checkSeams);
   /// Counts every repair of the last execution: a warning when actionable.
   void ReportRepairs(vtkIdType numPoints, vtkIdType numTriangles);
 

@@ -10,6 +10,8 @@
 // - on a plane whose one quad spans the texture, nothing is cut;
 // - a torus that wraps in u and in v: both seams cut with CutPeriodicSeamsInV;
 // - triangle strips across a seam: not cut, a warning counts them;
+// - the seams checked in the sums (triangles, 64-bit ids) give what cutting
+//   first gives (32-bit ids), the seam cells first or last;
 // - the weld searches boundary points only: a triangle soup (every corner a
 //   point of its own, all on edges of one triangle) gets the shared mesh's
 //   frames, and two coincident closed tori weld only their seams.
@@ -24,6 +26,9 @@
 #include "vtkStripper.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTextureMapToSphere.h"
+
+#include <algorithm>
+#include <vector>
 
 using namespace tangent_test;
 
@@ -267,6 +272,188 @@ void Check(const char* what, vtkPolyData* mesh, double tolerance, bool expectPol
   tangent_test::Check(!expectPoles || f->GetNumberOfPolePoints() > 0,
                       std::string(what) + ": one pole point per pole polygon");
 }
+/// A copy of the mesh with its polygons stored with 32-bit ids or 64-bit
+/// ones, in reverse order when `reversed`.
+vtkSmartPointer<vtkPolyData> WithPolys(vtkPolyData* mesh, bool ids32, bool reversed)
+{
+  std::vector<std::vector<vtkIdType>> cells;
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    it->GetCurrentCell(npts, pts);
+    cells.emplace_back(pts, pts + npts);
+  }
+  if (reversed)
+  {
+    std::reverse(cells.begin(), cells.end());
+  }
+  vtkNew<vtkCellArray> polys;
+  if (ids32)
+  {
+    polys->Use32BitStorage();
+  }
+  else
+  {
+    polys->Use64BitStorage();
+  }
+  for (const auto& cell : cells)
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+  }
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(mesh);
+  out->SetPolys(polys);
+  return out;
+}
+
+/// Whether two outputs hold the same points, polygons and point arrays,
+/// value for value.
+bool SameOutput(vtkPolyData* a, vtkPolyData* b)
+{
+  if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
+      a->GetNumberOfPolys() != b->GetNumberOfPolys() ||
+      a->GetPointData()->GetNumberOfArrays() != b->GetPointData()->GetNumberOfArrays())
+  {
+    return false;
+  }
+  std::vector<vtkDataArray*> arrays{ a->GetPoints()->GetData() };
+  std::vector<vtkDataArray*> others{ b->GetPoints()->GetData() };
+  for (int i = 0; i < a->GetPointData()->GetNumberOfArrays(); ++i)
+  {
+    arrays.push_back(a->GetPointData()->GetArray(i));
+    others.push_back(b->GetPointData()->GetArray(i)); // in the same order; some have no name
+  }
+  for (std::size_t i = 0; i < arrays.size(); ++i)
+  {
+    if (!others[i] || arrays[i]->GetNumberOfValues() != others[i]->GetNumberOfValues())
+    {
+      return false;
+    }
+    for (vtkIdType v = 0; v < arrays[i]->GetNumberOfValues(); ++v)
+    {
+      if (arrays[i]->GetVariantValue(v) != others[i]->GetVariantValue(v))
+      {
+        return false;
+      }
+    }
+  }
+  auto ia = vtk::TakeSmartPointer(a->GetPolys()->NewIterator());
+  auto ib = vtk::TakeSmartPointer(b->GetPolys()->NewIterator());
+  for (ia->GoToFirstCell(), ib->GoToFirstCell(); !ia->IsDoneWithTraversal();
+       ia->GoToNextCell(), ib->GoToNextCell())
+  {
+    vtkIdType na, nb;
+    const vtkIdType *pa, *pb;
+    ia->GetCurrentCell(na, pa);
+    ib->GetCurrentCell(nb, pb);
+    if (na != nb || !std::equal(pa, pa + na, pb))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// WrappedTorus with v squeezed into [0.25, 0.75): only u wraps, and no point
+/// is at v = 0 or 1 (a pole to the seam check).
+vtkSmartPointer<vtkPolyData> WrappedInUOnly(int nu, int nv)
+{
+  auto mesh = WrappedTorus(nu, nv);
+  vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
+  for (vtkIdType i = 0; i < uv->GetNumberOfTuples(); ++i)
+  {
+    uv->SetComponent(i, 1, 0.25 + 0.5 * uv->GetComponent(i, 1));
+  }
+  return mesh;
+}
+
+/// vtkTexturedSphereSource's sphere with each pole one point that all its
+/// triangles share, at u = 0.5: a shared pole whose triangles span at most
+/// half the texture (found by its use count alone).
+vtkSmartPointer<vtkPolyData> SharedPoleSphere(int theta, int phi)
+{
+  auto mesh = TexturedSphere(theta, phi);
+  vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
+  vtkIdType pole[2] = { -1, -1 }; // v = 0, v = 1
+  vtkNew<vtkCellArray> polys;
+  auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+  {
+    vtkIdType npts;
+    const vtkIdType* pts;
+    it->GetCurrentCell(npts, pts);
+    std::vector<vtkIdType> ids(pts, pts + npts);
+    for (vtkIdType& id : ids)
+    {
+      const double v = uv->GetComponent(id, 1);
+      if (v == 0.0 || v == 1.0)
+      {
+        vtkIdType& shared = pole[v == 1.0];
+        shared = shared < 0 ? id : shared;
+        id = shared;
+      }
+    }
+    polys->InsertNextCell(npts, ids.data());
+  }
+  for (vtkIdType p : pole)
+  {
+    uv->SetComponent(p, 0, 0.5);
+  }
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+/// The filter checks the seams of a mesh of triangles with 64-bit ids in its
+/// sums, and cuts the mesh only when they find a wrapping triangle or a
+/// shared pole; with 32-bit ids the cutter runs first. Both must give the
+/// same output and counts, wherever in the mesh the seam cells are.
+void CheckSeamsCheckedInSums()
+{
+  struct Case
+  {
+    const char* Name;
+    vtkSmartPointer<vtkPolyData> Mesh;
+    bool InV;
+  };
+  const Case cases[] = {
+    { "vtkSphereSource + vtkTextureMapToSphere", MappedSphere(false), false },
+    { "PreventSeam on", MappedSphere(true), false },
+    { "icosphere with spherical uv", MappedIcosphere(), false },
+    { "torus wrapping in u and v", WrappedTorus(48, 24), true },
+    { "torus wrapping in u only, no v = 0 or 1", WrappedInUOnly(48, 24), false },
+    { "vtkTexturedSphereSource: nothing to cut", TexturedSphere(64, 32), false },
+    { "shared poles, no cell wider than half the texture", SharedPoleSphere(64, 32), false },
+    { "grid: v = 0 and 1 along two edges, no pole", MakeGrid(9, 9), false },
+  };
+  for (const Case& c : cases)
+  {
+    for (bool reversed : { false, true })
+    {
+      vtkSmartPointer<vtkTangentSpaceFilter> f[2];
+      for (int ids32 = 0; ids32 < 2; ++ids32)
+      {
+        f[ids32] = vtkSmartPointer<vtkTangentSpaceFilter>::New();
+        f[ids32]->SetCutPeriodicSeamsInV(c.InV);
+        f[ids32]->SetInputData(WithPolys(c.Mesh, ids32 == 1, reversed));
+        f[ids32]->Update();
+      }
+      const bool sameCounts = f[0]->GetNumberOfSeamCells() == f[1]->GetNumberOfSeamCells() &&
+        f[0]->GetNumberOfSeamPoints() == f[1]->GetNumberOfSeamPoints() &&
+        f[0]->GetNumberOfPolePoints() == f[1]->GetNumberOfPolePoints() &&
+        f[0]->GetNumberOfSplitPoints() == f[1]->GetNumberOfSplitPoints() &&
+        f[0]->GetNumberOfWeldedPoints() == f[1]->GetNumberOfWeldedPoints() &&
+        f[0]->GetNumberOfSkippedTriangles() == f[1]->GetNumberOfSkippedTriangles();
+      std::cout << "  seams checked in the sums, " << c.Name << (reversed ? ", cells reversed" : "")
+                << ": " << f[0]->GetNumberOfSeamCells() << " seam cells, "
+                << f[0]->GetNumberOfPolePoints() << " pole points\n";
+      tangent_test::Check(sameCounts && SameOutput(f[0]->GetOutput(), f[1]->GetOutput()),
+                          std::string("seams checked in the sums = cut first: ") + c.Name +
+                            (reversed ? ", cells reversed" : ""));
+    }
+  }
+}
 } // namespace
 
 int TestTangentSpaceSeams(int, char*[])
@@ -343,5 +530,6 @@ int TestTangentSpaceSeams(int, char*[])
                         "a quad that spans the texture: nothing cut");
   }
   CheckWeldSearch();
+  CheckSeamsCheckedInSums();
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
