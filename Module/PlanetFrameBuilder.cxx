@@ -172,11 +172,10 @@ PLANET_INLINE MaskOf<V> TangentSpaceBuilder<PT, UT, NT>::MayMarkSeams(const V* u
   {
     any |= wraps(v);
   }
-  for (int k = 0; k < 3; ++k)
-  {
-    any |= (Abs(v[k]) < kPoleTolerance) | (Abs(v[k] - 1.0) < kPoleTolerance);
-  }
-  return any;
+  // A corner within kPoleTolerance of v = 0 or 1 is this far from 0.5 at
+  // least (a wider test, for fewer operations: MarkSeams tests exactly).
+  const V far = Max(Abs(v[0] - 0.5), Max(Abs(v[1] - 0.5), Abs(v[2] - 0.5)));
+  return any | (far > 0.5 - 2 * kPoleTolerance);
 }
 
 template <typename PT, typename UT, typename NT>
