@@ -12,7 +12,7 @@
 //        TangentBenchmark --phases [RUNS]  (the default mode's time per phase, from
 //        the filter's progress events, in fresh processes; default 5)
 //        TangentBenchmark --warm-phases [RUNS]  (the same in one process, warm,
-//        alternating with vtkPolyDataTangents; default 9)
+//        alternating with vtkPolyDataTangents, then the fastest mode's; default 9)
 #include "vtkTangentSpaceFilter.h"
 
 #include "PlanetCoincidentPoints.h"
@@ -503,8 +503,9 @@ int FreshProcesses(const char* self, int pairs)
   return 0;
 }
 
-/// The default mode's phases, as its progress events divide them
-/// (vtkTangentSpaceFilter.cxx reports 0.05 after the seam cut, 0.1 after the
+/// The filter's phases, as its progress events divide them
+/// (vtkTangentSpaceFilter.cxx reports 0.05 after the seam cut (the seams are
+/// checked in the sums for meshes of triangles), 0.1 after the
 /// triangle list, 0.6 after the sums, 0.75 after the weld search and normals,
 /// 0.95 after the tangents and repairs, 1 at the end).
 const char* const kPhaseNames[] = { "seam cut",           "triangle list",
@@ -513,9 +514,9 @@ const char* const kPhaseNames[] = { "seam cut",           "triangle list",
 constexpr int kPhases = 6;
 const double kPhaseEnds[kPhases] = { 0.05, 0.1, 0.6, 0.75, 0.95, 1.0 };
 
-/// One default-mode run of the filter on `mesh`: the phases' ms, then the
-/// total; empty when a progress event was missing.
-std::vector<double> PhasedRun(vtkPolyData* mesh)
+/// One run of the filter on `mesh` in the default mode (or the fastest): the
+/// phases' ms, then the total; empty when a progress event was missing.
+std::vector<double> PhasedRun(vtkPolyData* mesh, bool fastest = false)
 {
   struct Clock
   {
@@ -541,9 +542,9 @@ std::vector<double> PhasedRun(vtkPolyData* mesh)
   vtkNew<vtkTangentSpaceFilter> f;
   f->AddObserver(vtkCommand::ProgressEvent, progress);
   f->SetInputData(mesh);
-  if (std::getenv("TB_FAST"))
+  if (fastest) // the fastest mode: Uniform, no weld, split or seam cut
   {
-    f->SetWeighting(0);
+    f->SetWeighting(vtkTangentSpaceFilter::UNIFORM);
     f->SetWeldSeams(false);
     f->SetSplitMirroredVertices(false);
     f->SetCutPeriodicSeams(false);
@@ -618,46 +619,51 @@ void PrintPhaseRow(int theta, int phi, int threads, std::vector<std::vector<doub
 }
 
 /// The phases in one process after a first run of each (warm: malloc
-/// recycles the buffers), the default mode and vtkPolyDataTangents
-/// alternating, `repeats` runs each, medians: where the default spends what
-/// VTK's filter does not.
+/// recycles the buffers), the default mode, then the fastest, each
+/// alternating with vtkPolyDataTangents, `repeats` runs each, medians: where
+/// the filter spends what VTK's does not.
 int WarmPhases(int repeats)
 {
   vtkObject::GlobalWarningDisplayOff();
-  std::printf("The default mode's phases (warm, one process, %d runs alternating with "
-              "vtkPolyDataTangents, medians, ms)\n\n",
-              repeats);
-  PrintPhaseHeader();
-  const int sizes[2][2] = { { 1024, 512 }, { 2048, 1024 } };
-  for (const auto& size : sizes)
+  for (bool fastest : { false, true })
   {
-    auto mesh = Sphere(size[0], size[1]);
-    for (int threads : { 1, 2 })
+    std::printf("%sThe %s mode's phases (warm, one process, %d runs alternating with "
+                "vtkPolyDataTangents, medians, ms)\n\n",
+                fastest ? "\n" : "",
+                fastest ? "fastest (Uniform, no weld, split or seam cut)" : "default", repeats);
+    PrintPhaseHeader();
+    const int sizes[2][2] = { { 1024, 512 }, { 2048, 1024 } };
+    for (const auto& size : sizes)
     {
-      vtkSMPTools::Initialize(threads);
-      std::vector<std::vector<double>> columns(kPhases + 2);
-      for (int r = 0; r <= repeats; ++r) // run 0 warms up
+      auto mesh = Sphere(size[0], size[1]);
+      for (int threads : { 1, 2 })
       {
-        const std::vector<double> ms = PhasedRun(mesh);
-        const auto t0 = std::chrono::steady_clock::now();
-        RunVTK(mesh);
-        const double vtk =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        if (ms.empty())
+        vtkSMPTools::Initialize(threads);
+        std::vector<std::vector<double>> columns(kPhases + 2);
+        for (int r = 0; r <= repeats; ++r) // run 0 warms up
         {
-          return 1;
+          const std::vector<double> ms = PhasedRun(mesh, fastest);
+          const auto t0 = std::chrono::steady_clock::now();
+          RunVTK(mesh);
+          const double vtk =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+              .count();
+          if (ms.empty())
+          {
+            return 1;
+          }
+          if (r == 0)
+          {
+            continue;
+          }
+          for (int i = 0; i <= kPhases; ++i)
+          {
+            columns[i].push_back(ms[i]);
+          }
+          columns[kPhases + 1].push_back(vtk);
         }
-        if (r == 0)
-        {
-          continue;
-        }
-        for (int i = 0; i <= kPhases; ++i)
-        {
-          columns[i].push_back(ms[i]);
-        }
-        columns[kPhases + 1].push_back(vtk);
+        PrintPhaseRow(size[0], size[1], threads, columns);
       }
-      PrintPhaseRow(size[0], size[1], threads, columns);
     }
   }
   return 0;
