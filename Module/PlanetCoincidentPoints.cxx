@@ -3,7 +3,6 @@
 #include "PlanetTangentMath.h"
 #include "PlanetZeroedMemory.h"
 
-#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 
 #include <glm/glm.hpp>
@@ -42,36 +41,15 @@ public:
   /// Sets the cell size and origin from the bounding box; false when there is no finite extent.
   bool Fit(double relativeCell)
   {
-    // The box of the finite points, on all threads: minima and maxima taken
-    // in any order give the same box.
-    struct Box
-    {
-      dvec3 Lo{ std::numeric_limits<double>::max() }, Hi{ -std::numeric_limits<double>::max() };
-    };
-    vtkSMPThreadLocal<Box> boxes;
-    vtkSMPTools::For(0, NumInput,
-                     [&](vtkIdType begin, vtkIdType end)
-                     {
-                       Box& box = boxes.Local();
-                       dvec3 lo = box.Lo, hi = box.Hi;
-                       for (vtkIdType i = begin; i < end; ++i)
-                       {
-                         const dvec3 p = Position(i);
-                         const dvec3 zero = p - p; // NaN where p has NaN or Inf
-                         if (zero.x + zero.y + zero.z == 0.0)
-                         {
-                           lo = glm::min(lo, p);
-                           hi = glm::max(hi, p);
-                         }
-                       }
-                       box.Lo = lo;
-                       box.Hi = hi;
-                     });
     dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-    for (const Box& box : boxes)
+    for (vtkIdType i = 0; i < NumInput; ++i)
     {
-      lo = glm::min(lo, box.Lo);
-      hi = glm::max(hi, box.Hi);
+      const dvec3 p = Position(i);
+      if (IsFinite(p))
+      {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+      }
     }
     if (!(hi.x >= lo.x))
     {
@@ -136,7 +114,7 @@ private:
 /// finds its cell taken; the points are those of `among`, or all.
 template <typename PT>
 std::vector<std::pair<vtkIdType, vtkIdType>> SameCellPairs(const Grid<PT>& grid,
-                                                           const std::vector<vtkIdType>* among)
+                                                             const std::vector<vtkIdType>* among)
 {
   const vtkIdType n = among ? static_cast<vtkIdType>(among->size()) : grid.Size();
   auto point = [among](vtkIdType i) { return among ? (*among)[i] : i; };
