@@ -86,6 +86,29 @@ void OnLanes(int lanes, const Fn& fn)
 } // namespace
 #endif
 
+namespace
+{
+/// OnLanes(lanes, fn) for a whole block (count == kFrameBlock) where the
+/// builder computes in vectors (lanes > 1): true. Else false, and nothing is
+/// done: the caller computes one element at a time.
+template <typename Fn>
+bool InVectors(int lanes, int count, const Fn& fn)
+{
+#if defined(PLANET_HAS_PAIRS)
+  if (count == kFrameBlock && lanes > 1)
+  {
+    OnLanes(lanes, fn);
+    return true;
+  }
+#else
+  (void)lanes;
+  (void)count;
+  (void)fn;
+#endif
+  return false;
+}
+} // namespace
+
 // One triangle's frame is a long chain of dependent operations (two square
 // roots and three divisions among them), too long for the processor to
 // overlap with the next triangle's. FramesOfLanes computes kFrameBlock
@@ -99,15 +122,12 @@ template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count, TriangleFrame* frames,
                                                SeamMarks* marks) const
 {
-#if defined(PLANET_HAS_PAIRS)
-  if (count == kFrameBlock && BlockLanes > 1)
+  if (InVectors(BlockLanes, count,
+                [&](auto lanes) PLANET_INLINE_LAMBDA
+                { FramesOfLanes<typename decltype(lanes)::Type>(first, frames, marks); }))
   {
-    OnLanes(BlockLanes,
-            [&](auto lanes) PLANET_INLINE_LAMBDA
-            { FramesOfLanes<typename decltype(lanes)::Type>(first, frames, marks); });
     return;
   }
-#endif
   for (int i = 0; i < count; ++i)
   {
     frames[i] = FrameOf(first + i, true); // the last, partial block
@@ -308,15 +328,12 @@ template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::TangentsOf(vtkIdType first, int count, dvec3* normals,
                                                  dvec3* tangents) const
 {
-#if defined(PLANET_HAS_PAIRS)
-  if (count == kFrameBlock && BlockLanes > 1)
+  if (InVectors(BlockLanes, count,
+                [&](auto lanes) PLANET_INLINE_LAMBDA
+                { TangentsOfLanes<typename decltype(lanes)::Type>(first, normals, tangents); }))
   {
-    OnLanes(BlockLanes,
-            [&](auto lanes) PLANET_INLINE_LAMBDA
-            { TangentsOfLanes<typename decltype(lanes)::Type>(first, normals, tangents); });
     return;
   }
-#endif
   for (int i = 0; i < count; ++i)
   {
     const Frame& f = F[first + i];
@@ -421,15 +438,12 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::NormalsOfLanes(vtkIdType fir
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::NormalsOf(vtkIdType first, int count, dvec3* normals) const
 {
-#if defined(PLANET_HAS_PAIRS)
-  if (count == kFrameBlock && BlockLanes > 1)
+  if (InVectors(BlockLanes, count,
+                [&](auto lanes) PLANET_INLINE_LAMBDA
+                { NormalsOfLanes<typename decltype(lanes)::Type>(first, normals); }))
   {
-    OnLanes(BlockLanes,
-            [&](auto lanes) PLANET_INLINE_LAMBDA
-            { NormalsOfLanes<typename decltype(lanes)::Type>(first, normals); });
     return;
   }
-#endif
   for (int i = 0; i < count; ++i)
   {
     normals[i] = NormalOf(first + i);

@@ -165,7 +165,10 @@ public:
    * polygons gets one copy per polygon at the polygon's mid-longitude u, so
    * the texture does not pinch into a fan. Triangle strips are not cut (a
    * warning counts those that cross a seam). CutPeriodicSeamsInV does the
-   * same in v (default off).
+   * same in v (default off). On a mesh of triangles the frames' own pass
+   * looks for such polygons and poles, so a mesh with none pays next to
+   * nothing; one with some is cut when they are found and its frames are
+   * computed on the cut mesh (up to one pass more than cutting first).
    */
   vtkSetMacro(CutPeriodicSeams, bool);
   vtkGetMacro(CutPeriodicSeams, bool);
