@@ -179,8 +179,8 @@ PLANET_INLINE V EdgeLanes(const T* base, int stride, const vtkIdType* ca, int k,
 } // namespace
 
 /// Whether MarkSeams may mark one of the triangles of a vector, whose
-/// texture coordinates are u[k] and v[k] at corner k (the same tests, any
-/// lane: MarkSeams then marks the block exactly).
+/// texture coordinates are u[k] and v[k] at corner k (its wrap test and a
+/// wider pole test, in any lane: MarkSeams then marks the block exactly).
 template <typename PT, typename UT, typename NT>
 template <typename V>
 PLANET_INLINE MaskOf<V> TangentSpaceBuilder<PT, UT, NT>::MayMarkSeams(const V* u, const V* v) const
