@@ -7,6 +7,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -537,20 +538,31 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
     return input;
   }
 
-  // The output: the input's points and point data, then the copies.
+  // The output: the input's points and point data, then the copies, array
+  // by array (InsertTuples), and the input's cells with the changed ones
+  // replaced; point by point and cell by cell this took ten times the
+  // frames' time on a million triangles.
   auto output = vtkSmartPointer<vtkPolyData>::New();
   const vtkIdType numOut = numPoints + static_cast<vtkIdType>(copies.size());
+  vtkNew<vtkIdList> sources, targets;
+  sources->SetNumberOfIds(static_cast<vtkIdType>(copies.size()));
+  targets->SetNumberOfIds(static_cast<vtkIdType>(copies.size()));
+  for (std::size_t i = 0; i < copies.size(); ++i)
+  {
+    sources->SetId(static_cast<vtkIdType>(i), copies[i].Source);
+    targets->SetId(static_cast<vtkIdType>(i), numPoints + static_cast<vtkIdType>(i));
+  }
+  vtkDataArray* inXYZ = input->GetPoints()->GetData();
   vtkNew<vtkPoints> points;
-  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetDataType(inXYZ->GetDataType());
   points->SetNumberOfPoints(numOut);
+  points->GetData()->InsertTuples(0, numPoints, 0, inXYZ);
+  points->GetData()->InsertTuples(targets, sources, inXYZ);
   vtkPointData* inPD = input->GetPointData();
   vtkPointData* outPD = output->GetPointData();
   outPD->CopyAllocate(inPD, numOut);
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    points->SetPoint(p, input->GetPoint(p));
-    outPD->CopyData(inPD, p, p);
-  }
+  outPD->CopyData(inPD, 0, numPoints, 0);
+  outPD->CopyData(inPD, sources, targets);
   vtkDataArray* outTCoords = outPD->GetTCoords();
   for (const auto& pole : poleU)
   {
@@ -559,20 +571,16 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
   for (std::size_t i = 0; i < copies.size(); ++i)
   {
     const vtkIdType id = numPoints + static_cast<vtkIdType>(i);
-    points->SetPoint(id, input->GetPoint(copies[i].Source));
-    outPD->CopyData(inPD, copies[i].Source, id);
     outTCoords->SetComponent(id, 0, copies[i].U);
     outTCoords->SetComponent(id, 1, copies[i].V);
   }
   vtkNew<vtkCellArray> newPolys;
-  newPolys->AllocateExact(polys->GetNumberOfCells(), polys->GetNumberOfConnectivityIds());
-  ForEachCell(polys, homogeneous,
-              [&](vtkIdType c, vtkIdType npts, const vtkIdType* pts)
-              {
-                auto changed = remap.find(c);
-                newPolys->InsertNextCell(npts,
-                                         changed == remap.end() ? pts : changed->second.data());
-              });
+  newPolys->DeepCopy(polys);
+  for (const auto& changed : remap)
+  {
+    newPolys->ReplaceCellAtId(changed.first, static_cast<vtkIdType>(changed.second.size()),
+                              changed.second.data());
+  }
   output->SetPoints(points);
   output->SetVerts(input->GetVerts());
   output->SetLines(input->GetLines());
