@@ -65,47 +65,41 @@ __attribute__((target("avx2"))) void OnQuads(const Fn& fn)
   fn(LanesOfType<Quad>());
 }
 #endif
-
-/// fn(LanesOfType<V>()) for the vector type of `lanes` (FrameBlockLanes: 2 or 4) lanes.
-/// fn must be PLANET_INLINE_LAMBDA: code compiled for AVX2 and the baseline
-/// pass vectors in different registers, so nothing that takes or returns
-/// them may stay a call.
-template <typename Fn>
-void OnLanes(int lanes, const Fn& fn)
-{
-#if defined(PLANET_HAS_QUADS)
-  if (lanes == 4)
-  {
-    OnQuads(fn);
-    return;
-  }
-#endif
-  (void)lanes;
-  fn(LanesOfType<Pair>());
-}
 } // namespace
 #endif
 
 namespace
 {
-/// OnLanes(lanes, fn) for a whole block (count == kFrameBlock) where the
-/// builder computes in vectors (lanes > 1): true. Else false, and nothing is
-/// done: the caller computes one element at a time.
+/// For a whole block (count == kFrameBlock) where the builder computes in
+/// vectors (lanes, FrameBlockLanes, above 1): fn(LanesOfType<V>()) for the
+/// vector type of that many lanes, and true. Else false, and nothing is
+/// done: the caller computes one element at a time. fn must be
+/// PLANET_INLINE_LAMBDA: code compiled for AVX2 and the baseline pass vectors
+/// in different registers, so nothing that takes or returns them may stay a
+/// call.
 template <typename Fn>
 bool InVectors(int lanes, int count, const Fn& fn)
 {
 #if defined(PLANET_HAS_PAIRS)
-  if (count == kFrameBlock && lanes > 1)
+  if (count != kFrameBlock || lanes < 2)
   {
-    OnLanes(lanes, fn);
+    return false;
+  }
+#if defined(PLANET_HAS_QUADS)
+  if (lanes == 4)
+  {
+    OnQuads(fn);
     return true;
   }
+#endif
+  fn(LanesOfType<Pair>());
+  return true;
 #else
   (void)lanes;
   (void)count;
   (void)fn;
-#endif
   return false;
+#endif
 }
 } // namespace
 
@@ -309,7 +303,7 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
       f.State = TriangleFrame::USED;
     }
   }
-  if (marks && LaneBits(seams))
+  if (marks && AnyLane(seams))
   {
     for (int i = 0; i < kFrameBlock; ++i) // rare: pole rows, seam columns
     {

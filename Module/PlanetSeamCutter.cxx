@@ -24,7 +24,6 @@ namespace planetshading
 {
 namespace
 {
-
 /// Calls f(cellId, npts, pts) for every cell; `triangles64`: the cells are
 /// all triangles with 64-bit ids, read straight from the connectivity.
 template <typename F>
@@ -540,8 +539,8 @@ vtkSmartPointer<vtkPolyData> CutPeriodicSeams(vtkPolyData* input, bool inV, Seam
 
   // The output: the input's points and point data, then the copies, array
   // by array (InsertTuples), and the input's cells with the changed ones
-  // replaced; point by point and cell by cell this took ten times the
-  // frames' time on a million triangles.
+  // replaced (point by point and cell by cell, this was most of the run on a
+  // mesh with seams).
   auto output = vtkSmartPointer<vtkPolyData>::New();
   const vtkIdType numOut = numPoints + static_cast<vtkIdType>(copies.size());
   vtkNew<vtkIdList> sources, targets;

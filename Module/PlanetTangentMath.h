@@ -159,16 +159,16 @@ PLANET_INLINE V Min(const V& a, const V& b)
   return b < a ? b : a;
 }
 
-/// Bit j set where lane j of the mask is true.
+/// Whether some lane of the mask is true.
 template <typename M>
-PLANET_INLINE unsigned LaneBits(const M& m)
+PLANET_INLINE bool AnyLane(const M& m)
 {
-  unsigned bits = 0;
+  bool any = false;
   for (int j = 0; j < static_cast<int>(sizeof(M) / sizeof(m[0])); ++j)
   {
-    bits |= unsigned(m[j] != 0) << j;
+    any = any || m[j] != 0;
   }
-  return bits;
+  return any;
 }
 
 template <typename V>

@@ -58,7 +58,7 @@ void SetMappedBlocks(int mode);
 /// `bytes` of zeroed memory; throws AllocationError when there is none.
 /// `written`: the caller writes every byte before it reads any (the output
 /// arrays), so a block from malloc is not zeroed first (mapped ones are
-/// zero anyway): on 1024x512, 15 MB less to write per execution.
+/// zero anyway): the output arrays' size less to write per execution.
 void* AllocateZeroed(std::size_t bytes, bool written = false);
 /// Whether p's block was mapped (and can be cut with SplitZeroed) rather
 /// than taken from malloc.

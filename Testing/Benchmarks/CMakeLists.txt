@@ -5,10 +5,10 @@ add_executable(TangentBenchmark TangentBenchmark.cxx
   ../../Module/PlanetCoincidentPoints.cxx ../../Module/PlanetZeroedMemory.cxx)
 target_include_directories(TangentBenchmark PRIVATE ../../Module ../Cxx)
 target_link_libraries(TangentBenchmark PRIVATE
-  PlanetShading::PlanetShading VTK::FiltersCore VTK::FiltersSources VTK::CommonCore
-  VTK::CommonDataModel glm::glm)
+  PlanetShading::PlanetShading VTK::FiltersCore VTK::FiltersSources VTK::FiltersTexture
+  VTK::CommonCore VTK::CommonDataModel glm::glm)
 vtk_module_autoinit(TARGETS TangentBenchmark
-  MODULES PlanetShading::PlanetShading VTK::FiltersCore VTK::FiltersSources)
+  MODULES PlanetShading::PlanetShading VTK::FiltersCore VTK::FiltersSources VTK::FiltersTexture)
 
 add_executable(RenderBenchmark RenderBenchmark.cxx)
 target_link_libraries(RenderBenchmark PRIVATE

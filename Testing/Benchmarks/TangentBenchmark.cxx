@@ -830,7 +830,8 @@ int main(int argc, char* argv[])
     vtkSmartPointer<vtkPolyData> Mesh;
     bool Analytic;
     int Repeats;
-    bool Large = false; // only the default mode and VTK's, 2 threads
+    bool Large = false;       // only the default mode and VTK's, 2 threads
+    bool DefaultOnly = false; // only the default mode and VTK's
   };
   std::vector<Case> cases;
   if (quick)
@@ -842,6 +843,10 @@ int main(int argc, char* argv[])
     cases.push_back({ "sphere 256x128", Sphere(256, 128), true, 11 });
     cases.push_back({ "sphere 1024x512", Sphere(1024, 512), true, 7 });
     cases.push_back({ "sphere 2048x1024", Sphere(2048, 1024), true, 5 });
+    // Seams to cut (vtkSphereSource + vtkTextureMapToSphere): u is not the
+    // analytic longitude's direction everywhere, so no error columns.
+    cases.push_back({ "seams cut: vtkSphereSource 1024x512 + vtkTextureMapToSphere",
+                      tangent_test::MappedSphere(1024, 512, false), false, 5, false, true });
   }
   auto stiffBase = Sphere(256, 128);
   cases.push_back({ "stiff: det=0 triangles", WithZeroDeterminants(stiffBase), false, 3 });
@@ -860,7 +865,8 @@ int main(int argc, char* argv[])
     const double ntri = static_cast<double>(c.Mesh->GetNumberOfPolys());
     for (const Method& m : methods)
     {
-      if (c.Large && m.Name != "ours Angle (default)" && m.Name != "vtkPolyDataTangents")
+      if ((c.Large || c.DefaultOnly) && m.Name != "ours Angle (default)" &&
+          m.Name != "vtkPolyDataTangents")
       {
         continue;
       }

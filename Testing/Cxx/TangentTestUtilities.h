@@ -12,6 +12,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkTextureMapToSphere.h"
 #include "vtkTexturedSphereSource.h"
 
 #include <cmath>
@@ -149,6 +151,25 @@ inline vtkSmartPointer<vtkPolyData> TexturedSphere(int theta, int phi)
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->DeepCopy(s->GetOutput());
   return pd;
+}
+
+/// vtkSphereSource's sphere mapped by vtkTextureMapToSphere about the origin:
+/// with PreventSeam off, a column of cells wraps from u = 1 back to 0, and
+/// the poles are points that their fans share.
+inline vtkSmartPointer<vtkPolyData> MappedSphere(int theta, int phi, bool preventSeam)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(phi);
+  vtkNew<vtkTextureMapToSphere> map;
+  map->SetInputConnection(sphere->GetOutputPort());
+  map->SetPreventSeam(preventSeam);
+  map->AutomaticSphereGenerationOff();
+  map->SetCenter(0, 0, 0);
+  map->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(map->GetOutput());
+  return mesh;
 }
 
 /// Replaces the mesh's points with double-precision ones times `scale`.

@@ -34,21 +34,6 @@ using namespace tangent_test;
 
 namespace
 {
-vtkSmartPointer<vtkPolyData> MappedSphere(bool preventSeam)
-{
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(64);
-  sphere->SetPhiResolution(32);
-  vtkNew<vtkTextureMapToSphere> map;
-  map->SetInputConnection(sphere->GetOutputPort());
-  map->SetPreventSeam(preventSeam);
-  map->AutomaticSphereGenerationOff();
-  map->SetCenter(0, 0, 0);
-  map->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(map->GetOutput());
-  return mesh;
-}
 
 /// An icosphere with u = longitude / 360 in [0, 1) and v = 0.5 + latitude / 180.
 vtkSmartPointer<vtkPolyData> MappedIcosphere()
@@ -418,8 +403,8 @@ void CheckSeamsCheckedInSums()
     bool InV;
   };
   const Case cases[] = {
-    { "vtkSphereSource + vtkTextureMapToSphere", MappedSphere(false), false },
-    { "PreventSeam on", MappedSphere(true), false },
+    { "vtkSphereSource + vtkTextureMapToSphere", MappedSphere(64, 32, false), false },
+    { "PreventSeam on", MappedSphere(64, 32, true), false },
     { "icosphere with spherical uv", MappedIcosphere(), false },
     { "torus wrapping in u and v", WrappedTorus(48, 24), true },
     { "torus wrapping in u only, no v = 0 or 1", WrappedInUOnly(48, 24), false },
@@ -458,12 +443,12 @@ void CheckSeamsCheckedInSums()
 
 int TestTangentSpaceSeams(int, char*[])
 {
-  Check("vtkSphereSource + vtkTextureMapToSphere", MappedSphere(false), 0.05, true);
+  Check("vtkSphereSource + vtkTextureMapToSphere", MappedSphere(64, 32, false), 0.05, true);
   Check("icosphere with spherical uv", MappedIcosphere(), 0.05, false);
 
   {
     vtkNew<vtkTangentSpaceFilter> f;
-    f->SetInputData(MappedSphere(true));
+    f->SetInputData(MappedSphere(64, 32, true));
     f->Update();
     std::cout << "  PreventSeam on: " << f->GetNumberOfSeamCells() << " seam cells, "
               << f->GetNumberOfSplitPoints() << " split\n";
@@ -473,7 +458,7 @@ int TestTangentSpaceSeams(int, char*[])
   {
     vtkNew<vtkTangentSpaceFilter> f;
     f->CutPeriodicSeamsOff();
-    f->SetInputData(MappedSphere(false));
+    f->SetInputData(MappedSphere(64, 32, false));
     f->Update();
     tangent_test::Check(f->GetNumberOfSeamCells() == 0 && f->GetNumberOfSplitPoints() > 0,
                         "CutPeriodicSeams off: the seam column split as mirrored, as before");
@@ -506,7 +491,7 @@ int TestTangentSpaceSeams(int, char*[])
   {
     // Strips across the seam are not cut: a warning counts them.
     vtkNew<vtkStripper> stripper;
-    stripper->SetInputData(MappedSphere(false));
+    stripper->SetInputData(MappedSphere(64, 32, false));
     vtkNew<vtkTangentSpaceFilter> f;
     vtkNew<vtkTest::ErrorObserver> warnings;
     f->AddObserver(vtkCommand::WarningEvent, warnings);
