@@ -458,22 +458,32 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
   const bool whole = lo == 0 && hi == NumberOfOutputPoints(); // one thread
   const bool split = !SplitCopy.empty();
   const bool sumNormals = N.size() > 0;
+  // One thread without copies adds to every corner of the input's
+  // triangles: no corner to look up or test.
+  const bool allInside = whole && !split;
+  const std::uint64_t span = static_cast<std::uint64_t>(hi - lo);
   TriangleFrame frames[kFrameBlock];
-  vtkIdType corners[kFrameBlock][3];
-  unsigned inside[kFrameBlock]; // bit k: corner k is in the range
+  vtkIdType copies[kFrameBlock][3]; // with copies: the corners' output points
+  unsigned inside[kFrameBlock];     // bit k: corner k is in the range
+  std::fill(inside, inside + kFrameBlock, 7u);
   for (vtkIdType first = 0; first < Tris.Count; first += kFrameBlock)
   {
     const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, Tris.Count - first));
-    unsigned any = 0;
-    for (int i = 0; i < count; ++i)
+    const vtkIdType(*corners)[3] =
+      split ? copies : reinterpret_cast<const vtkIdType(*)[3]>(Tris.Corners + 3 * first);
+    unsigned any = allInside;
+    for (int i = 0; i < count && !allInside; ++i)
     {
-      inside[i] = 0;
-      for (int k = 0; k < 3; ++k)
+      if (split)
       {
-        const vtkIdType v = split ? Corner(first + i, k) : Tris.Corners[3 * (first + i) + k];
-        corners[i][k] = v;
-        inside[i] |= unsigned(whole || (v >= lo && v < hi)) << k;
+        for (int k = 0; k < 3; ++k)
+        {
+          copies[i][k] = Corner(first + i, k);
+        }
       }
+      const vtkIdType* c = corners[i];
+      auto in = [&](int k) { return unsigned(static_cast<std::uint64_t>(c[k] - lo) < span) << k; };
+      inside[i] = whole ? 7u : in(0) | in(1) | in(2);
       any |= inside[i];
     }
     if (!any)

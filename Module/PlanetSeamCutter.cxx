@@ -229,6 +229,23 @@ void ClassifyTriangles(vtkCellArray* polys, const UV& uv, vtkIdType numPoints, b
   }
 }
 
+/// Whether the u of a pole's neighbours (n of them, in [0, 1), sorted) make a
+/// fan round it: going round the circle of u (a seam's neighbours at 0.98 and
+/// 0.02 are close), they cover more than half of it.
+bool AroundPole(const double* us, std::size_t n)
+{
+  if (n < 3)
+  {
+    return false;
+  }
+  double gap = 1.0 - us[n - 1] + us[0];
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    gap = std::max(gap, us[i] - us[i - 1]);
+  }
+  return 1.0 - gap > 0.5;
+}
+
 /// The poles among the corners of poleCells (the polygons with a corner at
 /// v = 0 or 1, cornersOf(c) their point ids): points at v = 0 or 1 that three
 /// polygons or more share (poleUses) and whose polygons' other corners go
@@ -259,23 +276,11 @@ std::unordered_set<vtkIdType> FindPoles(const UV& uv, const std::vector<vtkIdTyp
       }
     }
   }
-  // Round the circle of u (a seam's neighbours at 0.98 and 0.02 are close):
-  // a pole's neighbours cover more than half of it.
   std::unordered_set<vtkIdType> poles;
   for (auto& pole : around)
   {
-    std::vector<double>& us = pole.second;
-    if (us.size() < 3)
-    {
-      continue;
-    }
-    std::sort(us.begin(), us.end());
-    double gap = 1.0 - us.back() + us.front();
-    for (std::size_t i = 1; i < us.size(); ++i)
-    {
-      gap = std::max(gap, us[i] - us[i - 1]);
-    }
-    if (1.0 - gap > 0.5)
+    std::sort(pole.second.begin(), pole.second.end());
+    if (AroundPole(pole.second.data(), pole.second.size()))
     {
       poles.insert(pole.first);
     }
@@ -295,19 +300,61 @@ struct Copy
 bool HasPoleToCut(vtkDataArray* tcoords, const vtkIdType* corners,
                   const std::vector<vtkIdType>& poleTriangles)
 {
+  // FindPoles' test in sorted arrays (this is on every sphere's path, and
+  // its maps cost more than the triangles' sums of a thousand points).
   const UV uv(tcoords);
-  std::unordered_map<vtkIdType, int> poleUses;
+  std::vector<vtkIdType> atPole; // each pole corner, once per triangle using it
   for (vtkIdType t : poleTriangles)
   {
     for (int k = 0; k < 3; ++k)
     {
-      poleUses[corners[3 * t + k]] += AtPole(uv, corners[3 * t + k]);
+      if (AtPole(uv, corners[3 * t + k]))
+      {
+        atPole.push_back(corners[3 * t + k]);
+      }
     }
   }
-  return !FindPoles(uv, poleTriangles, poleUses,
-                    [&](vtkIdType t)
-                    { return std::vector<vtkIdType>(corners + 3 * t, corners + 3 * t + 3); })
-            .empty();
+  std::sort(atPole.begin(), atPole.end());
+  auto uses = [&](vtkIdType p)
+  {
+    const auto range = std::equal_range(atPole.begin(), atPole.end(), p);
+    return range.second - range.first;
+  };
+  std::vector<std::pair<vtkIdType, double>> around; // (pole, a neighbour's u)
+  for (vtkIdType t : poleTriangles)
+  {
+    const vtkIdType* pts = corners + 3 * t;
+    for (int k = 0; k < 3; ++k)
+    {
+      if (!AtPole(uv, pts[k]) || uses(pts[k]) < 3)
+      {
+        continue;
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        if (!AtPole(uv, pts[j]))
+        {
+          around.emplace_back(pts[k], uv.At(pts[j], 0) - std::floor(uv.At(pts[j], 0)));
+        }
+      }
+    }
+  }
+  std::sort(around.begin(), around.end());
+  std::vector<double> us;
+  for (std::size_t i = 0; i < around.size();)
+  {
+    us.clear();
+    const vtkIdType pole = around[i].first;
+    for (; i < around.size() && around[i].first == pole; ++i)
+    {
+      us.push_back(around[i].second);
+    }
+    if (AroundPole(us.data(), us.size()))
+    {
+      return true;
+    }
+  }
+  return false;
 }
 
 //------------------------------------------------------------------------------

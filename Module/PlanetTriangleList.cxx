@@ -19,11 +19,11 @@ bool TriangleList::IsInputConnectivity(vtkPolyData* input)
     sizeof(vtkIdType) == sizeof(vtkTypeInt64);
 }
 
-void TriangleList::Build(vtkPolyData* input)
+void TriangleList::Build(vtkPolyData* input, bool inputConnectivity)
 {
   vtkCellArray* polys = input->GetPolys();
   NumberOfFaces = input->GetNumberOfPolys() + input->GetNumberOfStrips();
-  if (IsInputConnectivity(input)) // all triangles, 64-bit: the connectivity as it is
+  if (inputConnectivity || IsInputConnectivity(input)) // all triangles, 64-bit: as it is
   {
     Corners = reinterpret_cast<const vtkIdType*>(polys->GetConnectivityArray64()->GetPointer(0));
     Count = polys->GetNumberOfCells();

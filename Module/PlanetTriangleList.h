@@ -28,7 +28,9 @@ struct TriangleList
 
   vtkIdType FaceOf(vtkIdType t) const { return Face.empty() ? t : Face[t]; }
 
-  void Build(vtkPolyData* input);
+  /// `inputConnectivity`: IsInputConnectivity(input) is known to be true (it
+  /// scans every cell's size, so it is not asked twice).
+  void Build(vtkPolyData* input, bool inputConnectivity = false);
   /// Whether Build takes input's connectivity as it is: triangles only (no
   /// strips), with 64-bit ids.
   static bool IsInputConnectivity(vtkPolyData* input);

@@ -463,7 +463,7 @@ int vtkTangentSpaceFilter::ComputeOutput(vtkPolyData* input, vtkPolyData* output
                                          bool checkSeams)
 {
   TriangleList tris;
-  tris.Build(input);
+  tris.Build(input, /*inputConnectivity=*/checkSeams); // RequestData checked it
   if (tris.Count == 0)
   {
     vtkErrorMacro("Input has no polygons or triangle strips ("

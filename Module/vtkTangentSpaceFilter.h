@@ -261,6 +261,8 @@ protected:
    * The work of RequestData on validated input (throws std::bad_alloc): 1 on
    * success, 0 on error, or SEAMS_TO_CUT when `checkSeams` (the seams are
    * not cut yet) and the sums found a triangle that wraps or a shared pole.
+   * `checkSeams` is only asked for a mesh of triangles in 64-bit ids
+   * (TriangleList::IsInputConnectivity).
    */
   int ComputeOutput(vtkPolyData* input, vtkPolyData* output, vtkDataArray* tcoords,
                     vtkDataArray* inNormals, bool checkSeams);
