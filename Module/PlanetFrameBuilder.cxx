@@ -587,9 +587,14 @@ bool TangentSpaceBuilder<PT, UT, NT>::ListPoleTriangles(vtkIdType first, const S
   }
   for (int i = 0; i < count; ++i)
   {
-    if (((marks.PoleCorners >> (3 * i)) & 7u) && (inside[i] & 1u))
+    const unsigned atPole = (marks.PoleCorners >> (3 * i)) & 7u;
+    if (atPole && (inside[i] & 1u))
     {
-      result.PoleTriangles.push_back(first + i);
+      const vtkIdType* c = Tris.Corners + 3 * (first + i);
+      result.PoleTriangles.push_back(
+        { { c[0], c[1], c[2] },
+          { double(UV[UVStride * c[0]]), double(UV[UVStride * c[1]]), double(UV[UVStride * c[2]]) },
+          atPole });
     }
   }
   // Many points at v = 0 or 1 (a mesh in the texture's edge): cut first.
@@ -629,7 +634,6 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate(const SeamCheck& check)
   {
     PoleTriangles.insert(PoleTriangles.end(), r.PoleTriangles.begin(), r.PoleTriangles.end());
   }
-  std::sort(PoleTriangles.begin(), PoleTriangles.end()); // chunks own them by corner 0
   Mirrored = false;
   WeldCandidates.clear();
   Unused.clear();

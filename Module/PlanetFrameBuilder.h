@@ -197,7 +197,7 @@ public:
   /// corner at a pole (PoleTrianglesFound, for HasPoleToCut).
   void Accumulate(const SeamCheck& check = SeamCheck());
   bool StoppedForSeams() const { return SeamStop; }
-  const std::vector<vtkIdType>& PoleTrianglesFound() const { return PoleTriangles; }
+  const std::vector<PoleTriangle>& PoleTrianglesFound() const { return PoleTriangles; }
   /// Whether a point saw triangles of both handednesses (mirrored uv), as of
   /// the last Accumulate.
   bool HasMirroredPoints() const { return Mirrored; }
@@ -293,7 +293,7 @@ private:
     std::vector<vtkIdType> WeldCandidates; // in point order
     std::vector<vtkIdType> Unused;         // unused triangles, in order (see Unused below)
     bool TooManyUnused = false;
-    std::vector<vtkIdType> PoleTriangles; // the seam check's, in order
+    std::vector<PoleTriangle> PoleTriangles; // the seam check's
   };
   bool ListPoleTriangles(vtkIdType first, const SeamMarks& marks, const unsigned* inside, int count,
                          RangeResult& result) const;
@@ -311,7 +311,7 @@ private:
   const int BlockLanes = FrameBlockLanes(); // FramesOf's vector width, chosen once
   SeamCheck Check;
   std::atomic<bool> SeamStop{ false };
-  std::vector<vtkIdType> PoleTriangles; // in order
+  std::vector<PoleTriangle> PoleTriangles;
 
   std::vector<std::int8_t> FaceSide;  // per face: -1 mirrored, +1 (only when splitting)
   std::vector<vtkIdType> SplitCopy;   // per input point: its mirrored copy, or -1

@@ -297,58 +297,47 @@ struct Copy
 } // namespace
 
 //------------------------------------------------------------------------------
-bool HasPoleToCut(vtkDataArray* tcoords, const vtkIdType* corners,
-                  const std::vector<vtkIdType>& poleTriangles)
+bool HasPoleToCut(const std::vector<PoleTriangle>& poleTriangles)
 {
-  // FindPoles' test in sorted arrays (this is on every sphere's path, and
-  // its maps cost more than the triangles' sums of a thousand points).
-  const UV uv(tcoords);
-  std::vector<vtkIdType> atPole; // each pole corner, once per triangle using it
-  for (vtkIdType t : poleTriangles)
+  // FindPoles' test in one sorted array instead of its maps: each pole
+  // corner with its triangle, grouped by point.
+  std::vector<std::pair<vtkIdType, std::size_t>> uses; // (pole point, triangle)
+  for (std::size_t t = 0; t < poleTriangles.size(); ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
-      if (AtPole(uv, corners[3 * t + k]))
+      if (poleTriangles[t].AtPole & (1u << k))
       {
-        atPole.push_back(corners[3 * t + k]);
+        uses.emplace_back(poleTriangles[t].Corners[k], t);
       }
     }
   }
-  std::sort(atPole.begin(), atPole.end());
-  auto uses = [&](vtkIdType p)
+  std::sort(uses.begin(), uses.end());
+  std::vector<double> us;
+  for (std::size_t first = 0, last = 0; first < uses.size(); first = last)
   {
-    const auto range = std::equal_range(atPole.begin(), atPole.end(), p);
-    return range.second - range.first;
-  };
-  std::vector<std::pair<vtkIdType, double>> around; // (pole, a neighbour's u)
-  for (vtkIdType t : poleTriangles)
-  {
-    const vtkIdType* pts = corners + 3 * t;
-    for (int k = 0; k < 3; ++k)
+    const vtkIdType pole = uses[first].first;
+    while (last < uses.size() && uses[last].first == pole)
     {
-      if (!AtPole(uv, pts[k]) || uses(pts[k]) < 3)
-      {
-        continue;
-      }
+      ++last;
+    }
+    if (last - first < 3)
+    {
+      continue;
+    }
+    us.clear();
+    for (std::size_t i = first; i < last; ++i)
+    {
+      const PoleTriangle& t = poleTriangles[uses[i].second];
       for (int j = 0; j < 3; ++j)
       {
-        if (!AtPole(uv, pts[j]))
+        if (!(t.AtPole & (1u << j)))
         {
-          around.emplace_back(pts[k], uv.At(pts[j], 0) - std::floor(uv.At(pts[j], 0)));
+          us.push_back(t.U[j] - std::floor(t.U[j]));
         }
       }
     }
-  }
-  std::sort(around.begin(), around.end());
-  std::vector<double> us;
-  for (std::size_t i = 0; i < around.size();)
-  {
-    us.clear();
-    const vtkIdType pole = around[i].first;
-    for (; i < around.size() && around[i].first == pole; ++i)
-    {
-      us.push_back(around[i].second);
-    }
+    std::sort(us.begin(), us.end());
     if (AroundPole(us.data(), us.size()))
     {
       return true;

@@ -70,11 +70,22 @@ bool IsPoleCoordinate(T v)
   return std::abs(double(v)) < kPoleTolerance || std::abs(double(v) - 1.0) < kPoleTolerance;
 }
 
+/// A triangle with a corner at a pole, as the sums saw it: its point ids,
+/// their u, and which corners are at a pole (bit k: IsPoleCoordinate of
+/// corner k's v). Kept from the sums because on a sphere these triangles are
+/// spread over the whole mesh: reading their coordinates again missed the
+/// cache on nearly every one.
+struct PoleTriangle
+{
+  vtkIdType Corners[3];
+  double U[3];
+  unsigned AtPole;
+};
+
 /// Whether CutPeriodicSeams would give pole points of their own to some of
-/// `poleTriangles`, every triangle of a mesh of triangles (corners at
-/// corners + 3 t) that has a corner at a pole, in order.
-bool HasPoleToCut(vtkDataArray* tcoords, const vtkIdType* corners,
-                  const std::vector<vtkIdType>& poleTriangles);
+/// `poleTriangles`, every triangle of a mesh of triangles that has a corner
+/// at a pole, in any order.
+bool HasPoleToCut(const std::vector<PoleTriangle>& poleTriangles);
 } // namespace planetshading
 
 #endif

@@ -162,9 +162,7 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
   TangentSpaceBuilder<PT, UT, NT> b(points, uv, uvStride, normals, numPoints, tris, opt.Weighting);
   b.Accumulate(opt.Seams);
   seamsToCut = b.StoppedForSeams() ||
-    (!b.PoleTrianglesFound().empty() &&
-     planetshading::HasPoleToCut(input->GetPointData()->GetTCoords(), tris.Corners,
-                                 b.PoleTrianglesFound()));
+    (!b.PoleTrianglesFound().empty() && planetshading::HasPoleToCut(b.PoleTrianglesFound()));
   if (seamsToCut)
   {
     return std::string();
