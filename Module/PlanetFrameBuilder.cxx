@@ -720,11 +720,12 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 {
-  // Each point's unit tangent (24 bytes) is written over its frame (40), which
-  // is not needed after this: where F's block was mapped, the output is then
-  // written over the tangents in turn (WriteFrames), and no fresh pages are
-  // touched for it; else it is written here. The frames' handedness and
-  // whether a used triangle reached them go to Flags.
+  // Where F's block was mapped (InPlace), each point's unit tangent (24
+  // bytes) is written over its frame (40), which is not needed after this,
+  // and the output then over the tangents in turn (WriteFrames): no fresh
+  // pages are touched for it. Else the output is written here, and no unit
+  // tangent is kept. The frames' handedness and whether a used triangle
+  // reached them go to Flags.
   UnitTangents = reinterpret_cast<char*>(&F[0]);
   Out = out;
   InPlace = IsMappedZeroed(UnitTangents);
@@ -735,35 +736,43 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
     DirectTangents = ZeroedArray<float>(n * out.TangentComponents, true);
     DirectBinormals = ZeroedArray<float>(out.Binormals ? 3 * n : 0, true);
   }
-  RewriteInPlace(NumberOfOutputPoints(), sizeof(Frame), sizeof(dvec3),
-                 [&](vtkIdType begin, vtkIdType end)
-                 {
-                   // By blocks of points, step by step: the square roots and
-                   // divisions of neighbouring points run side by side.
-                   dvec3 nv[kFrameBlock], t[kFrameBlock];
-                   for (vtkIdType first = begin; first < end; first += kFrameBlock)
-                   {
-                     const int count =
-                       static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-                     TangentsOf(first, count, nv, t);
-                     for (int i = 0; i < count; ++i)
-                     {
-                       const Frame& f = F[first + i];
-                       Flags[first + i] |= (f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
-                         ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
-                         (t[i] == dvec3(0.0) ? TANGENT_MISSING : 0);
-                     }
-                     // The whole block is read: now over its frames.
-                     std::memcpy(UnitTangents + first * sizeof(dvec3), t, count * sizeof(dvec3));
-                     for (int i = 0; i < count; ++i)
-                     {
-                       if (!(Flags[first + i] & TANGENT_MISSING))
-                       {
-                         WriteDirect(first + i, t[i], nv[i]);
-                       }
-                     }
-                   }
-                 });
+  auto pass = [&](vtkIdType begin, vtkIdType end)
+  {
+    // By blocks of points, step by step: the square roots and
+    // divisions of neighbouring points run side by side.
+    dvec3 nv[kFrameBlock], t[kFrameBlock];
+    for (vtkIdType first = begin; first < end; first += kFrameBlock)
+    {
+      const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
+      TangentsOf(first, count, nv, t);
+      for (int i = 0; i < count; ++i)
+      {
+        const Frame& f = F[first + i];
+        Flags[first + i] |= (f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
+          ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
+          (t[i] == dvec3(0.0) ? TANGENT_MISSING : 0);
+      }
+      if (InPlace) // the whole block is read: now over its frames
+      {
+        std::memcpy(UnitTangents + first * sizeof(dvec3), t, count * sizeof(dvec3));
+      }
+      for (int i = 0; i < count; ++i)
+      {
+        if (!(Flags[first + i] & TANGENT_MISSING))
+        {
+          WriteDirect(first + i, t[i], nv[i]);
+        }
+      }
+    }
+  };
+  if (InPlace)
+  {
+    RewriteInPlace(NumberOfOutputPoints(), sizeof(Frame), sizeof(dvec3), pass);
+  }
+  else
+  {
+    vtkSMPTools::For(0, NumberOfOutputPoints(), pass);
+  }
 }
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \

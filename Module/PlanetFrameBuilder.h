@@ -322,8 +322,9 @@ private:
     return N.size() ? N[v] : SafeNormalize(InputNormal(SourceOf(v)));
   }
   void SumFaceNormals();
-  /// Unit tangent v from ComputeTangents on (read and written bytewise: the
-  /// bytes held frames before).
+  /// Unit tangent v from ComputeTangents on, when the output is written over
+  /// the frames (InPlace; read and written bytewise: the bytes held frames
+  /// before).
   dvec3 UnitTangent(vtkIdType v) const
   {
     dvec3 t;
@@ -333,6 +334,23 @@ private:
   void SetUnitTangent(vtkIdType v, const dvec3& t)
   {
     std::memcpy(UnitTangents + v * sizeof(dvec3), &t, sizeof t);
+  }
+  /// Point v's tangent as the output has it (in floats), zero while it is
+  /// missing: what RepairTangents takes from the neighbours, the same bits
+  /// whether the output is written over the frames or apart from them (where
+  /// no unit tangent is kept).
+  dvec3 OutputTangent(vtkIdType v) const
+  {
+    if (Flags[v] & TANGENT_MISSING)
+    {
+      return dvec3(0.0);
+    }
+    if (InPlace)
+    {
+      return dvec3(glm::vec3(UnitTangent(v)));
+    }
+    const float* t = &DirectTangents[Out.TangentComponents * v];
+    return dvec3(t[0], t[1], t[2]);
   }
   double Handedness(vtkIdType v) const { return Flags[v] & NEGATIVE_HANDEDNESS ? -1.0 : 1.0; }
   /// Point v's output tangent t, Out.TangentComponents floats, at `to`.

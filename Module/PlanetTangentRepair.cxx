@@ -47,7 +47,7 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
     {
       continue;
     }
-    const dvec3 sum = UnitTangent(c[0]) + UnitTangent(c[1]) + UnitTangent(c[2]); // missing: 0
+    const dvec3 sum = OutputTangent(c[0]) + OutputTangent(c[1]) + OutputTangent(c[2]);
     for (int k = 0; k < 3; ++k)
     {
       if (Flags[c[k]] & TANGENT_MISSING)
@@ -72,7 +72,10 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
       Flags[v] |= TANGENT_DEFAULT;
       ++C.Default;
     }
-    SetUnitTangent(v, t);
+    if (InPlace)
+    {
+      SetUnitTangent(v, t);
+    }
     WriteDirect(v, t, nv);
   }
 }
