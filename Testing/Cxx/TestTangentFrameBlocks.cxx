@@ -129,13 +129,17 @@ int CompareBlocks(const PT* p, const UT* uv, int uvStride, const NT* n, vtkIdTyp
   return mismatches;
 }
 
-/// The filter's output arrays, byte by byte, with `lanes` per vector.
-std::string FilterBytes(vtkPolyData* mesh, int weighting, int lanes)
+/// The filter's output arrays, byte by byte, with `lanes` per vector;
+/// `glTF`: 4-component tangents and no binormals (the other output layout
+/// that the vectors write).
+std::string FilterBytes(vtkPolyData* mesh, int weighting, int lanes, bool glTF = false)
 {
   SetFrameBlockLanes(lanes);
   vtkNew<vtkTangentSpaceFilter> f;
   f->SetInputData(mesh);
   f->SetWeighting(weighting);
+  f->SetTangentsWithHandedness(glTF);
+  f->SetComputeBinormals(!glTF);
   f->GlobalWarningDisplayOff(); // the spoiled triangles are reported
   f->Update();
   std::string bytes;
@@ -264,9 +268,11 @@ int TestTangentFrameBlocks(int, char*[])
   const char* weightings[3] = { "Uniform", "Area", "Angle" };
   for (const auto& m : meshes)
   {
-    for (int w = 0; w < 3; ++w)
+    for (int w = 0; w < 4; ++w) // the three weightings, then Angle in the glTF layout
     {
-      const std::string scalar = FilterBytes(m.second, w, 1);
+      const bool glTF = w == 3;
+      const int weighting = glTF ? 2 : w;
+      const std::string scalar = FilterBytes(m.second, weighting, 1, glTF);
       for (int requested : { 2, 4 })
       {
         SetFrameBlockLanes(requested);
@@ -274,8 +280,9 @@ int TestTangentFrameBlocks(int, char*[])
         {
           continue;
         }
-        check(FilterBytes(m.second, w, requested) == scalar && scalar.size() > 3,
-              "filter output, " + m.first + ", " + weightings[w] + ", " +
+        check(FilterBytes(m.second, weighting, requested, glTF) == scalar && scalar.size() > 3,
+              "filter output, " + m.first + ", " + weightings[weighting] +
+                (glTF ? " (4-component tangents, no binormals)" : "") + ", " +
                 std::to_string(requested) + " lanes: the same bytes as FrameOf's alone (" +
                 std::to_string(scalar.size()) + ")");
       }
