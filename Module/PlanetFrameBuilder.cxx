@@ -466,6 +466,8 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
   vtkIdType copies[kFrameBlock][3]; // with copies: the corners' output points
   unsigned inside[kFrameBlock];     // bit k: corner k is in the range
   std::fill(inside, inside + kFrameBlock, 7u);
+  vtkIdType scanned = lo; // ScanPoints has seen lo .. scanned - 1
+  bool late = false;      // and a triangle has reached one of them since
   for (vtkIdType first = 0; first < Tris.Count; first += kFrameBlock)
   {
     const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, Tris.Count - first));
@@ -526,6 +528,7 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         {
           continue;
         }
+        late = late || c[k] < scanned;
         if (sumNormals)
         {
           N[c[k]] += f.FaceNormal;
@@ -556,11 +559,38 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         }
       }
     }
+    // The points the triangles have passed by, scanned while their sums are
+    // in the cache (on meshes whose triangles come in the order of their
+    // points, as most do).
+    const vtkIdType behind = std::min(hi, corners[0][0] - kScanLag);
+    if (!late && behind > scanned)
+    {
+      ScanPoints(scanned, behind, result);
+      scanned = behind;
+    }
   }
-  for (vtkIdType v = lo; v < hi; ++v)
+  if (late) // a triangle reached points already scanned: all again
+  {
+    result.Mirrored = result.UnusableNormal = false;
+    result.WeldCandidates.clear();
+    scanned = lo;
+  }
+  ScanPoints(scanned, hi, result);
+  return result;
+}
+
+/// What SumRange finds for points from .. to - 1 once their sums are
+/// complete: whether one is mirrored, which ones the seam weld searches,
+/// whether an input normal has no direction.
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::ScanPoints(vtkIdType from, vtkIdType to,
+                                                 RangeResult& result) const
+{
+  bool mirrored = false, unusable = false;
+  for (vtkIdType v = from; v < to; ++v)
   {
     const std::uint32_t seen = F[v].Seen;
-    result.Mirrored = result.Mirrored || (seen & SEEN_SIGNS) == SEEN_SIGNS;
+    mirrored = mirrored || (seen & SEEN_SIGNS) == SEEN_SIGNS;
     // A seam's points lie on edges of one triangle (either side of the cut):
     // only points with a nonzero edge parity, and those no used triangle
     // reached (unused, or all their triangles degenerate: welding can give
@@ -569,8 +599,10 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
     {
       result.WeldCandidates.push_back(v);
     }
+    unusable = unusable || (InN && !HasDirection(InputNormal(SourceOf(v))));
   }
-  return result;
+  result.Mirrored = result.Mirrored || mirrored;
+  result.UnusableNormal = result.UnusableNormal || unusable;
 }
 
 /// The seam check of one block: false when a triangle wraps (the seams may
@@ -634,13 +666,14 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate(const SeamCheck& check)
   {
     PoleTriangles.insert(PoleTriangles.end(), r.PoleTriangles.begin(), r.PoleTriangles.end());
   }
-  Mirrored = false;
+  Mirrored = UnusableNormal = false;
   WeldCandidates.clear();
   Unused.clear();
   UnusedComplete = true;
   for (const RangeResult& r : results) // the chunks are in point order
   {
     Mirrored = Mirrored || r.Mirrored;
+    UnusableNormal = UnusableNormal || r.UnusableNormal;
     WeldCandidates.insert(WeldCandidates.end(), r.WeldCandidates.begin(), r.WeldCandidates.end());
     Unused.insert(Unused.end(), r.Unused.begin(), r.Unused.end());
     UnusedComplete = UnusedComplete && !r.TooManyUnused;
@@ -677,21 +710,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
   const vtkIdType n = NumberOfOutputPoints();
   if (InN)
   {
-    // Usually every input normal is usable and N stays empty.
-    std::atomic<bool> anyUnusable(false);
-    vtkSMPTools::For(0, n,
-                     [&](vtkIdType begin, vtkIdType end)
-                     {
-                       for (vtkIdType v = begin; v < end; ++v)
-                       {
-                         if (!HasDirection(InputNormal(SourceOf(v))))
-                         {
-                           anyUnusable = true;
-                           return;
-                         }
-                       }
-                     });
-    if (!anyUnusable)
+    if (!UnusableNormal) // as the sums found: usually, and N stays empty
     {
       return;
     }

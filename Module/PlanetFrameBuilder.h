@@ -294,10 +294,15 @@ private:
     std::vector<vtkIdType> Unused;         // unused triangles, in order (see Unused below)
     bool TooManyUnused = false;
     std::vector<PoleTriangle> PoleTriangles; // the seam check's
+    bool UnusableNormal = false;             // an input normal without direction
   };
   bool ListPoleTriangles(vtkIdType first, const SeamMarks& marks, const unsigned* inside, int count,
                          RangeResult& result) const;
   RangeResult SumRange(vtkIdType lo, vtkIdType hi);
+  void ScanPoints(vtkIdType from, vtkIdType to, RangeResult& result) const;
+  /// How far behind the first corner of its triangles SumRange takes the
+  /// points' sums as complete.
+  static constexpr vtkIdType kScanLag = 8192;
   void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
                        const dvec2& d2, double det, double nn) const;
 
@@ -426,6 +431,7 @@ private:
   ZeroedArray<std::uint8_t> Flags;
   std::vector<std::vector<vtkIdType>> Coincident; // groups of >= 2 points
   bool Mirrored = false;
+  bool UnusableNormal = false; // an input normal without direction (last Accumulate)
   // The points the seam weld searches (FindCoincidentPoints), found by the sums.
   std::vector<vtkIdType> WeldCandidates;
   // The triangles that are not USED, in triangle order, unless there are more

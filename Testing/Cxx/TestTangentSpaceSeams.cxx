@@ -12,6 +12,8 @@
 // - triangle strips across a seam: not cut, a warning counts them;
 // - the seams checked in the sums (triangles, 64-bit ids) give what cutting
 //   first gives (32-bit ids), the seam cells first or last;
+// - what the sums find for the points (mirroring, the weld's candidates, an
+//   unusable normal) does not depend on the order of the cells;
 // - the weld searches boundary points only: a triangle soup (every corner a
 //   point of its own, all on edges of one triangle) gets the shared mesh's
 //   frames, and two coincident closed tori weld only their seams.
@@ -22,12 +24,14 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkSMPTools.h"
 #include "vtkSphereSource.h"
 #include "vtkStripper.h"
 #include "vtkTestErrorObserver.h"
 #include "vtkTextureMapToSphere.h"
 
 #include <algorithm>
+#include <random>
 #include <vector>
 
 using namespace tangent_test;
@@ -257,9 +261,16 @@ void Check(const char* what, vtkPolyData* mesh, double tolerance, bool expectPol
   tangent_test::Check(!expectPoles || f->GetNumberOfPolePoints() > 0,
                       std::string(what) + ": one pole point per pole polygon");
 }
+enum class CellOrder
+{
+  AsIs,
+  Reversed,
+  Shuffled // a fixed permutation
+};
+
 /// A copy of the mesh with its polygons stored with 32-bit ids or 64-bit
-/// ones, in reverse order when `reversed`.
-vtkSmartPointer<vtkPolyData> WithPolys(vtkPolyData* mesh, bool ids32, bool reversed)
+/// ones, in the given order.
+vtkSmartPointer<vtkPolyData> WithPolys(vtkPolyData* mesh, bool ids32, CellOrder order)
 {
   std::vector<std::vector<vtkIdType>> cells;
   auto it = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
@@ -270,9 +281,14 @@ vtkSmartPointer<vtkPolyData> WithPolys(vtkPolyData* mesh, bool ids32, bool rever
     it->GetCurrentCell(npts, pts);
     cells.emplace_back(pts, pts + npts);
   }
-  if (reversed)
+  if (order == CellOrder::Reversed)
   {
     std::reverse(cells.begin(), cells.end());
+  }
+  if (order == CellOrder::Shuffled)
+  {
+    std::mt19937 random(13);
+    std::shuffle(cells.begin(), cells.end(), random);
   }
   vtkNew<vtkCellArray> polys;
   if (ids32)
@@ -421,7 +437,8 @@ void CheckSeamsCheckedInSums()
       {
         f[ids32] = vtkSmartPointer<vtkTangentSpaceFilter>::New();
         f[ids32]->SetCutPeriodicSeamsInV(c.InV);
-        f[ids32]->SetInputData(WithPolys(c.Mesh, ids32 == 1, reversed));
+        f[ids32]->SetInputData(
+          WithPolys(c.Mesh, ids32 == 1, reversed ? CellOrder::Reversed : CellOrder::AsIs));
         f[ids32]->Update();
       }
       const bool sameCounts = f[0]->GetNumberOfSeamCells() == f[1]->GetNumberOfSeamCells() &&
@@ -437,6 +454,81 @@ void CheckSeamsCheckedInSums()
                           std::string("seams checked in the sums = cut first: ") + c.Name +
                             (reversed ? ", cells reversed" : ""));
     }
+  }
+}
+
+/// vtkTexturedSphereSource's sphere with u folded at 0.25 (u < 0.25 becomes
+/// 0.5 - u: the triangles before are mirrored, and the fold's points split;
+/// early in point order, where reversed cells reach the points last) and one
+/// input normal zeroed (replaced from the faces).
+vtkSmartPointer<vtkPolyData> FoldedSphere(int theta, int phi)
+{
+  auto mesh = TexturedSphere(theta, phi);
+  vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
+  for (vtkIdType i = 0; i < uv->GetNumberOfTuples(); ++i)
+  {
+    const double u = uv->GetComponent(i, 0);
+    uv->SetComponent(i, 0, u < 0.25 ? 0.5 - u : u);
+  }
+  mesh->GetPointData()->GetNormals()->SetTuple3(mesh->GetNumberOfPoints() / 2, 0.0, 0.0, 0.0);
+  return mesh;
+}
+
+/// What the sums find for their points (mirrored uv to split, the seam
+/// weld's candidates, an unusable input normal) does not depend on the order
+/// of the cells, on a mesh of more points than they let pass before taking a
+/// point's sums as complete: reversed and shuffled cells give the counts of
+/// the cells in order, and the same tangents within 1e-3 degrees.
+void CheckCellOrder(int threads)
+{
+  auto mesh = FoldedSphere(256, 128);
+  vtkSmartPointer<vtkTangentSpaceFilter> f[3];
+  vtkSMPTools::Config config;
+  config.MaxNumberOfThreads = threads;
+  vtkSMPTools::LocalScope(config,
+                          [&]
+                          {
+                            for (int order = 0; order < 3; ++order)
+                            {
+                              f[order] = vtkSmartPointer<vtkTangentSpaceFilter>::New();
+                              f[order]->SetInputData(
+                                WithPolys(mesh, false, static_cast<CellOrder>(order)));
+                              f[order]->GlobalWarningDisplayOff(); // the zeroed normal
+                              f[order]->Update();
+                            }
+                          });
+  std::cout << "  " << threads << " threads:\n";
+  std::cout << "  folded sphere, cells in order: " << f[0]->GetNumberOfSplitPoints() << " split, "
+            << f[0]->GetNumberOfWeldedPoints() << " welded, " << f[0]->GetNumberOfRepairedNormals()
+            << " normals repaired\n";
+  tangent_test::Check(f[0]->GetNumberOfSplitPoints() > 0 && f[0]->GetNumberOfWeldedPoints() > 0 &&
+                        f[0]->GetNumberOfRepairedNormals() == 1,
+                      "folded sphere: split at the fold, welded at the seam, one normal repaired");
+  const char* names[3] = { "in order", "reversed", "shuffled" };
+  for (int order = 1; order < 3; ++order)
+  {
+    vtkPolyData* a = f[0]->GetOutput();
+    vtkPolyData* b = f[order]->GetOutput();
+    double worst = a->GetNumberOfPoints() == b->GetNumberOfPoints() ? 0.0 : 180.0;
+    for (vtkIdType i = 0; worst < 180.0 && i < a->GetNumberOfPoints(); ++i)
+    {
+      worst = std::max(worst,
+                       AngleDeg(Tuple(a->GetPointData()->GetTangents(), i),
+                                Tuple(b->GetPointData()->GetTangents(), i)));
+    }
+    const bool sameCounts = f[0]->GetNumberOfSplitPoints() == f[order]->GetNumberOfSplitPoints() &&
+      f[0]->GetNumberOfWeldedPoints() == f[order]->GetNumberOfWeldedPoints() &&
+      f[0]->GetNumberOfRepairedNormals() == f[order]->GetNumberOfRepairedNormals() &&
+      f[0]->GetNumberOfPointsRepairedFromNeighbors() ==
+        f[order]->GetNumberOfPointsRepairedFromNeighbors();
+    std::cout << "  folded sphere, cells " << names[order] << ": "
+              << f[order]->GetNumberOfSplitPoints() << " split, "
+              << f[order]->GetNumberOfWeldedPoints() << " welded, "
+              << f[order]->GetNumberOfRepairedNormals() << " normals repaired; tangents within "
+              << worst << " deg of the cells in order\n";
+    tangent_test::Check(sameCounts && worst < 1e-3,
+                        std::string("folded sphere, cells ") + names[order] +
+                          ": the counts and tangents of the cells in order");
   }
 }
 } // namespace
@@ -516,5 +608,7 @@ int TestTangentSpaceSeams(int, char*[])
   }
   CheckWeldSearch();
   CheckSeamsCheckedInSums();
+  CheckCellOrder(1);
+  CheckCellOrder(2);
   return Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
