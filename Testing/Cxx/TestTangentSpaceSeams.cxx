@@ -234,6 +234,46 @@ void CheckWeldSearch()
   tangent_test::Check(one->GetNumberOfWeldedPoints() > 0 &&
                         two->GetNumberOfWeldedPoints() == 2 * one->GetNumberOfWeldedPoints(),
                       "two coincident closed tori: only their seams welded");
+
+  // The weld's grid fits the points' bounding box, which the filter keeps
+  // while the points are unmodified: two grids whose facing edges are 1e-5
+  // of their size apart do not weld; had the box of the same points 1000
+  // times larger been kept, the weld's cells would span the gap.
+  vtkNew<vtkAppendPolyData> pair;
+  auto left = MakeGrid(9, 9), right = MakeGrid(9, 9);
+  for (vtkIdType i = 0; i < right->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    right->GetPoint(i, p);
+    right->GetPoints()->SetPoint(i, p[0] + 1.0 + 1e-5, p[1], p[2]);
+  }
+  pair->AddInputData(left);
+  pair->AddInputData(right);
+  pair->Update();
+  auto grids = vtkSmartPointer<vtkPolyData>::New();
+  grids->DeepCopy(pair->GetOutput());
+  vtkPoints* points = grids->GetPoints();
+  auto scale = [points](double factor)
+  {
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+    {
+      double p[3];
+      points->GetPoint(i, p);
+      points->SetPoint(i, factor * p[0], factor * p[1], factor * p[2]);
+    }
+    points->Modified();
+  };
+  vtkNew<vtkTangentSpaceFilter> gap;
+  gap->SetInputData(grids);
+  scale(1000.0);
+  gap->Update();
+  const vtkIdType weldedLarge = gap->GetNumberOfWeldedPoints();
+  scale(0.001);
+  gap->Update();
+  std::cout << "  two grids 1e-5 apart: " << weldedLarge << " welded, then scaled by 0.001 in "
+            << "place: " << gap->GetNumberOfWeldedPoints() << " welded\n";
+  tangent_test::Check(weldedLarge == 0 && gap->GetNumberOfWeldedPoints() == 0,
+                      "the weld's grid follows the points when they are modified");
 }
 
 void Check(const char* what, vtkPolyData* mesh, double tolerance, bool expectPoles)
