@@ -586,9 +586,9 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
     }
     // The points the triangles have passed by, scanned while their sums are
     // in the cache (on meshes whose triangles come in the order of their
-    // points, as most do).
+    // points, as most do), kScanStep at a time.
     const vtkIdType behind = std::min(hi, corners[0][0] - kScanLag);
-    if (!late && behind > scanned)
+    if (!late && behind > scanned && (behind - scanned >= kScanStep || behind == hi))
     {
       ScanPoints(scanned, behind, result);
       scanned = behind;
@@ -782,13 +782,18 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
   }
   auto pass = [&](vtkIdType begin, vtkIdType end)
   {
-    // By blocks of points, step by step: the square roots and
-    // divisions of neighbouring points run side by side.
-    dvec3 nv[kFrameBlock], t[kFrameBlock];
-    for (vtkIdType first = begin; first < end; first += kFrameBlock)
+    // By blocks of points, step by step: the square roots and divisions of
+    // neighbouring points run side by side, those of four TangentsOf blocks
+    // too (one's chains are too short to hide their latency).
+    constexpr int kPointBlock = 4 * kFrameBlock;
+    dvec3 nv[kPointBlock], t[kPointBlock];
+    for (vtkIdType first = begin; first < end; first += kPointBlock)
     {
-      const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-      TangentsOf(first, count, nv, t);
+      const int count = static_cast<int>(std::min<vtkIdType>(kPointBlock, end - first));
+      for (int b = 0; b < count; b += kFrameBlock)
+      {
+        TangentsOf(first + b, std::min(kFrameBlock, count - b), nv + b, t + b);
+      }
       for (int i = 0; i < count; ++i)
       {
         const Frame& f = F[first + i];

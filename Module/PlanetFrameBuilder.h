@@ -302,8 +302,8 @@ private:
   RangeResult SumRange(vtkIdType lo, vtkIdType hi);
   void ScanPoints(vtkIdType from, vtkIdType to, RangeResult& result) const;
   /// How far behind the first corner of its triangles SumRange takes the
-  /// points' sums as complete.
-  static constexpr vtkIdType kScanLag = 8192;
+  /// points' sums as complete, and how many it scans at a time.
+  static constexpr vtkIdType kScanLag = 8192, kScanStep = 1024;
   void WeightedTangent(TriangleFrame& f, const dvec3& e1, const dvec3& e2, const dvec2& d1,
                        const dvec2& d2, double det, double nn) const;
 
