@@ -6,9 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 namespace planetshading
@@ -446,30 +444,6 @@ void TangentSpaceBuilder<PT, UT, NT>::NormalsOf(vtkIdType first, int count, dvec
   }
 }
 
-/// fr.T += w * f.T and fr.TanLength += w * f.TanLength, as two vectors of two
-/// doubles (each lane the scalar operations: the same bits), where T and its
-/// length lie side by side in both: a third of the instructions of the
-/// triangle loop's hottest lines.
-template <typename PT, typename UT, typename NT>
-PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::AddWeighted(Frame& fr, const TriangleFrame& f,
-                                                                double w)
-{
-#if defined(PLANET_HAS_PAIRS)
-  static_assert(offsetof(Frame, TanLength) == 3 * sizeof(double) &&
-                  offsetof(TriangleFrame, TanLength) == 3 * sizeof(double),
-                "T and TanLength side by side");
-  Pair sum[2], term[2];
-  std::memcpy(sum, &fr.T, sizeof sum);
-  std::memcpy(term, &f.T, sizeof term);
-  sum[0] += w * term[0];
-  sum[1] += w * term[1];
-  std::memcpy(&fr.T, sum, sizeof sum);
-#else
-  fr.T += w * f.T;
-  fr.TanLength += w * f.TanLength;
-#endif
-}
-
 /// Adds every triangle's contribution to those of its corners that are
 /// points lo .. hi - 1, in triangle order; counts the skipped triangles whose
 /// corner 0 is one of them; then, in one pass over those points, whether one
@@ -565,7 +539,8 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         if (sign)
         {
           const double w = f.CornerWeight[k];
-          AddWeighted(fr, f, w);
+          fr.T += w * f.T;
+          fr.TanLength += w * f.TanLength;
           fr.SignSum += static_cast<float>(w * f.Sign);
         }
       }

@@ -86,11 +86,10 @@ struct TriangleFrame
     DEGENERATE,
     NON_FINITE
   };
-  dvec3 T;
-  double TanLength; // |T| before the corner weights (next to T: AddWeighted)
-  dvec3 FaceNormal; // FaceNormal = E1 x E2 (twice the area)
+  dvec3 T, FaceNormal; // FaceNormal = E1 x E2 (twice the area)
   double CornerWeight[3];
-  int Sign; // handedness relative to the vertex normals, 0 when not USED
+  double TanLength; // |T| before the corner weights
+  int Sign;         // handedness relative to the vertex normals, 0 when not USED
   Status State;
 };
 
@@ -412,14 +411,13 @@ private:
   struct Frame
   {
     dvec3 T;
-    double TanLength;   // sum of |contribution|: detects cancellation (next to T)
+    double TanLength;   // sum of |contribution|: detects cancellation
     float SignSum;      // handedness of the triangles, weighted
     std::uint32_t Seen; // SeenSigns and the edge parity (NeighborTag), next
                         // to the sums: the triangle loop writes one cache
                         // line per corner
   };
   ZeroedArray<Frame> F;
-  static void AddWeighted(Frame& fr, const TriangleFrame& f, double w);
   // From ComputeTangents on: F's bytes, one unit tangent (dvec3) per point.
   char* UnitTangents = nullptr;
   // The output, from ComputeTangents on: written over F's block (InPlace, a
@@ -448,7 +446,7 @@ template <typename PT, typename UT, typename NT>
 PLANET_INLINE TriangleFrame TangentSpaceBuilder<PT, UT, NT>::FrameOf(vtkIdType t,
                                                                      bool withTangents) const
 {
-  TriangleFrame f{ dvec3(0.0), 0.0, dvec3(0.0), { 1.0, 1.0, 1.0 }, 0, TriangleFrame::NON_FINITE };
+  TriangleFrame f{ dvec3(0.0), dvec3(0.0), { 1.0, 1.0, 1.0 }, 0.0, 0, TriangleFrame::NON_FINITE };
   const vtkIdType* c = Tris.Corners + 3 * t;
   const dvec3 p0 = Position(c[0]), p1 = Position(c[1]), p2 = Position(c[2]);
   const dvec2 t0 = TCoord(c[0]), t1 = TCoord(c[1]), t2 = TCoord(c[2]);
