@@ -113,7 +113,7 @@ bool InVectors(int lanes, int count, const Fn& fn)
 // (TestTangentFrameBlocks); a triangle that FrameOf's checks might turn away,
 // or whose magnitudes need its scaled normalisation, is left to FrameOf.
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count, TriangleFrame* frames,
+void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count, FrameBlock& frames,
                                                SeamMarks* marks) const
 {
   if (InVectors(BlockLanes, count,
@@ -124,7 +124,7 @@ void TangentSpaceBuilder<PT, UT, NT>::FramesOf(vtkIdType first, int count, Trian
   }
   for (int i = 0; i < count; ++i)
   {
-    frames[i] = FrameOf(first + i, true); // the last, partial block
+    frames.Set(i, FrameOf(first + i, true)); // the last, partial block
     if (marks)
     {
       MarkSeams(first, i, *marks);
@@ -195,7 +195,7 @@ PLANET_INLINE MaskOf<V> TangentSpaceBuilder<PT, UT, NT>::MayMarkSeams(const V* u
 template <typename PT, typename UT, typename NT>
 template <typename V>
 PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType first,
-                                                                  TriangleFrame* frames,
+                                                                  FrameBlock& frames,
                                                                   SeamMarks* marks) const
 {
   using Mask = MaskOf<V>;
@@ -285,22 +285,26 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
       outY = unitY * tanLength;
       outZ = unitZ * tanLength;
     }
+    auto store = [&](double* field, const V& v) PLANET_INLINE_LAMBDA
+    { std::memcpy(field + i, &v, sizeof v); };
+    store(frames.Tx, outX);
+    store(frames.Ty, outY);
+    store(frames.Tz, outZ);
+    store(frames.TanLength, tanLength);
+    store(frames.Nx, cx);
+    store(frames.Ny, cy);
+    store(frames.Nz, cz);
+    store(frames.Weight[0], w0);
+    store(frames.Weight[1], w1);
+    store(frames.Weight[2], w2);
+    store(frames.Sign, positive ? Splat<V>(1.0) : Splat<V>(-1.0));
     for (int j = 0; j < L; ++j)
     {
-      TriangleFrame& f = frames[i + j];
+      frames.State[i + j] = TriangleFrame::USED;
       if (!ok[j])
       {
-        f = FrameOf(first + i + j, true);
-        continue;
+        frames.Set(i + j, FrameOf(first + i + j, true));
       }
-      f.T = dvec3(outX[j], outY[j], outZ[j]);
-      f.FaceNormal = dvec3(cx[j], cy[j], cz[j]);
-      f.CornerWeight[0] = w0[j];
-      f.CornerWeight[1] = w1[j];
-      f.CornerWeight[2] = w2[j];
-      f.TanLength = tanLength[j];
-      f.Sign = positive[j] ? 1 : -1;
-      f.State = TriangleFrame::USED;
     }
   }
   if (marks && AnyLane(seams))
@@ -462,7 +466,7 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
   // triangles: no corner to look up or test.
   const bool allInside = whole && !split;
   const std::uint64_t span = static_cast<std::uint64_t>(hi - lo);
-  TriangleFrame frames[kFrameBlock];
+  FrameBlock frames;
   vtkIdType copies[kFrameBlock][3]; // with copies: the corners' output points
   unsigned inside[kFrameBlock];     // bit k: corner k is in the range
   std::fill(inside, inside + kFrameBlock, 7u);
@@ -517,11 +521,11 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         continue;
       }
       const vtkIdType* c = corners[i];
-      const TriangleFrame& f = frames[i];
+      const TriangleFrame::Status state = frames.State[i];
       const std::uint32_t tags[3] = { NeighborTag(c[0]), NeighborTag(c[1]), NeighborTag(c[2]) };
-      const std::uint32_t sign = f.State != TriangleFrame::USED ? 0
-        : f.Sign > 0                                            ? SEEN_POSITIVE
-                                                                : SEEN_NEGATIVE;
+      const std::uint32_t sign = state != TriangleFrame::USED ? 0
+        : frames.Sign[i] > 0                                  ? SEEN_POSITIVE
+                                                              : SEEN_NEGATIVE;
       for (int k = 0; k < 3; ++k)
       {
         if (!(inside[i] & (1u << k)))
@@ -531,24 +535,27 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         late = late || c[k] < scanned;
         if (sumNormals)
         {
-          N[c[k]] += f.FaceNormal;
+          N[c[k]] += dvec3(frames.Nx[i], frames.Ny[i], frames.Nz[i]);
         }
         Frame& fr = F[c[k]];
         // Every triangle counts for the edges, used or not.
         fr.Seen = (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
         if (sign)
         {
-          const double w = f.CornerWeight[k];
-          fr.T += w * f.T;
-          fr.TanLength += w * f.TanLength;
-          fr.SignSum += static_cast<float>(w * f.Sign);
+          // dvec3's operations, one coordinate at a time.
+          const double w = frames.Weight[k][i];
+          fr.T.x += w * frames.Tx[i];
+          fr.T.y += w * frames.Ty[i];
+          fr.T.z += w * frames.Tz[i];
+          fr.TanLength += w * frames.TanLength[i];
+          fr.SignSum += static_cast<float>(w * frames.Sign[i]);
         }
       }
       // Each triangle is counted by the chunk that owns its corner 0.
-      if ((inside[i] & 1u) && f.State != TriangleFrame::USED)
+      if ((inside[i] & 1u) && state != TriangleFrame::USED)
       {
         ++counts.Skipped;
-        counts.NonFinite += f.State == TriangleFrame::NON_FINITE;
+        counts.NonFinite += state == TriangleFrame::NON_FINITE;
         if (result.Unused.size() < unusedLimit)
         {
           result.Unused.push_back(first + i);
@@ -800,7 +807,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 }
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
-  template void TangentSpaceBuilder<P, U, N>::FramesOf(vtkIdType, int, TriangleFrame*, SeamMarks*) \
+  template void TangentSpaceBuilder<P, U, N>::FramesOf(vtkIdType, int, FrameBlock&, SeamMarks*)    \
     const;                                                                                         \
   template void TangentSpaceBuilder<P, U, N>::MarkSeams(vtkIdType, int, SeamMarks&) const;         \
   template void TangentSpaceBuilder<P, U, N>::TangentsOf(vtkIdType, int, dvec3*, dvec3*) const;    \

@@ -96,6 +96,49 @@ struct TriangleFrame
 /// Triangles whose frames are computed together (FramesOf).
 constexpr int kFrameBlock = 8;
 
+/// The frames of a block of kFrameBlock triangles, field by field: FramesOf
+/// writes a field of a vector of triangles with one store, where their
+/// TriangleFrames took a value out of the vector at a time.
+struct FrameBlock
+{
+  alignas(32) double Tx[kFrameBlock];
+  alignas(32) double Ty[kFrameBlock];
+  alignas(32) double Tz[kFrameBlock];
+  alignas(32) double TanLength[kFrameBlock];
+  alignas(32) double Nx[kFrameBlock]; // FaceNormal
+  alignas(32) double Ny[kFrameBlock];
+  alignas(32) double Nz[kFrameBlock];
+  alignas(32) double Weight[3][kFrameBlock]; // CornerWeight
+  alignas(32) double Sign[kFrameBlock];      // TriangleFrame::Sign
+  TriangleFrame::Status State[kFrameBlock];
+
+  void Set(int i, const TriangleFrame& f)
+  {
+    Tx[i] = f.T.x;
+    Ty[i] = f.T.y;
+    Tz[i] = f.T.z;
+    TanLength[i] = f.TanLength;
+    Nx[i] = f.FaceNormal.x;
+    Ny[i] = f.FaceNormal.y;
+    Nz[i] = f.FaceNormal.z;
+    for (int k = 0; k < 3; ++k)
+    {
+      Weight[k][i] = f.CornerWeight[k];
+    }
+    Sign[i] = f.Sign;
+    State[i] = f.State;
+  }
+  TriangleFrame Get(int i) const
+  {
+    return { dvec3(Tx[i], Ty[i], Tz[i]),
+             dvec3(Nx[i], Ny[i], Nz[i]),
+             { Weight[0][i], Weight[1][i], Weight[2][i] },
+             TanLength[i],
+             static_cast<int>(Sign[i]),
+             State[i] };
+  }
+};
+
 /// Whether the sums check the seams (when the filter has not cut them: see
 /// vtkTangentSpaceFilter::ComputePiece), and in v too.
 struct SeamCheck
@@ -187,8 +230,7 @@ public:
   /// FrameOf(t, true) for triangles first .. first + count - 1 (count at most
   /// kFrameBlock), the same to the bit, a whole block at a time in vectors
   /// (PlanetFrameBuilder.cxx; TestTangentFrameBlocks compares the two).
-  void FramesOf(vtkIdType first, int count, TriangleFrame* frames,
-                SeamMarks* marks = nullptr) const;
+  void FramesOf(vtkIdType first, int count, FrameBlock& frames, SeamMarks* marks = nullptr) const;
 
   void SplitMirroredPoints();
   /// The per-point sums. With check.On they stop as soon as a triangle
@@ -268,7 +310,7 @@ private:
   }
   // A whole block in vectors, two or four triangles per vector.
   template <typename V>
-  void FramesOfLanes(vtkIdType first, TriangleFrame* frames, SeamMarks* marks) const;
+  void FramesOfLanes(vtkIdType first, FrameBlock& frames, SeamMarks* marks) const;
   /// The seam check's marks for triangle first + i.
   void MarkSeams(vtkIdType first, int i, SeamMarks& marks) const;
   template <typename V>

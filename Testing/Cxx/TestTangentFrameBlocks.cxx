@@ -14,12 +14,12 @@
 #include "TangentTestUtilities.h"
 
 #include "vtkDoubleArray.h"
-#include "vtkTangentSpaceFilter.h"
 #include "vtkFloatArray.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTangentSpaceFilter.h"
 
 #include <cstdio>
 #include <cstring>
@@ -111,7 +111,7 @@ int CompareBlocks(const PT* p, const UT* uv, int uvStride, const NT* n, vtkIdTyp
 {
   TangentSpaceBuilder<PT, UT, NT> builder(p, uv, uvStride, n, numPoints, tris, weighting);
   int mismatches = 0;
-  TriangleFrame frames[kFrameBlock];
+  FrameBlock frames;
   for (vtkIdType first = 0; first < tris.Count; first += kFrameBlock)
   {
     const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, tris.Count - first));
@@ -120,7 +120,7 @@ int CompareBlocks(const PT* p, const UT* uv, int uvStride, const NT* n, vtkIdTyp
     {
       const TriangleFrame one = builder.FrameOf(first + i, true);
       notUsed += one.State != TriangleFrame::USED;
-      if (!SameFrame(frames[i], one))
+      if (!SameFrame(frames.Get(i), one))
       {
         ++mismatches;
       }
