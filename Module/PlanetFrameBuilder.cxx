@@ -746,22 +746,24 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeNormals()
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
 {
-  // Where F's block was mapped (InPlace), each point's unit tangent (24
-  // bytes) is written over its frame (40), which is not needed after this,
-  // and the output then over the tangents in turn (WriteFrames): no fresh
-  // pages are touched for it. Else the output is written here, and no unit
-  // tangent is kept. The frames' handedness and whether a used triangle
-  // reached them go to Flags.
-  UnitTangents = reinterpret_cast<char*>(&F[0]);
+  // Where F's block was mapped, the tangents (12 or 16 bytes a point) are
+  // written over the frames (40), each point's landing only on frames of
+  // lower index (RewriteInPlace): no fresh pages are touched for them. So
+  // are the binormals where their own block would be fresh pages too: they
+  // go over F's end last (WriteFrames). The frames' handedness and whether a
+  // used triangle reached them go to Flags.
   Out = out;
-  InPlace = IsMappedZeroed(UnitTangents);
+  const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
+  const int nc = out.TangentComponents;
+  InPlace = IsMappedZeroed(&F[0]);
+  BinormalsLast = InPlace && out.Binormals && WouldMap(3 * n * sizeof(float));
   if (!InPlace)
   {
-    const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
-    // ComputeTangents and RepairTangents write every point.
-    DirectTangents = ZeroedArray<float>(n * out.TangentComponents, true);
-    DirectBinormals = ZeroedArray<float>(out.Binormals ? 3 * n : 0, true);
+    OwnTangents = ZeroedArray<float>(n * nc, true); // every point is written
   }
+  Tangents = InPlace ? reinterpret_cast<float*>(&F[0]) : &OwnTangents[0];
+  OwnBinormals = ZeroedArray<float>(out.Binormals && !BinormalsLast ? 3 * n : 0, true);
+  Binormals = out.Binormals && !BinormalsLast ? &OwnBinormals[0] : nullptr;
   auto pass = [&](vtkIdType begin, vtkIdType end)
   {
     // By blocks of points, step by step: the square roots and divisions of
@@ -783,22 +785,18 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
           ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
           (t[i] == dvec3(0.0) ? TANGENT_MISSING : 0);
       }
-      if (InPlace) // the whole block is read: now over its frames
-      {
-        std::memcpy(UnitTangents + first * sizeof(dvec3), t, count * sizeof(dvec3));
-      }
-      for (int i = 0; i < count; ++i)
+      for (int i = 0; i < count; ++i) // the whole block is read: now its output
       {
         if (!(Flags[first + i] & TANGENT_MISSING))
         {
-          WriteDirect(first + i, t[i], nv[i]);
+          WriteOutput(first + i, t[i], nv[i]);
         }
       }
     }
   };
   if (InPlace)
   {
-    RewriteInPlace(NumberOfOutputPoints(), sizeof(Frame), sizeof(dvec3), pass);
+    RewriteInPlace(NumberOfOutputPoints(), sizeof(Frame), nc * sizeof(float), pass);
   }
   else
   {

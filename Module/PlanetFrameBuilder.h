@@ -255,10 +255,10 @@ public:
     bool Binormals;
     float* Normals;
   };
-  /// The unit tangent of every point that has one, written over the
-  /// per-point sums, which are gone afterwards; the others are flagged
-  /// TANGENT_MISSING for RepairTangents. Where the sums' block is malloc's,
-  /// the output is written here too, point by point (see WriteFrames).
+  /// The output of every point that has a tangent (WritePoint's floats);
+  /// the others are flagged TANGENT_MISSING for RepairTangents. Where the
+  /// sums' block was mapped, the tangents are written over it (the sums are
+  /// gone afterwards); else, and for the binormals, into arrays of their own.
   void ComputeTangents(const Output& out);
   void RepairTangents();
   /// The tangents, TangentComponents floats per point, and the binormals (3
@@ -268,9 +268,9 @@ public:
     float* Tangents;
     float* Binormals;
   };
-  /// The output (PlanetFrameOutput.cxx): written over the sums' block where
-  /// it was mapped, else as ComputeTangents and RepairTangents wrote it. The
-  /// builder's last step.
+  /// The output as ComputeTangents and RepairTangents wrote it, the sums'
+  /// block cut to the tangents where they are over it. The builder's last
+  /// step.
   Written WriteFrames();
 
   vtkIdType NumberOfOutputPoints() const
@@ -369,34 +369,15 @@ private:
     return N.size() ? N[v] : SafeNormalize(InputNormal(SourceOf(v)));
   }
   void SumFaceNormals();
-  /// Unit tangent v from ComputeTangents on, when the output is written over
-  /// the frames (InPlace; read and written bytewise: the bytes held frames
-  /// before).
-  dvec3 UnitTangent(vtkIdType v) const
-  {
-    dvec3 t;
-    std::memcpy(&t, UnitTangents + v * sizeof(dvec3), sizeof t);
-    return t;
-  }
-  void SetUnitTangent(vtkIdType v, const dvec3& t)
-  {
-    std::memcpy(UnitTangents + v * sizeof(dvec3), &t, sizeof t);
-  }
   /// Point v's tangent as the output has it (in floats), zero while it is
-  /// missing: what RepairTangents takes from the neighbours, the same bits
-  /// whether the output is written over the frames or apart from them (where
-  /// no unit tangent is kept).
+  /// missing: what RepairTangents takes from the neighbours.
   dvec3 OutputTangent(vtkIdType v) const
   {
     if (Flags[v] & TANGENT_MISSING)
     {
       return dvec3(0.0);
     }
-    if (InPlace)
-    {
-      return dvec3(glm::vec3(UnitTangent(v)));
-    }
-    const float* t = &DirectTangents[Out.TangentComponents * v];
+    const float* t = Tangents + Out.TangentComponents * v;
     return dvec3(t[0], t[1], t[2]);
   }
   double Handedness(vtkIdType v) const { return Flags[v] & NEGATIVE_HANDEDNESS ? -1.0 : 1.0; }
@@ -421,7 +402,9 @@ private:
     }
     if (binormals)
     {
-      const dvec3 b = Handedness(v) * glm::cross(nv, t);
+      // From the tangent as the output has it, as WriteBinormals does.
+      const dvec3 tf(RoundedToFloat(t.x), RoundedToFloat(t.y), RoundedToFloat(t.z));
+      const dvec3 b = Handedness(v) * glm::cross(nv, tf);
       binormals[3 * v] = static_cast<float>(b.x);
       binormals[3 * v + 1] = static_cast<float>(b.y);
       binormals[3 * v + 2] = static_cast<float>(b.z);
@@ -433,19 +416,14 @@ private:
       normals[3 * v + 2] = static_cast<float>(nv.z);
     }
   }
-  /// WritePoint as ComputeTangents and RepairTangents compute the points,
-  /// when the output is not written over the sums' block.
-  void WriteDirect(vtkIdType v, const dvec3& t, const dvec3& nv)
+  /// WritePoint into the output, as ComputeTangents and RepairTangents
+  /// compute the points.
+  void WriteOutput(vtkIdType v, const dvec3& t, const dvec3& nv)
   {
-    if (!InPlace)
-    {
-      WritePoint(v, t, nv, &DirectTangents[0], Out.Binormals ? &DirectBinormals[0] : nullptr,
-                 Out.Normals);
-    }
+    WritePoint(v, t, nv, Tangents, Binormals, Out.Normals);
   }
-  /// The binormals and normals of every point (the in-place output).
-  void WriteBinormalsAndNormals(float* binormals) const;
-  void WriteTangents();
+  /// Every point's binormal from its output tangent, when they come last.
+  void WriteBinormals(float* binormals) const;
 
   // Per output point: the weighted tangent sum, later the unit tangent. 40
   // bytes: these arrays are larger than the caches, and on a virtual machine
@@ -460,13 +438,15 @@ private:
                         // line per corner
   };
   ZeroedArray<Frame> F;
-  // From ComputeTangents on: F's bytes, one unit tangent (dvec3) per point.
-  char* UnitTangents = nullptr;
-  // The output, from ComputeTangents on: written over F's block (InPlace, a
-  // mapped block), or as the points are computed into arrays of its own.
+  // The output, from ComputeTangents on: the tangents over F's block
+  // (InPlace, a mapped block: no fresh pages for them) or in an array of
+  // their own, the binormals in theirs.
   Output Out{ 3, false, nullptr };
   bool InPlace = false;
-  ZeroedArray<float> DirectTangents, DirectBinormals;
+  bool BinormalsLast = false; // written by WriteFrames over F's end
+  ZeroedArray<float> OwnTangents, OwnBinormals;
+  float* Tangents = nullptr;
+  float* Binormals = nullptr; // null without binormals
   // Per output point: face-normal sums, then unit normals. Empty while the
   // input's normals are all usable (NormalOf reads them directly).
   ZeroedArray<dvec3> N;

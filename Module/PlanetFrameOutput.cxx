@@ -1,34 +1,22 @@
-// The frame builder's output: every point's tangent, handedness, binormal and
-// normal as floats (PlanetFrameBuilder.h).
+// The frame builder's output (PlanetFrameBuilder.h): the rounds in which
+// ComputeTangents writes the tangents over the per-point sums, and the
+// arrays handed to the filter.
 //
-// When the unit tangents' block was mapped (a large mesh, or a process's
-// first execution: PlanetZeroedMemory.h), the two largest output arrays take
-// no fresh pages: on this project's virtual machines a fresh page costs more
-// than the maths that fills it. They are written over that block, which held
-// the per-point sums, then the unit tangents (24 bytes a point,
-// ComputeTangents), and the block is cut into them:
-// - The binormals (12 bytes a point) go to the block's end, beyond the
-//   tangents, and become a block of their own.
-// - Then the float tangents (12 or 16 bytes) go over the first unit tangents,
-//   each point's landing only on points of lower index (RewriteInPlace).
-// A block from malloc stays the builder's, for malloc to recycle: the output
-// gets blocks of its own.
+// When the sums' block was mapped (a large mesh, or a process's first
+// execution: PlanetZeroedMemory.h), the tangents take no fresh pages: on
+// this project's virtual machines a fresh page costs more than the maths
+// that fills it. They are written over that block as the points are
+// computed, each point's landing only on the sums of points of lower index,
+// and the block is then cut to them. The binormals, and the tangents of a
+// block from malloc (which malloc recycles), get arrays of their own.
 #include "PlanetFrameBuilder.h"
 
 #include "vtkSMPTools.h"
 
 #include <algorithm>
-#include <cstring>
 
 namespace planetshading
 {
-namespace
-{
-// Points whose float tangents are built in a buffer on the stack, then copied
-// over their unit tangents in one go.
-constexpr vtkIdType kOutputPiece = 512;
-} // namespace
-
 std::vector<std::pair<vtkIdType, vtkIdType>> InPlaceRounds(vtkIdType n, std::size_t from,
                                                            std::size_t to)
 {
@@ -49,47 +37,28 @@ std::vector<std::pair<vtkIdType, vtkIdType>> InPlaceRounds(vtkIdType n, std::siz
 }
 
 template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::WriteBinormalsAndNormals(float* binormals) const
+void TangentSpaceBuilder<PT, UT, NT>::WriteBinormals(float* binormals) const
 {
-  vtkSMPTools::For(
-    0, NumberOfOutputPoints(),
-    [&](vtkIdType begin, vtkIdType end)
-    {
-      // By blocks of points: the normals' square roots and
-      // divisions run side by side.
-      dvec3 nv[kFrameBlock];
-      for (vtkIdType first = begin; first < end; first += kFrameBlock)
-      {
-        const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-        NormalsOf(first, count, nv);
-        for (int i = 0; i < count; ++i)
-        {
-          WritePoint(first + i, UnitTangent(first + i), nv[i], nullptr, binormals, Out.Normals);
-        }
-      }
-    });
-}
-
-template <typename PT, typename UT, typename NT>
-void TangentSpaceBuilder<PT, UT, NT>::WriteTangents()
-{
-  const int nc = Out.TangentComponents;
-  RewriteInPlace(NumberOfOutputPoints(), sizeof(dvec3), nc * sizeof(float),
-                 [&](vtkIdType begin, vtkIdType end)
-                 {
-                   float piece[kOutputPiece * 4];
-                   for (vtkIdType first = begin; first < end; first += kOutputPiece)
+  vtkSMPTools::For(0, NumberOfOutputPoints(),
+                   [&](vtkIdType begin, vtkIdType end)
                    {
-                     const vtkIdType count = std::min(kOutputPiece, end - first);
-                     for (vtkIdType i = 0; i < count; ++i)
+                     // By blocks of points: the normals' square roots and
+                     // divisions run side by side.
+                     dvec3 nv[kFrameBlock];
+                     for (vtkIdType first = begin; first < end; first += kFrameBlock)
                      {
-                       WriteTangent(first + i, UnitTangent(first + i), piece + nc * i);
+                       const int count =
+                         static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
+                       NormalsOf(first, count, nv);
+                       for (int i = 0; i < count; ++i)
+                       {
+                         // Every point has its tangent now, repaired ones too.
+                         const float* t = Tangents + Out.TangentComponents * (first + i);
+                         WritePoint(first + i, dvec3(t[0], t[1], t[2]), nv[i], nullptr,
+                                    binormals, nullptr);
+                       }
                      }
-                     // The whole piece is read: now over its unit tangents.
-                     std::memcpy(UnitTangents + first * nc * sizeof(float), piece,
-                                 count * nc * sizeof(float));
-                   }
-                 });
+                   });
 }
 
 template <typename PT, typename UT, typename NT>
@@ -97,35 +66,36 @@ typename TangentSpaceBuilder<PT, UT, NT>::Written TangentSpaceBuilder<PT, UT, NT
 {
   if (!InPlace)
   {
-    return { DirectTangents.Release(), Out.Binormals ? DirectBinormals.Release() : nullptr };
+    return { OwnTangents.Release(), Out.Binormals ? OwnBinormals.Release() : nullptr };
   }
   const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
-  const std::size_t binormalBytes = std::max<std::size_t>(n, 1) * 3 * sizeof(float);
   const std::size_t tangentBytes =
     std::max<std::size_t>(n, 1) * Out.TangentComponents * sizeof(float);
-  void* tail = Out.Binormals ? ZeroedTail(UnitTangents, n * sizeof(dvec3), binormalBytes) : nullptr;
-  auto* binormals =
-    static_cast<float*>(tail ? tail : (Out.Binormals ? AllocateZeroed(binormalBytes) : nullptr));
-  if (binormals || Out.Normals)
+  float* binormals = Binormals ? OwnBinormals.Release() : nullptr;
+  void* tail = nullptr;
+  if (BinormalsLast)
   {
-    WriteBinormalsAndNormals(binormals);
+    // Over the frames' end, beyond the tangents; a block of their own where
+    // there is no room (a few points).
+    const std::size_t binormalBytes = std::max<std::size_t>(n, 1) * 3 * sizeof(float);
+    tail = ZeroedTail(Tangents, tangentBytes, binormalBytes);
+    binormals = static_cast<float*>(tail ? tail : AllocateZeroed(binormalBytes));
+    WriteBinormals(binormals);
   }
-  WriteTangents();
-  char* tangents = UnitTangents;
-  F.Release(); // its bytes are the output's now
-  UnitTangents = nullptr;
+  F.Release(); // its first bytes are the tangents now
   if (tail)
   {
-    SplitZeroed(tangents, tangentBytes, tail);
-    return { reinterpret_cast<float*>(tangents), binormals };
+    SplitZeroed(Tangents, tangentBytes, tail);
   }
-  ShrinkZeroed(tangents, tangentBytes);
-  return { reinterpret_cast<float*>(tangents), binormals };
+  else
+  {
+    ShrinkZeroed(Tangents, tangentBytes);
+  }
+  return { Tangents, binormals };
 }
 
 #define PLANET_INSTANTIATE(P, U, N)                                                                \
-  template void TangentSpaceBuilder<P, U, N>::WriteBinormalsAndNormals(float*) const;              \
-  template void TangentSpaceBuilder<P, U, N>::WriteTangents();                                     \
+  template void TangentSpaceBuilder<P, U, N>::WriteBinormals(float*) const;                        \
   template TangentSpaceBuilder<P, U, N>::Written TangentSpaceBuilder<P, U, N>::WriteFrames();
 PLANET_FOR_EACH_FRAME_BUILDER(PLANET_INSTANTIATE)
 #undef PLANET_INSTANTIATE

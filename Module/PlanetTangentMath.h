@@ -223,6 +223,21 @@ PLANET_INLINE void AnglesFromSinCos(double y, double x0, double x1, double angle
 #endif
 }
 
+/// x rounded to float, as a double. The rounding is kept from the
+/// optimiser: GCC 12's SLP vectorizer folds a pair of doubles' conversion to
+/// float and back into nothing (at -O2 and above).
+PLANET_INLINE double RoundedToFloat(double x)
+{
+  float f = static_cast<float>(x);
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__))
+  __asm__("" : "+x"(f)); // opaque: the value must be a float in a register here
+#else
+  volatile float kept = f;
+  f = kept;
+#endif
+  return f;
+}
+
 /// Deterministic unit vector perpendicular to a unit n.
 inline dvec3 PerpendicularTo(const dvec3& n)
 {

@@ -72,11 +72,7 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
       Flags[v] |= TANGENT_DEFAULT;
       ++C.Default;
     }
-    if (InPlace)
-    {
-      SetUnitTangent(v, t);
-    }
-    WriteDirect(v, t, nv);
+    WriteOutput(v, t, nv);
   }
 }
 

@@ -230,6 +230,11 @@ void ShrinkZeroed(void* p, std::size_t bytes)
 #endif
 }
 
+bool WouldMap(std::size_t bytes)
+{
+  return bytes + kHeader >= MappedFrom();
+}
+
 bool IsMappedZeroed(const void* p)
 {
   return *reinterpret_cast<const std::size_t*>(static_cast<const char*>(p) - kHeader) != 0;

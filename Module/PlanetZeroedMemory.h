@@ -63,6 +63,9 @@ void* AllocateZeroed(std::size_t bytes, bool written = false);
 /// Whether p's block was mapped (and can be cut with SplitZeroed) rather
 /// than taken from malloc.
 bool IsMappedZeroed(const void* p);
+/// Whether AllocateZeroed(bytes) would map a block now (fresh pages) rather
+/// than take one from malloc.
+bool WouldMap(std::size_t bytes);
 /// Frees what AllocateZeroed gave (null is fine): a vtkDataArray free function.
 void FreeZeroed(void* p);
 /// Keeps the first `bytes` of a mapped block from AllocateZeroed and gives
