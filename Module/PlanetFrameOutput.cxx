@@ -39,26 +39,25 @@ std::vector<std::pair<vtkIdType, vtkIdType>> InPlaceRounds(vtkIdType n, std::siz
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::WriteBinormals(float* binormals) const
 {
-  vtkSMPTools::For(0, NumberOfOutputPoints(),
-                   [&](vtkIdType begin, vtkIdType end)
-                   {
-                     // By blocks of points: the normals' square roots and
-                     // divisions run side by side.
-                     dvec3 nv[kFrameBlock];
-                     for (vtkIdType first = begin; first < end; first += kFrameBlock)
-                     {
-                       const int count =
-                         static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
-                       NormalsOf(first, count, nv);
-                       for (int i = 0; i < count; ++i)
-                       {
-                         // Every point has its tangent now, repaired ones too.
-                         const float* t = Tangents + Out.TangentComponents * (first + i);
-                         WritePoint(first + i, dvec3(t[0], t[1], t[2]), nv[i], nullptr,
-                                    binormals, nullptr);
-                       }
-                     }
-                   });
+  vtkSMPTools::For(
+    0, NumberOfOutputPoints(),
+    [&](vtkIdType begin, vtkIdType end)
+    {
+      // By blocks of points: the normals' square roots and
+      // divisions run side by side.
+      dvec3 nv[kFrameBlock];
+      for (vtkIdType first = begin; first < end; first += kFrameBlock)
+      {
+        const int count = static_cast<int>(std::min<vtkIdType>(kFrameBlock, end - first));
+        NormalsOf(first, count, nv);
+        for (int i = 0; i < count; ++i)
+        {
+          // Every point has its tangent now, repaired ones too.
+          const float* t = Tangents + Out.TangentComponents * (first + i);
+          WritePoint(first + i, dvec3(t[0], t[1], t[2]), nv[i], nullptr, binormals, nullptr);
+        }
+      }
+    });
 }
 
 template <typename PT, typename UT, typename NT>

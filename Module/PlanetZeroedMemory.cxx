@@ -50,6 +50,7 @@ constexpr std::size_t kRange = kHugePage;
 /// and PLANETSHADING_HUGE_PAGES is not 0 (TangentBenchmark --fresh runs
 /// both ways, side by side).
 std::atomic<int> ForcedMapping(-1); // SetMappedBlocks
+std::atomic<std::size_t> ForcedFrom(0);
 
 bool HugePages()
 {
@@ -82,7 +83,8 @@ std::size_t MappedFrom()
 {
   if (ForcedMapping.load() >= 0)
   {
-    return ForcedMapping.load() == 0 ? ~std::size_t(0) : 0;
+    const int mode = ForcedMapping.load();
+    return mode == 0 ? ~std::size_t(0) : mode == 3 ? ForcedFrom.load() : 0;
   }
   return HugePages() && Executions.load() <= 1 ? kHugeBlock : kMapped;
 }
@@ -181,8 +183,9 @@ void UnmapBlock(char* block, std::size_t total)
 }
 } // namespace
 
-void SetMappedBlocks(int mode)
+void SetMappedBlocks(int mode, std::size_t from)
 {
+  ForcedFrom = from;
   ForcedMapping = mode;
 }
 

@@ -53,8 +53,9 @@ public:
 void StartExecution();
 /// For tests (TestTangentOutputInPlace): SetMappedBlocks(0) takes every
 /// block from malloc, (1) maps every block in small pages, (2) in huge pages
-/// (small ones where the kernel refuses), (-1) restores the policy above.
-void SetMappedBlocks(int mode);
+/// (small ones where the kernel refuses), (3) maps in small pages the blocks
+/// of `from` bytes and more, (-1) restores the policy above.
+void SetMappedBlocks(int mode, std::size_t from = 0);
 /// `bytes` of zeroed memory; throws AllocationError when there is none.
 /// `written`: the caller writes every byte before it reads any (the output
 /// arrays), so a block from malloc is not zeroed first (mapped ones are

@@ -2,10 +2,11 @@
 // (PlanetFrameOutput.cxx) must be the output written into arrays of its own,
 // to the bit: every mesh and option here is run with every block from malloc
 // (the output in arrays of its own), then with every block mapped in small
-// pages and in huge pages (the output over the buffer, the binormals cut from
-// its end), on 1, 2 and 4 threads, and every output array and point is compared
-// byte for byte. The meshes are large enough for the parallel rounds of
-// RewriteInPlace (over 65536 points) and small enough for a block with no room
+// pages and in huge pages (the tangents over the buffer, the binormals cut from
+// its end), then with the buffer mapped and the binormals' block from malloc
+// (the tangents over the buffer, the binormals apart), on 1, 2 and 4 threads,
+// and every output array and point is compared byte for byte. The meshes are large enough for the
+// parallel rounds of RewriteInPlace (over 65536 points) and small enough for a block with no room
 // for the binormals (a dozen points); the rounds themselves are checked
 // against their bound. Under AddressSanitizer no block is mapped, every run
 // would take the first path: the test runs only that one there.
@@ -54,7 +55,10 @@ void Append(Result& r, const std::string& name, vtkDataArray* a)
 
 Result Run(vtkPolyData* mesh, bool binormals, bool handedness, int mappedBlocks, int threads)
 {
-  planetshading::SetMappedBlocks(mappedBlocks);
+  // Mode 3: the frames' block (40 bytes a point) mapped, the binormals' (12)
+  // from malloc, as in a warm run of a large mesh.
+  planetshading::SetMappedBlocks(mappedBlocks,
+                                 static_cast<std::size_t>(24 * mesh->GetNumberOfPoints()));
   vtkSMPTools::Initialize(threads);
   vtkNew<vtkTangentSpaceFilter> f;
   f->SetInputData(mesh);
@@ -163,16 +167,18 @@ int TestTangentOutputInPlace(int, char*[])
 #if defined(PLANET_ASAN)
       continue; // no block is mapped: the same path again
 #endif
-      for (int mapped : { 1, 2 })
+      for (int mapped : { 1, 2, 3 })
       {
         for (int threads : { 1, 2, 4 })
         {
           const std::string d =
             Differences(own, Run(mesh.Data, binormals, handedness, mapped, threads));
+          const char* how[] = { "", "every block mapped in small pages",
+                                "every block mapped in huge pages",
+                                "the frames' block mapped, the binormals' not" };
           Check(d.empty(),
-                what + ", blocks mapped in " + (mapped == 1 ? "small" : "huge") + " pages, " +
-                  std::to_string(threads) + " thread(s): " + d + "differ from the output " +
-                  "written into arrays of its own");
+                what + ", " + how[mapped] + ", " + std::to_string(threads) + " thread(s): " + d +
+                  "differ from the output written into arrays of its own");
         }
       }
     }
