@@ -57,17 +57,19 @@
  * The per-point work buffer of a large mesh (from 32 MiB, or 4 MiB in a
  * process's first execution) is mapped, in transparent huge pages where the
  * kernel offers them for madvise (PLANETSHADING_HUGE_PAGES=0 in the
- * environment asks for small pages), and the "Tangents" and "Binormals"
- * arrays are then written over it and cut from it, so they take no fresh
- * pages; smaller buffers come from malloc, which recycles them between
- * executions. The peak is 20-21 bytes per triangle on uv spheres of 4M and
- * 17M triangles (docs/benchmarks.md).
+ * environment asks for small pages), and the "Tangents" array is then
+ * written over it and cut from it, so it takes no fresh pages; so is the
+ * "Binormals" array where a block of its own would be fresh pages too (a
+ * process's first execution, or 32 MiB of binormals). Smaller buffers come
+ * from malloc, which recycles them between executions. The peak is 20-26
+ * bytes per triangle on uv spheres of 4M and 17M triangles
+ * (docs/benchmarks.md).
  *
  * Choice of the default weighting (docs/benchmarks.md has the error against
  * run time table): on a 1024x512 uv sphere Angle weighting has a mean error of
  * 0.000059 deg against the analytic tangent, 7x less than Uniform and Area
- * (0.00041 deg), and a maximum of 0.0005 deg (0.0028), for 20-70 % more run
- * time. Frames that look right matter more here than the last millisecond, so
+ * (0.00041 deg), and a maximum of 0.0005 deg (0.0028), for 1-4 % more run
+ * time than Uniform with the same options (thirteenth session's run). Frames that look right matter more here than the last millisecond, so
  * Angle is the default; Uniform with WeldSeams and SplitMirroredVertices off is
  * the fastest setting.
  *
