@@ -26,8 +26,8 @@ using glm::dvec3;
 /// else false. The coordinates are read as they lie, x y z x y z ..., a
 /// vector at a time: with L points per 3 vectors, lane j of vector k holds
 /// coordinate (k L + j) mod 3, so each lane keeps the minimum and maximum of
-/// one coordinate. A fifth of the time of FiniteBounds, which visits each
-/// point alone (the weld's bounds were most of its search).
+/// one coordinate. Much faster than FiniteBounds, which visits each point
+/// alone (the weld's bounds were most of its search).
 template <typename T>
 bool BoundsInVectors(const T* xyz, vtkIdType n, dvec3& lo, dvec3& hi)
 {

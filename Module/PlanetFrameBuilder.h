@@ -128,6 +128,7 @@ struct FrameBlock
     Sign[i] = f.Sign;
     State[i] = f.State;
   }
+  /// Frame i as FrameOf gives it (TestTangentFrameBlocks compares the two).
   TriangleFrame Get(int i) const
   {
     return { dvec3(Tx[i], Ty[i], Tz[i]),
@@ -425,9 +426,9 @@ private:
   /// Every point's binormal from its output tangent, when they come last.
   void WriteBinormals(float* binormals) const;
 
-  // Per output point: the weighted tangent sum, later the unit tangent. 40
-  // bytes: these arrays are larger than the caches, and on a virtual machine
-  // zeroing fresh pages costs as much as the maths.
+  // Per output point: the weighted tangent sum (where the block was mapped,
+  // the output tangents are written over it later). 40 bytes: these arrays are larger than the
+  // caches, and on a virtual machine zeroing fresh pages costs as much as the maths.
   struct Frame
   {
     dvec3 T;

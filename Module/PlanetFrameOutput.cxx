@@ -63,14 +63,14 @@ void TangentSpaceBuilder<PT, UT, NT>::WriteBinormals(float* binormals) const
 template <typename PT, typename UT, typename NT>
 typename TangentSpaceBuilder<PT, UT, NT>::Written TangentSpaceBuilder<PT, UT, NT>::WriteFrames()
 {
+  float* binormals = Binormals ? OwnBinormals.Release() : nullptr;
   if (!InPlace)
   {
-    return { OwnTangents.Release(), Out.Binormals ? OwnBinormals.Release() : nullptr };
+    return { OwnTangents.Release(), binormals };
   }
   const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
   const std::size_t tangentBytes =
     std::max<std::size_t>(n, 1) * Out.TangentComponents * sizeof(float);
-  float* binormals = Binormals ? OwnBinormals.Release() : nullptr;
   void* tail = nullptr;
   if (BinormalsLast)
   {

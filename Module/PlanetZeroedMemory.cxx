@@ -197,7 +197,7 @@ void StartExecution()
 void* AllocateZeroed(std::size_t bytes, bool written)
 {
   std::size_t total = bytes + kHeader;
-  char* block = total >= MappedFrom() ? MapBlock(total) : nullptr;
+  char* block = WouldMap(bytes) ? MapBlock(total) : nullptr;
   const bool mapped = block != nullptr;
   if (!block)
   {

@@ -161,8 +161,7 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
 
   TangentSpaceBuilder<PT, UT, NT> b(points, uv, uvStride, normals, numPoints, tris, opt.Weighting);
   b.Accumulate(opt.Seams);
-  seamsToCut = b.StoppedForSeams() ||
-    (!b.PoleTrianglesFound().empty() && planetshading::HasPoleToCut(b.PoleTrianglesFound()));
+  seamsToCut = b.StoppedForSeams() || planetshading::HasPoleToCut(b.PoleTrianglesFound());
   if (seamsToCut)
   {
     return std::string();
