@@ -258,32 +258,38 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
     // Finite, and in SafeNormalize's fast range.
     const Mask ok = solvable & (tt > 1e-280) & (tt < 1e280);
     const V len = Sqrt(tt);
-    const V root = Sqrt(nn);
-    const V inverseLength = 1.0 / (ok ? len : Splat<V>(1.0));
-    const V unitX = rx * inverseLength, unitY = ry * inverseLength, unitZ = rz * inverseLength;
     const Mask positive = (d > 0.0) == (face >= 0.0);
     V w0 = Splat<V>(1.0), w1 = w0, w2 = w0;
     V outX = rx, outY = ry, outZ = rz, tanLength = len; // UNIFORM
-    if (angles)
+    if (Weighting != vtkTangentSpaceFilter::UNIFORM)
     {
-      // AnglesFromSinCos's operations, for one corner of each triangle.
-      const V dot12 = ax * bx + ay * by + az * bz;
-      const V minusDot1 = -(ax * (bx - ax) + ay * (by - ay) + az * (bz - az));
-      w0 = CornerAngles(root, dot12, areaOk);
-      w1 = CornerAngles(root, minusDot1, areaOk);
-      w2 = M_PI - w0 - w1;
-      w2 = 0.0 < w2 ? w2 : Splat<V>(0.0); // std::max(0.0, w2)
-      outX = unitX;
-      outY = unitY;
-      outZ = unitZ;
-      tanLength = Splat<V>(1.0);
-    }
-    else if (Weighting == vtkTangentSpaceFilter::AREA)
-    {
-      tanLength = 0.5 * root;
-      outX = unitX * tanLength;
-      outY = unitY * tanLength;
-      outZ = unitZ * tanLength;
+      // The unit tangent and the area's square root only where they are
+      // used: the Uniform weights' chain would wait behind their division
+      // and square root.
+      const V root = Sqrt(nn);
+      const V inverseLength = 1.0 / (ok ? len : Splat<V>(1.0));
+      const V unitX = rx * inverseLength, unitY = ry * inverseLength, unitZ = rz * inverseLength;
+      if (angles)
+      {
+        // AnglesFromSinCos's operations, for one corner of each triangle.
+        const V dot12 = ax * bx + ay * by + az * bz;
+        const V minusDot1 = -(ax * (bx - ax) + ay * (by - ay) + az * (bz - az));
+        w0 = CornerAngles(root, dot12, areaOk);
+        w1 = CornerAngles(root, minusDot1, areaOk);
+        w2 = M_PI - w0 - w1;
+        w2 = 0.0 < w2 ? w2 : Splat<V>(0.0); // std::max(0.0, w2)
+        outX = unitX;
+        outY = unitY;
+        outZ = unitZ;
+        tanLength = Splat<V>(1.0);
+      }
+      else // AREA
+      {
+        tanLength = 0.5 * root;
+        outX = unitX * tanLength;
+        outY = unitY * tanLength;
+        outZ = unitZ * tanLength;
+      }
     }
     auto store = [&](double* field, const V& v) PLANET_INLINE_LAMBDA
     { std::memcpy(field + i, &v, sizeof v); };
@@ -749,9 +755,12 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
   // Where F's block was mapped, the tangents (12 or 16 bytes a point) are
   // written over the frames (40), each point's landing only on frames of
   // lower index (RewriteInPlace): no fresh pages are touched for them. So
-  // are the binormals where their own block would be fresh pages too: they
-  // go over F's end last (WriteFrames). The frames' handedness and whether a
-  // used triangle reached them go to Flags.
+  // are the binormals where their own block would be mapped anyway (in a
+  // process's first execution, or from 32 MiB): they go over F's end last
+  // (WriteFrames). Else they get a block of their own, which is mapped too
+  // beside a mapped F: malloc would map one afresh in small pages while the
+  // last execution's output is held (AllocateZeroed). The frames'
+  // handedness and whether a used triangle reached them go to Flags.
   Out = out;
   const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
   const int nc = out.TangentComponents;
@@ -762,7 +771,8 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
     OwnTangents = ZeroedArray<float>(n * nc, true); // every point is written
   }
   Tangents = InPlace ? reinterpret_cast<float*>(&F[0]) : &OwnTangents[0];
-  OwnBinormals = ZeroedArray<float>(out.Binormals && !BinormalsLast ? 3 * n : 0, true);
+  OwnBinormals =
+    ZeroedArray<float>(out.Binormals && !BinormalsLast ? 3 * n : 0, true, /*mapped=*/InPlace);
   Binormals = out.Binormals && !BinormalsLast ? &OwnBinormals[0] : nullptr;
   auto pass = [&](vtkIdType begin, vtkIdType end)
   {

@@ -194,11 +194,13 @@ void StartExecution()
   ++Executions;
 }
 
-void* AllocateZeroed(std::size_t bytes, bool written)
+void* AllocateZeroed(std::size_t bytes, bool written, bool mapped)
 {
   std::size_t total = bytes + kHeader;
-  char* block = WouldMap(bytes) ? MapBlock(total) : nullptr;
-  const bool mapped = block != nullptr;
+  // SetMappedBlocks(0) takes every block from malloc, those asked to be mapped too.
+  const bool map = WouldMap(bytes) || (mapped && ForcedMapping.load() != 0);
+  char* block = map ? MapBlock(total) : nullptr;
+  const bool isMapped = block != nullptr;
   if (!block)
   {
     block = static_cast<char*>(std::malloc(total));
@@ -207,12 +209,12 @@ void* AllocateZeroed(std::size_t bytes, bool written)
   {
     throw AllocationError(bytes);
   }
-  if (!(written && !mapped) && !ZeroOnAllThreads(block, total, mapped))
+  if (!(written && !isMapped) && !ZeroOnAllThreads(block, total, isMapped))
   {
     UnmapBlock(block, total);
     throw AllocationError(bytes);
   }
-  *reinterpret_cast<std::size_t*>(block) = mapped ? total : 0;
+  *reinterpret_cast<std::size_t*>(block) = isMapped ? total : 0;
   return block + kHeader;
 }
 

@@ -3,9 +3,10 @@
 // to the bit: every mesh and option here is run with every block from malloc
 // (the output in arrays of its own), then with every block mapped in small
 // pages and in huge pages (the tangents over the buffer, the binormals cut from
-// its end), then with the buffer mapped and the binormals' block from malloc
-// (the tangents over the buffer, the binormals apart), on 1, 2 and 4 threads,
-// and every output array and point is compared byte for byte. The meshes are large enough for the
+// its end), then with the buffer mapped and the binormals in a block of their
+// own (the tangents over the buffer, the binormals apart: a warm run of a
+// large mesh, where their block is mapped too), on 1, 2 and 4 threads, and
+// every output array and point is compared byte for byte. The meshes are large enough for the
 // parallel rounds of RewriteInPlace (over 65536 points) and small enough for a block with no room
 // for the binormals (a dozen points); the rounds themselves are checked
 // against their bound. Under AddressSanitizer no block is mapped, every run
@@ -39,6 +40,7 @@ struct Result
   vtkIdType Points = 0;
   std::vector<std::string> Names;
   std::vector<std::vector<char>> Bytes;
+  bool MappedBinormals = false; // the binormals' block was mapped
 };
 
 void Append(Result& r, const std::string& name, vtkDataArray* a)
@@ -56,7 +58,7 @@ void Append(Result& r, const std::string& name, vtkDataArray* a)
 Result Run(vtkPolyData* mesh, bool binormals, bool handedness, int mappedBlocks, int threads)
 {
   // Mode 3: the frames' block (40 bytes a point) mapped, the binormals' (12)
-  // from malloc, as in a warm run of a large mesh.
+  // not by its size, as in a warm run of a large mesh.
   planetshading::SetMappedBlocks(mappedBlocks,
                                  static_cast<std::size_t>(24 * mesh->GetNumberOfPoints()));
   vtkSMPTools::Initialize(threads);
@@ -74,6 +76,8 @@ Result Run(vtkPolyData* mesh, bool binormals, bool handedness, int mappedBlocks,
     Append(r, name, out->GetPointData()->GetArray(name));
   }
   Append(r, "points", out->GetPoints() ? out->GetPoints()->GetData() : nullptr);
+  vtkDataArray* b = out->GetPointData()->GetArray("Binormals");
+  r.MappedBinormals = b && planetshading::IsMappedZeroed(b->GetVoidPointer(0));
   planetshading::SetMappedBlocks(-1);
   return r;
 }
@@ -162,8 +166,8 @@ int TestTangentOutputInPlace(int, char*[])
         (handedness ? ", handedness" : ", no handedness");
       const Result own = Run(mesh.Data, binormals, handedness, 0, 2);
       Check((own.Points > mesh.Data->GetNumberOfPoints()) == mesh.Splits && !own.Bytes[0].empty() &&
-              own.Bytes[1].empty() != binormals,
-            what + ": the output has its arrays");
+              own.Bytes[1].empty() != binormals && !own.MappedBinormals,
+            what + ": the output has its arrays, none mapped");
 #if defined(PLANET_ASAN)
       continue; // no block is mapped: the same path again
 #endif
@@ -171,14 +175,20 @@ int TestTangentOutputInPlace(int, char*[])
       {
         for (int threads : { 1, 2, 4 })
         {
-          const std::string d =
-            Differences(own, Run(mesh.Data, binormals, handedness, mapped, threads));
+          const Result run = Run(mesh.Data, binormals, handedness, mapped, threads);
+          const std::string d = Differences(own, run);
           const char* how[] = { "", "every block mapped in small pages",
                                 "every block mapped in huge pages",
-                                "the frames' block mapped, the binormals' not" };
+                                "the frames' block mapped, the binormals' block apart" };
           Check(d.empty(),
                 what + ", " + how[mapped] + ", " + std::to_string(threads) + " thread(s): " + d +
                   "differ from the output written into arrays of its own");
+          // Beside a mapped frames' block the binormals' own block is mapped
+          // too: malloc would map it afresh in small pages while the last
+          // output is held (PlanetZeroedMemory.h).
+          Check(mapped != 3 || run.MappedBinormals == binormals,
+                what + ", " + how[mapped] + ": the binormals' block " +
+                  (run.MappedBinormals ? "was" : "was not") + " mapped");
         }
       }
     }
