@@ -468,6 +468,11 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
   const bool whole = lo == 0 && hi == NumberOfOutputPoints(); // one thread
   const bool split = !SplitCopy.empty();
   const bool sumNormals = N.size() > 0;
+  // The Uniform and Area weights are 1 at every corner: no product to take
+  // (x * 1 is x, to the bit).
+  const bool weighted =
+    Weighting != vtkTangentSpaceFilter::UNIFORM && Weighting != vtkTangentSpaceFilter::AREA;
+  const bool parity = FindWeldCandidates;
   // One thread without copies adds to every corner of the input's
   // triangles: no corner to look up or test.
   const bool allInside = whole && !split;
@@ -528,7 +533,9 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
       }
       const vtkIdType* c = corners[i];
       const TriangleFrame::Status state = frames.State[i];
-      const std::uint32_t tags[3] = { NeighborTag(c[0]), NeighborTag(c[1]), NeighborTag(c[2]) };
+      const std::uint32_t tags[3] = { parity ? NeighborTag(c[0]) : 0u,
+                                      parity ? NeighborTag(c[1]) : 0u,
+                                      parity ? NeighborTag(c[2]) : 0u };
       const std::uint32_t sign = state != TriangleFrame::USED ? 0
         : frames.Sign[i] > 0                                  ? SEEN_POSITIVE
                                                               : SEEN_NEGATIVE;
@@ -545,8 +552,17 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         }
         Frame& fr = F[c[k]];
         // Every triangle counts for the edges, used or not.
-        fr.Seen = (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
-        if (sign)
+        fr.Seen =
+          parity ? (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign : fr.Seen | sign;
+        if (sign && !weighted)
+        {
+          fr.T.x += frames.Tx[i];
+          fr.T.y += frames.Ty[i];
+          fr.T.z += frames.Tz[i];
+          fr.TanLength += frames.TanLength[i];
+          fr.SignSum += static_cast<float>(frames.Sign[i]);
+        }
+        else if (sign)
         {
           // dvec3's operations, one coordinate at a time.
           const double w = frames.Weight[k][i];
@@ -608,7 +624,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ScanPoints(vtkIdType from, vtkIdType to,
     // only points with a nonzero edge parity, and those no used triangle
     // reached (unused, or all their triangles degenerate: welding can give
     // them a tangent), are searched.
-    if ((seen & ~SEEN_SIGNS) != 0 || (seen & SEEN_SIGNS) == 0)
+    if (FindWeldCandidates && ((seen & ~SEEN_SIGNS) != 0 || (seen & SEEN_SIGNS) == 0))
     {
       result.WeldCandidates.push_back(v);
     }

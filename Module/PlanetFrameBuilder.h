@@ -234,6 +234,10 @@ public:
   void FramesOf(vtkIdType first, int count, FrameBlock& frames, SeamMarks* marks = nullptr) const;
 
   void SplitMirroredPoints();
+  /// Whether the sums find the seam weld's candidates (by default): without
+  /// the weld they keep no edge parity (Frame::Seen's bits 2-31 stay 0) and
+  /// list no candidate.
+  void SetFindWeldCandidates(bool find) { FindWeldCandidates = find; }
   /// The per-point sums. With check.On they stop as soon as a triangle
   /// wraps (StoppedForSeams: the mesh's seams may need cutting, and the sums
   /// are to be made again on the cut mesh), and list the triangles with a
@@ -358,6 +362,7 @@ private:
   int Weighting;
   const int BlockLanes = FrameBlockLanes(); // FramesOf's vector width, chosen once
   SeamCheck Check;
+  bool FindWeldCandidates = true;
   std::atomic<bool> SeamStop{ false };
   std::vector<PoleTriangle> PoleTriangles;
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace planetshading
@@ -16,11 +17,21 @@ void TangentSpaceBuilder<PT, UT, NT>::RepairTangents()
 {
   const vtkIdType n = NumberOfOutputPoints();
   std::vector<vtkIdType> missing; // in point order: binary search finds a slot
-  for (vtkIdType v = 0; v < n; ++v)
+  // The points' flags eight at a time: points to repair are few.
+  constexpr std::uint64_t kMissingInAny = 0x0101010101010101ull * TANGENT_MISSING;
+  for (vtkIdType first = 0; first < n; first += 8)
   {
-    if (Flags[v] & TANGENT_MISSING)
+    std::uint64_t eight = kMissingInAny;
+    if (first + 8 <= n)
     {
-      missing.push_back(v);
+      std::memcpy(&eight, &Flags[first], sizeof eight);
+    }
+    for (vtkIdType v = first; (eight & kMissingInAny) && v < std::min(n, first + 8); ++v)
+    {
+      if (Flags[v] & TANGENT_MISSING)
+      {
+        missing.push_back(v);
+      }
     }
   }
   if (missing.empty())

@@ -160,6 +160,7 @@ std::string ComputeFrames(const Options& opt, vtkPolyData* input, vtkPolyData* o
   const vtkIdType numPoints = input->GetNumberOfPoints();
 
   TangentSpaceBuilder<PT, UT, NT> b(points, uv, uvStride, normals, numPoints, tris, opt.Weighting);
+  b.SetFindWeldCandidates(opt.Weld);
   b.Accumulate(opt.Seams);
   seamsToCut = b.StoppedForSeams() || planetshading::HasPoleToCut(b.PoleTrianglesFound());
   if (seamsToCut)
