@@ -462,17 +462,28 @@ template <typename PT, typename UT, typename NT>
 typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT, NT>::SumRange(
   vtkIdType lo, vtkIdType hi)
 {
+  // The Uniform and Area weights are 1 at every corner, and without the seam
+  // weld no edge parity is kept: the fastest mode's loop, compiled apart so
+  // that the others' stays as it was.
+  const bool unweighted =
+    Weighting == vtkTangentSpaceFilter::UNIFORM || Weighting == vtkTangentSpaceFilter::AREA;
+  return unweighted && !FindWeldCandidates ? SumTriangles<true>(lo, hi)
+                                           : SumTriangles<false>(lo, hi);
+}
+
+/// SumRange's loop. Plain: every weight is 1 (x * 1 is x, to the bit: no
+/// product is taken) and no edge parity is kept.
+template <typename PT, typename UT, typename NT>
+template <bool Plain>
+typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT, NT>::SumTriangles(
+  vtkIdType lo, vtkIdType hi)
+{
   RangeResult result;
   Counts& counts = result.C;
   const std::size_t unusedLimit = static_cast<std::size_t>(Tris.Count / 16);
   const bool whole = lo == 0 && hi == NumberOfOutputPoints(); // one thread
   const bool split = !SplitCopy.empty();
   const bool sumNormals = N.size() > 0;
-  // The Uniform and Area weights are 1 at every corner: no product to take
-  // (x * 1 is x, to the bit).
-  const bool weighted =
-    Weighting != vtkTangentSpaceFilter::UNIFORM && Weighting != vtkTangentSpaceFilter::AREA;
-  const bool parity = FindWeldCandidates;
   // One thread without copies adds to every corner of the input's
   // triangles: no corner to look up or test.
   const bool allInside = whole && !split;
@@ -533,9 +544,9 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
       }
       const vtkIdType* c = corners[i];
       const TriangleFrame::Status state = frames.State[i];
-      const std::uint32_t tags[3] = { parity ? NeighborTag(c[0]) : 0u,
-                                      parity ? NeighborTag(c[1]) : 0u,
-                                      parity ? NeighborTag(c[2]) : 0u };
+      const std::uint32_t tags[3] = { Plain ? 0u : NeighborTag(c[0]),
+                                      Plain ? 0u : NeighborTag(c[1]),
+                                      Plain ? 0u : NeighborTag(c[2]) };
       const std::uint32_t sign = state != TriangleFrame::USED ? 0
         : frames.Sign[i] > 0                                  ? SEEN_POSITIVE
                                                               : SEEN_NEGATIVE;
@@ -552,9 +563,8 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         }
         Frame& fr = F[c[k]];
         // Every triangle counts for the edges, used or not.
-        fr.Seen =
-          parity ? (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign : fr.Seen | sign;
-        if (sign && !weighted)
+        fr.Seen = Plain ? fr.Seen | sign : (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
+        if (Plain && sign)
         {
           fr.T.x += frames.Tx[i];
           fr.T.y += frames.Ty[i];

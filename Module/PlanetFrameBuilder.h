@@ -346,6 +346,8 @@ private:
   bool ListPoleTriangles(vtkIdType first, const SeamMarks& marks, const unsigned* inside, int count,
                          RangeResult& result) const;
   RangeResult SumRange(vtkIdType lo, vtkIdType hi);
+  template <bool Plain>
+  RangeResult SumTriangles(vtkIdType lo, vtkIdType hi);
   void ScanPoints(vtkIdType from, vtkIdType to, RangeResult& result) const;
   /// How far behind the first corner of its triangles SumRange takes the
   /// points' sums as complete, and how many it scans at a time.
