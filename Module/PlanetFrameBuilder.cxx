@@ -781,12 +781,9 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
   // Where F's block was mapped, the tangents (12 or 16 bytes a point) are
   // written over the frames (40), each point's landing only on frames of
   // lower index (RewriteInPlace): no fresh pages are touched for them. So
-  // are the binormals where their own block would be mapped anyway (in a
-  // process's first execution, or from 32 MiB): they go over F's end last
-  // (WriteFrames). Else they get a block of their own, which is mapped too
-  // beside a mapped F: malloc would map one afresh in small pages while the
-  // last execution's output is held (AllocateZeroed). The frames'
-  // handedness and whether a used triangle reached them go to Flags.
+  // are the binormals where their own block would be fresh pages too: they
+  // go over F's end last (WriteFrames). The frames' handedness and whether a
+  // used triangle reached them go to Flags.
   Out = out;
   const std::size_t n = static_cast<std::size_t>(NumberOfOutputPoints());
   const int nc = out.TangentComponents;
@@ -797,8 +794,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
     OwnTangents = ZeroedArray<float>(n * nc, true); // every point is written
   }
   Tangents = InPlace ? reinterpret_cast<float*>(&F[0]) : &OwnTangents[0];
-  OwnBinormals =
-    ZeroedArray<float>(out.Binormals && !BinormalsLast ? 3 * n : 0, true, /*mapped=*/InPlace);
+  OwnBinormals = ZeroedArray<float>(out.Binormals && !BinormalsLast ? 3 * n : 0, true);
   Binormals = out.Binormals && !BinormalsLast ? &OwnBinormals[0] : nullptr;
   auto pass = [&](vtkIdType begin, vtkIdType end)
   {

@@ -7,9 +7,8 @@
 // this project's virtual machines a fresh page costs more than the maths
 // that fills it. They are written over that block as the points are
 // computed, each point's landing only on the sums of points of lower index,
-// and the block is then cut to them. The binormals (mapped too, beside a
-// mapped block), and the tangents of a block from malloc (which malloc
-// recycles), get arrays of their own.
+// and the block is then cut to them. The binormals, and the tangents of a
+// block from malloc (which malloc recycles), get arrays of their own.
 #include "PlanetFrameBuilder.h"
 
 #include "vtkSMPTools.h"

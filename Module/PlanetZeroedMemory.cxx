@@ -172,6 +172,38 @@ char* MapBlock(std::size_t& total)
 #endif
 }
 
+/// For a block of `total` bytes from malloc, from 4 MiB: huge pages asked
+/// for on its whole 2 MiB ranges where they are offered, and every page of
+/// it populated for writing (PlanetZeroedMemory.h).
+void PopulateFromMalloc(char* block, std::size_t total)
+{
+#if defined(__linux__) && defined(MADV_POPULATE_WRITE) && !defined(PLANET_ADDRESS_SANITIZER)
+  if (total < kHugeBlock)
+  {
+    return;
+  }
+  auto within = [block, total](std::size_t unit, char*& from, char*& to)
+  {
+    const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(block);
+    from = block + (unit - at % unit) % unit;
+    to = block + (at + total) / unit * unit - at;
+    return to > from;
+  };
+  char *from, *to;
+  if (HugePages() && within(kHugePage, from, to))
+  {
+    madvise(from, to - from, MADV_HUGEPAGE); // a hint
+  }
+  if (within(static_cast<std::size_t>(sysconf(_SC_PAGESIZE)), from, to))
+  {
+    PopulatePages(from, to - from); // else the pages fault in as they are written
+  }
+#else
+  (void)block;
+  (void)total;
+#endif
+}
+
 void UnmapBlock(char* block, std::size_t total)
 {
 #if defined(__linux__)
@@ -194,13 +226,11 @@ void StartExecution()
   ++Executions;
 }
 
-void* AllocateZeroed(std::size_t bytes, bool written, bool mapped)
+void* AllocateZeroed(std::size_t bytes, bool written)
 {
   std::size_t total = bytes + kHeader;
-  // SetMappedBlocks(0) takes every block from malloc, those asked to be mapped too.
-  const bool map = WouldMap(bytes) || (mapped && ForcedMapping.load() != 0);
-  char* block = map ? MapBlock(total) : nullptr;
-  const bool isMapped = block != nullptr;
+  char* block = WouldMap(bytes) ? MapBlock(total) : nullptr;
+  const bool mapped = block != nullptr;
   if (!block)
   {
     block = static_cast<char*>(std::malloc(total));
@@ -209,12 +239,16 @@ void* AllocateZeroed(std::size_t bytes, bool written, bool mapped)
   {
     throw AllocationError(bytes);
   }
-  if (!(written && !isMapped) && !ZeroOnAllThreads(block, total, isMapped))
+  if (!mapped)
+  {
+    PopulateFromMalloc(block, total);
+  }
+  if (!(written && !mapped) && !ZeroOnAllThreads(block, total, mapped))
   {
     UnmapBlock(block, total);
     throw AllocationError(bytes);
   }
-  *reinterpret_cast<std::size_t*>(block) = isMapped ? total : 0;
+  *reinterpret_cast<std::size_t*>(block) = mapped ? total : 0;
   return block + kHeader;
 }
 

@@ -15,12 +15,13 @@
 //   anyway), and in a process's first execution (StartExecution), with huge
 //   pages, from 4 MiB.
 // - The others come from malloc and are zeroed on all threads: malloc
-//   recycles them from one execution to the next without page faults, and a
-//   fresh page written before it is read takes one fault. Not while the last
-//   execution's output is still held, though: glibc then maps a block as
-//   large as the last one it unmapped afresh, in small pages, so a caller
-//   that knows this (the binormals beside a mapped work buffer) asks for a
-//   mapped block.
+//   recycles them from one execution to the next without page faults. Not
+//   always: glibc maps a block afresh, in small pages, whenever it is as
+//   large as the last one it unmapped, as while the last execution's output
+//   is still held. So blocks from 4 MiB are populated for writing where they
+//   are first taken, with huge pages asked for on them: a page-table walk
+//   where malloc recycled them; where it did not, one call, in huge pages
+//   where they are offered, instead of a fault per 4 KiB.
 // Pages are always written (or populated for writing) before anything reads
 // them: calloc's unwritten pages were faulted in as the shared zero page, then
 // copied on the first write, with a TLB flush that interrupts every other core
@@ -64,11 +65,7 @@ void SetMappedBlocks(int mode, std::size_t from = 0);
 /// `written`: the caller writes every byte before it reads any (the output
 /// arrays), so a block from malloc is not zeroed first (mapped ones are
 /// zero anyway): the output arrays' size less to write per execution.
-/// `mapped`: mapped whatever its size, where the caller knows malloc would
-/// not recycle one: glibc maps a block afresh, in small pages, whenever it is
-/// as large as the last mapped block it freed, as it is while the previous
-/// execution's output of the same mesh is still held.
-void* AllocateZeroed(std::size_t bytes, bool written = false, bool mapped = false);
+void* AllocateZeroed(std::size_t bytes, bool written = false);
 /// Whether p's block was mapped (and can be cut with SplitZeroed) rather
 /// than taken from malloc.
 bool IsMappedZeroed(const void* p);
@@ -91,15 +88,14 @@ void* ZeroedTail(void* p, std::size_t inUse, std::size_t bytes);
 void SplitZeroed(void* p, std::size_t keep, void* tail);
 
 /// A fixed-size, zero-initialised array of a trivially copyable type (not
-/// initialised when `written`, mapped when `mapped`: see AllocateZeroed).
+/// initialised when `written`, see AllocateZeroed).
 template <typename T>
 class ZeroedArray
 {
 public:
   ZeroedArray() = default;
-  explicit ZeroedArray(std::size_t n, bool written = false, bool mapped = false)
-    : Data(
-        static_cast<T*>(AllocateZeroed(std::max<std::size_t>(n, 1) * sizeof(T), written, mapped)))
+  explicit ZeroedArray(std::size_t n, bool written = false)
+    : Data(static_cast<T*>(AllocateZeroed(std::max<std::size_t>(n, 1) * sizeof(T), written)))
     , Size(n)
   {
   }

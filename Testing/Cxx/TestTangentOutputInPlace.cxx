@@ -3,10 +3,9 @@
 // to the bit: every mesh and option here is run with every block from malloc
 // (the output in arrays of its own), then with every block mapped in small
 // pages and in huge pages (the tangents over the buffer, the binormals cut from
-// its end), then with the buffer mapped and the binormals in a block of their
-// own (the tangents over the buffer, the binormals apart: a warm run of a
-// large mesh, where their block is mapped too), on 1, 2 and 4 threads, and
-// every output array and point is compared byte for byte. The meshes are large enough for the
+// its end), then with the buffer mapped and the binormals' block from malloc
+// (the tangents over the buffer, the binormals apart), on 1, 2 and 4 threads,
+// and every output array and point is compared byte for byte. The meshes are large enough for the
 // parallel rounds of RewriteInPlace (over 65536 points) and small enough for a block with no room
 // for the binormals (a dozen points); the rounds themselves are checked
 // against their bound. Under AddressSanitizer no block is mapped, every run
@@ -26,9 +25,16 @@
 #include "vtkSmartPointer.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <string>
+#include <utility>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#include <unistd.h>
+#endif
 
 using namespace tangent_test;
 
@@ -40,7 +46,6 @@ struct Result
   vtkIdType Points = 0;
   std::vector<std::string> Names;
   std::vector<std::vector<char>> Bytes;
-  bool MappedBinormals = false; // the binormals' block was mapped
 };
 
 void Append(Result& r, const std::string& name, vtkDataArray* a)
@@ -58,7 +63,7 @@ void Append(Result& r, const std::string& name, vtkDataArray* a)
 Result Run(vtkPolyData* mesh, bool binormals, bool handedness, int mappedBlocks, int threads)
 {
   // Mode 3: the frames' block (40 bytes a point) mapped, the binormals' (12)
-  // not by its size, as in a warm run of a large mesh.
+  // from malloc, as in a warm run of a large mesh.
   planetshading::SetMappedBlocks(mappedBlocks,
                                  static_cast<std::size_t>(24 * mesh->GetNumberOfPoints()));
   vtkSMPTools::Initialize(threads);
@@ -76,8 +81,6 @@ Result Run(vtkPolyData* mesh, bool binormals, bool handedness, int mappedBlocks,
     Append(r, name, out->GetPointData()->GetArray(name));
   }
   Append(r, "points", out->GetPoints() ? out->GetPoints()->GetData() : nullptr);
-  vtkDataArray* b = out->GetPointData()->GetArray("Binormals");
-  r.MappedBinormals = b && planetshading::IsMappedZeroed(b->GetVoidPointer(0));
   planetshading::SetMappedBlocks(-1);
   return r;
 }
@@ -118,8 +121,47 @@ vtkSmartPointer<vtkPolyData> WithoutNormals(vtkPolyData* in)
 }
 } // namespace
 
+#if defined(__linux__) && !defined(PLANET_ASAN)
+/// How many of the pages wholly inside [p, p + bytes) are resident, of how many.
+std::pair<std::size_t, std::size_t> ResidentPages(const void* p, std::size_t bytes)
+{
+  const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+  const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t from = (at + page - 1) / page * page, to = (at + bytes) / page * page;
+  std::vector<unsigned char> resident((to - from) / page);
+  if (resident.empty() || mincore(reinterpret_cast<void*>(from), to - from, resident.data()) != 0)
+  {
+    return { 0, resident.size() };
+  }
+  std::size_t n = 0;
+  for (unsigned char r : resident)
+  {
+    n += r & 1;
+  }
+  return { n, resident.size() };
+}
+#endif
+
 int TestTangentOutputInPlace(int, char*[])
 {
+#if defined(__linux__) && !defined(PLANET_ASAN)
+  // A block from malloc of 4 MiB or more comes populated, written or not:
+  // malloc may have mapped it afresh (PlanetZeroedMemory.h).
+  planetshading::SetMappedBlocks(0); // every block from malloc
+  for (const bool written : { true, false })
+  {
+    const std::size_t bytes = std::size_t(9) << 20;
+    void* block = planetshading::AllocateZeroed(bytes, written);
+    const auto resident = ResidentPages(block, bytes);
+    Check(resident.second > 0 && resident.first == resident.second,
+          std::string("a 9 MiB block from malloc") + (written ? ", to be written," : "") + " has " +
+            std::to_string(resident.first) + " of its " + std::to_string(resident.second) +
+            " pages resident");
+    planetshading::FreeZeroed(block);
+  }
+  planetshading::SetMappedBlocks(-1);
+#endif
+
   // The rounds: contiguous from 0 to n, and each after the first writes only
   // over records that earlier rounds have read (to * hi <= from * lo).
   for (const vtkIdType n : { vtkIdType(0), vtkIdType(12), vtkIdType(65536), vtkIdType(65537),
@@ -166,8 +208,8 @@ int TestTangentOutputInPlace(int, char*[])
         (handedness ? ", handedness" : ", no handedness");
       const Result own = Run(mesh.Data, binormals, handedness, 0, 2);
       Check((own.Points > mesh.Data->GetNumberOfPoints()) == mesh.Splits && !own.Bytes[0].empty() &&
-              own.Bytes[1].empty() != binormals && !own.MappedBinormals,
-            what + ": the output has its arrays, none mapped");
+              own.Bytes[1].empty() != binormals,
+            what + ": the output has its arrays");
 #if defined(PLANET_ASAN)
       continue; // no block is mapped: the same path again
 #endif
@@ -175,20 +217,14 @@ int TestTangentOutputInPlace(int, char*[])
       {
         for (int threads : { 1, 2, 4 })
         {
-          const Result run = Run(mesh.Data, binormals, handedness, mapped, threads);
-          const std::string d = Differences(own, run);
+          const std::string d =
+            Differences(own, Run(mesh.Data, binormals, handedness, mapped, threads));
           const char* how[] = { "", "every block mapped in small pages",
                                 "every block mapped in huge pages",
-                                "the frames' block mapped, the binormals' block apart" };
+                                "the frames' block mapped, the binormals' not" };
           Check(d.empty(),
                 what + ", " + how[mapped] + ", " + std::to_string(threads) + " thread(s): " + d +
                   "differ from the output written into arrays of its own");
-          // Beside a mapped frames' block the binormals' own block is mapped
-          // too: malloc would map it afresh in small pages while the last
-          // output is held (PlanetZeroedMemory.h).
-          Check(mapped != 3 || run.MappedBinormals == binormals,
-                what + ", " + how[mapped] + ": the binormals' block " +
-                  (run.MappedBinormals ? "was" : "was not") + " mapped");
         }
       }
     }
