@@ -172,16 +172,14 @@ char* MapBlock(std::size_t& total)
 #endif
 }
 
-/// For a block of `total` bytes from malloc, from 4 MiB: huge pages asked
-/// for on its whole 2 MiB ranges where they are offered, and every page of
-/// it populated for writing (PlanetZeroedMemory.h).
+/// For a block of `total` bytes from malloc, from 4 MiB, unless malloc
+/// recycled it (its first and last pages are resident): huge pages asked for
+/// on its whole 2 MiB ranges where they are offered, and every page of it
+/// populated for writing (PlanetZeroedMemory.h).
 void PopulateFromMalloc(char* block, std::size_t total)
 {
 #if defined(__linux__) && defined(MADV_POPULATE_WRITE) && !defined(PLANET_ADDRESS_SANITIZER)
-  if (total < kHugeBlock)
-  {
-    return;
-  }
+  const std::size_t page = static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
   auto within = [block, total](std::size_t unit, char*& from, char*& to)
   {
     const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(block);
@@ -190,14 +188,22 @@ void PopulateFromMalloc(char* block, std::size_t total)
     return to > from;
   };
   char *from, *to;
-  if (HugePages() && within(kHugePage, from, to))
+  if (total < kHugeBlock || !within(page, from, to))
   {
-    madvise(from, to - from, MADV_HUGEPAGE); // a hint
+    return;
   }
-  if (within(static_cast<std::size_t>(sysconf(_SC_PAGESIZE)), from, to))
+  unsigned char first = 0, last = 0;
+  if (mincore(from, page, &first) == 0 && mincore(to - page, page, &last) == 0 &&
+      (first & last & 1))
   {
-    PopulatePages(from, to - from); // else the pages fault in as they are written
+    return; // recycled: the pages are there
   }
+  char *hugeFrom, *hugeTo;
+  if (HugePages() && within(kHugePage, hugeFrom, hugeTo))
+  {
+    madvise(hugeFrom, hugeTo - hugeFrom, MADV_HUGEPAGE); // a hint
+  }
+  PopulatePages(from, to - from); // else the pages fault in as they are written
 #else
   (void)block;
   (void)total;
