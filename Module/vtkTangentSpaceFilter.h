@@ -61,7 +61,10 @@
  * written over it and cut from it, so it takes no fresh pages; so is the
  * "Binormals" array where a block of its own would be fresh pages too (a
  * process's first execution, or 32 MiB of binormals). Smaller buffers come
- * from malloc, which recycles them between executions. The peak is 20-26
+ * from malloc, which recycles them between executions; one of 4 MiB or more
+ * that malloc maps afresh instead (glibc does while the last output of the
+ * same size is still held) is populated in one call, in huge pages where
+ * offered, rather than faulted in 4 KiB at a time. The peak is 20-26
  * bytes per triangle on uv spheres of 4M and 17M triangles
  * (docs/benchmarks.md).
  *
