@@ -8,8 +8,10 @@
 // and every output array and point is compared byte for byte. The meshes are large enough for the
 // parallel rounds of RewriteInPlace (over 65536 points) and small enough for a block with no room
 // for the binormals (a dozen points); the rounds themselves are checked
-// against their bound. Under AddressSanitizer no block is mapped, every run
-// would take the first path: the test runs only that one there.
+// against their bound, and so is that a large block from malloc comes with
+// its pages (populated: malloc may have mapped it afresh). Under
+// AddressSanitizer no block is mapped, every run would take the first path:
+// the test runs only that one there.
 #include "PlanetFrameBuilder.h"
 #include "PlanetZeroedMemory.h"
 #include "TangentTestUtilities.h"
@@ -119,7 +121,6 @@ vtkSmartPointer<vtkPolyData> WithoutNormals(vtkPolyData* in)
   pd->GetPointData()->SetNormals(nullptr);
   return pd;
 }
-} // namespace
 
 #if defined(__linux__) && !defined(PLANET_ASAN)
 /// How many of the pages wholly inside [p, p + bytes) are resident, of how many.
@@ -141,6 +142,7 @@ std::pair<std::size_t, std::size_t> ResidentPages(const void* p, std::size_t byt
   return { n, resident.size() };
 }
 #endif
+} // namespace
 
 int TestTangentOutputInPlace(int, char*[])
 {
