@@ -434,8 +434,9 @@ private:
   void WriteBinormals(float* binormals) const;
 
   // Per output point: the weighted tangent sum (where the block was mapped,
-  // the output tangents are written over it later). 40 bytes: these arrays are larger than the
-  // caches, and on a virtual machine zeroing fresh pages costs as much as the maths.
+  // the output tangents are written over it later). 40 bytes: these arrays
+  // are larger than the caches, and on a virtual machine zeroing fresh pages
+  // costs as much as the maths.
   struct Frame
   {
     dvec3 T;

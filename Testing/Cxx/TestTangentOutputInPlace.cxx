@@ -5,9 +5,10 @@
 // pages and in huge pages (the tangents over the buffer, the binormals cut from
 // its end), then with the buffer mapped and the binormals' block from malloc
 // (the tangents over the buffer, the binormals apart), on 1, 2 and 4 threads,
-// and every output array and point is compared byte for byte. The meshes are large enough for the
-// parallel rounds of RewriteInPlace (over 65536 points) and small enough for a block with no room
-// for the binormals (a dozen points); the rounds themselves are checked
+// and every output array and point is compared byte for byte. The meshes
+// are large enough for the parallel rounds of RewriteInPlace (over 65536
+// points) and small enough for a block with no room for the binormals (a
+// dozen points); the rounds themselves are checked
 // against their bound, and so is that a large block from malloc comes with
 // its pages (populated: malloc may have mapped it afresh). Under
 // AddressSanitizer no block is mapped, every run would take the first path:
