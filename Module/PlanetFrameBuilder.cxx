@@ -544,9 +544,12 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
       }
       const vtkIdType* c = corners[i];
       const TriangleFrame::Status state = frames.State[i];
-      const std::uint32_t tags[3] = { Plain ? 0u : NeighborTag(c[0]),
-                                      Plain ? 0u : NeighborTag(c[1]),
-                                      Plain ? 0u : NeighborTag(c[2]) };
+      // The corners' tags for the edge parity, which Plain does not keep.
+      std::uint32_t tags[3] = { 0u, 0u, 0u };
+      for (int k = 0; k < 3 && !Plain; ++k)
+      {
+        tags[k] = NeighborTag(c[k]);
+      }
       const std::uint32_t sign = state != TriangleFrame::USED ? 0
         : frames.Sign[i] > 0                                  ? SEEN_POSITIVE
                                                               : SEEN_NEGATIVE;
@@ -562,8 +565,14 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
           N[c[k]] += dvec3(frames.Nx[i], frames.Ny[i], frames.Nz[i]);
         }
         Frame& fr = F[c[k]];
-        // Every triangle counts for the edges, used or not.
-        fr.Seen = Plain ? fr.Seen | sign : (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
+        if (Plain)
+        {
+          fr.Seen |= sign;
+        }
+        else // every triangle counts for the edges, used or not
+        {
+          fr.Seen = (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
+        }
         if (Plain && sign)
         {
           fr.T.x += frames.Tx[i];
