@@ -7,6 +7,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <type_traits>
 #include <vector>
 
 namespace planetshading
@@ -454,6 +456,52 @@ void TangentSpaceBuilder<PT, UT, NT>::NormalsOf(vtkIdType first, int count, dvec
   }
 }
 
+/// FramesOf for one block of SumTrianglesIn: with Quads (code compiled for
+/// AVX2), a whole block's FramesOfLanes inlined.
+template <typename PT, typename UT, typename NT>
+template <bool Quads>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfBlock(vtkIdType first, int count,
+                                                                  FrameBlock& frames,
+                                                                  SeamMarks* marks) const
+{
+#if defined(PLANET_HAS_QUADS)
+  if (Quads && count == kFrameBlock)
+  {
+    FramesOfLanes<Quad>(first, frames, marks);
+    return;
+  }
+#endif
+  FramesOf(first, count, frames, marks);
+}
+
+#if defined(PLANET_HAS_QUADS)
+namespace
+{
+/// Each triangle's (T.x, T.y, T.z, TanLength) of a block, four at a time
+/// from its fields (4 x 4 transposes): what SumTrianglesIn adds to a corner's
+/// record in one vector.
+PLANET_INLINE void TransposeContributions(const FrameBlock& frames, Quad* out)
+{
+  for (int i = 0; i < kFrameBlock; i += 4)
+  {
+    Quad x, y, z, l;
+    std::memcpy(&x, frames.Tx + i, sizeof x);
+    std::memcpy(&y, frames.Ty + i, sizeof y);
+    std::memcpy(&z, frames.Tz + i, sizeof z);
+    std::memcpy(&l, frames.TanLength + i, sizeof l);
+    const Quad xy02 = __builtin_shufflevector(x, y, 0, 4, 2, 6); // x0 y0 x2 y2
+    const Quad xy13 = __builtin_shufflevector(x, y, 1, 5, 3, 7);
+    const Quad zl02 = __builtin_shufflevector(z, l, 0, 4, 2, 6);
+    const Quad zl13 = __builtin_shufflevector(z, l, 1, 5, 3, 7);
+    out[i] = __builtin_shufflevector(xy02, zl02, 0, 1, 4, 5);
+    out[i + 1] = __builtin_shufflevector(xy13, zl13, 0, 1, 4, 5);
+    out[i + 2] = __builtin_shufflevector(xy02, zl02, 2, 3, 6, 7);
+    out[i + 3] = __builtin_shufflevector(xy13, zl13, 2, 3, 6, 7);
+  }
+}
+} // namespace
+#endif
+
 /// Adds every triangle's contribution to those of its corners that are
 /// points lo .. hi - 1, in triangle order; counts the skipped triangles whose
 /// corner 0 is one of them; then, in one pass over those points, whether one
@@ -471,12 +519,33 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
                                            : SumTriangles<false>(lo, hi);
 }
 
-/// SumRange's loop. Plain: every weight is 1 (x * 1 is x, to the bit: no
-/// product is taken) and no edge parity is kept.
+/// SumTrianglesIn compiled for AVX2 where the processor has it (and the
+/// frames are computed four triangles to a vector): the frames' vectors
+/// then go straight into the sums, without a call between them.
 template <typename PT, typename UT, typename NT>
 template <bool Plain>
 typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT, NT>::SumTriangles(
   vtkIdType lo, vtkIdType hi)
+{
+#if defined(PLANET_HAS_QUADS)
+  if (BlockLanes == 4)
+  {
+    RangeResult result;
+    OnQuads([&](auto) PLANET_INLINE_LAMBDA { result = SumTrianglesIn<Plain, true>(lo, hi); });
+    return result;
+  }
+#endif
+  return SumTrianglesIn<Plain, false>(lo, hi);
+}
+
+/// SumRange's loop. Plain: every weight is 1 (x * 1 is x, to the bit: no
+/// product is taken) and no edge parity is kept. Quads: compiled for AVX2,
+/// the frames four triangles to a vector (FramesOfLanes inlined), and each
+/// triangle's T and TanLength added to a corner's record in one vector.
+template <typename PT, typename UT, typename NT>
+template <bool Plain, bool Quads>
+PLANET_INLINE typename TangentSpaceBuilder<PT, UT, NT>::RangeResult
+TangentSpaceBuilder<PT, UT, NT>::SumTrianglesIn(vtkIdType lo, vtkIdType hi)
 {
   RangeResult result;
   Counts& counts = result.C;
@@ -488,7 +557,7 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
   // triangles: no corner to look up or test.
   const bool allInside = whole && !split;
   const std::uint64_t span = static_cast<std::uint64_t>(hi - lo);
-  FrameBlock frames;
+  FrameBlock frames = {};           // all lanes defined: TransposeContributions reads a whole block
   vtkIdType copies[kFrameBlock][3]; // with copies: the corners' output points
   unsigned inside[kFrameBlock];     // bit k: corner k is in the range
   std::fill(inside, inside + kFrameBlock, 7u);
@@ -520,12 +589,12 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
     }
     if (!Check.On)
     {
-      FramesOf(first, count, frames);
+      FramesOfBlock<Quads>(first, count, frames, nullptr);
     }
     else
     {
       SeamMarks marks;
-      FramesOf(first, count, frames, &marks);
+      FramesOfBlock<Quads>(first, count, frames, &marks);
       if ((marks.Wrapping || marks.PoleCorners) &&
           !ListPoleTriangles(first, marks, inside, count, result))
       {
@@ -536,6 +605,13 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         return result;
       }
     }
+#if defined(PLANET_HAS_QUADS)
+    Quad contributions[kFrameBlock]; // with Quads: each triangle's T and TanLength
+    if (Quads)
+    {
+      TransposeContributions(frames, contributions);
+    }
+#endif
     for (int i = 0; i < count; ++i)
     {
       if (!inside[i])
@@ -573,6 +649,20 @@ typename TangentSpaceBuilder<PT, UT, NT>::RangeResult TangentSpaceBuilder<PT, UT
         {
           fr.Seen = (fr.Seen ^ tags[(k + 1) % 3] ^ tags[(k + 2) % 3]) | sign;
         }
+#if defined(PLANET_HAS_QUADS)
+        if (Quads && sign)
+        {
+          // The same additions and products, lane by lane.
+          const Quad add = Plain ? contributions[i] : frames.Weight[k][i] * contributions[i];
+          Quad sum;
+          std::memcpy(&sum, &fr.T.x, sizeof sum);
+          sum += add;
+          std::memcpy(&fr.T.x, &sum, sizeof sum);
+          fr.SignSum +=
+            static_cast<float>(Plain ? frames.Sign[i] : frames.Weight[k][i] * frames.Sign[i]);
+          continue;
+        }
+#endif
         if (Plain && sign)
         {
           fr.T.x += frames.Tx[i];
@@ -737,6 +827,165 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate(const SeamCheck& check)
   }
 }
 
+/// ComputeTangents' pass for points begin .. end - 1 where the processor has
+/// AVX2 and no normals are written: four points at a time, each step in
+/// vectors from the frames to the output's floats (TangentsOfLanes' and
+/// WritePoint's operations: the same bits). False where it does not apply.
+template <typename PT, typename UT, typename NT>
+bool TangentSpaceBuilder<PT, UT, NT>::WriteTangentsInVectors(vtkIdType begin, vtkIdType end)
+{
+#if defined(PLANET_HAS_QUADS)
+  if (BlockLanes != 4 || Out.Normals)
+  {
+    return false;
+  }
+  OnQuads([&](auto) PLANET_INLINE_LAMBDA { WriteTangentsLanes(begin, end); });
+  return true;
+#else
+  (void)begin;
+  (void)end;
+  return false;
+#endif
+}
+
+template <typename PT, typename UT, typename NT>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType begin,
+                                                                       vtkIdType end)
+{
+#if defined(PLANET_HAS_QUADS)
+  using Mask = MaskOf<Quad>;
+  typedef float Floats4v __attribute__((vector_size(16)));
+  constexpr double r2 = kParallelRelative * kParallelRelative;
+  const int nc = Out.TangentComponents;
+  vtkIdType v0 = begin;
+  for (; v0 + 4 <= end; v0 += 4)
+  {
+    const Frame* f = &F[v0];
+    auto frameLanes = [&](int axis) PLANET_INLINE_LAMBDA
+    { return MakeLanes<Quad>([&](int j) PLANET_INLINE_LAMBDA { return f[j].T[axis]; }); };
+    const Quad tx = frameLanes(0), ty = frameLanes(1), tz = frameLanes(2);
+    const Quad tanLength =
+      MakeLanes<Quad>([&](int j) PLANET_INLINE_LAMBDA { return f[j].TanLength; });
+    Quad n[3];
+    Mask fast;
+    NormalLanes(v0, n, fast);
+    const Quad tt = tx * tx + ty * ty + tz * tz;
+    fast = fast & (tanLength < 1e140) & (tt > 1e-280);
+    const Quad dn = n[0] * tx + n[1] * ty + n[2] * tz;
+    const Quad px = tx - dn * n[0], py = ty - dn * n[1], pz = tz - dn * n[2];
+    const Quad pp = px * px + py * py + pz * pz;
+    const Mask kept = (tt > r2 * (tanLength * tanLength)) & (pp > r2 * tt);
+    const Quad inverse = 1.0 / (kept ? Sqrt(pp) : Splat<Quad>(1.0));
+    const Quad ux = px * inverse, uy = py * inverse, uz = pz * inverse;
+    const Mask whole = fast & kept;
+    bool all = true;
+    for (int j = 0; j < 4; ++j)
+    {
+      all = all && whole[j] != 0;
+    }
+    std::uint8_t flags[4];
+    for (int j = 0; j < 4; ++j)
+    {
+      flags[j] =
+        static_cast<std::uint8_t>((f[j].SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
+                                  ((f[j].Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0));
+    }
+    if (!all) // a point outside the fast ranges, or without a tangent: one by one
+    {
+      dvec3 nv[4], t[4];
+      for (int j = 0; j < 4; ++j)
+      {
+        if (fast[j])
+        {
+          nv[j] = dvec3(n[0][j], n[1][j], n[2][j]);
+          t[j] = kept[j] ? dvec3(ux[j], uy[j], uz[j]) : dvec3(0.0);
+        }
+        else
+        {
+          nv[j] = NormalOf(v0 + j);
+          t[j] = FinalTangent(f[j].T, f[j].TanLength, nv[j]);
+        }
+      }
+      for (int j = 0; j < 4; ++j) // the four frames are read: now their output
+      {
+        Flags[v0 + j] |= flags[j] | (t[j] == dvec3(0.0) ? TANGENT_MISSING : 0);
+        if (!(Flags[v0 + j] & TANGENT_MISSING))
+        {
+          WriteOutput(v0 + j, t[j], nv[j]);
+        }
+      }
+      continue;
+    }
+    // The output's floats of the four points, lane by lane, then per point.
+    const Floats4v fx = __builtin_convertvector(ux, Floats4v),
+                   fy = __builtin_convertvector(uy, Floats4v),
+                   fz = __builtin_convertvector(uz, Floats4v);
+    Floats4v fw;
+    for (int j = 0; j < 4; ++j)
+    {
+      Flags[v0 + j] |= flags[j];
+      fw[j] = static_cast<float>(Handedness(v0 + j));
+    }
+    auto transpose = [](const Floats4v& a, const Floats4v& b, const Floats4v& c, const Floats4v& d,
+                        Floats4v out[4]) PLANET_INLINE_LAMBDA
+    {
+      const Floats4v ab01 = __builtin_shufflevector(a, b, 0, 4, 1, 5);
+      const Floats4v ab23 = __builtin_shufflevector(a, b, 2, 6, 3, 7);
+      const Floats4v cd01 = __builtin_shufflevector(c, d, 0, 4, 1, 5);
+      const Floats4v cd23 = __builtin_shufflevector(c, d, 2, 6, 3, 7);
+      out[0] = __builtin_shufflevector(ab01, cd01, 0, 1, 4, 5);
+      out[1] = __builtin_shufflevector(ab01, cd01, 2, 3, 6, 7);
+      out[2] = __builtin_shufflevector(ab23, cd23, 0, 1, 4, 5);
+      out[3] = __builtin_shufflevector(ab23, cd23, 2, 3, 6, 7);
+    };
+    Floats4v points[4];
+    transpose(fx, fy, fz, fw, points);
+    float* to = Tangents + nc * v0;
+    for (int j = 0; j < 4; ++j)
+    {
+      std::memcpy(to + nc * j, &points[j], nc * sizeof(float));
+    }
+    if (Binormals)
+    {
+      // From the tangent as the output has it (RoundedToFloat): kept from
+      // the optimiser, which would fold the conversion and its inverse.
+      Floats4v rx = fx, ry = fy, rz = fz;
+      __asm__("" : "+x"(rx), "+x"(ry), "+x"(rz));
+      const Quad gx = __builtin_convertvector(rx, Quad), gy = __builtin_convertvector(ry, Quad),
+                 gz = __builtin_convertvector(rz, Quad);
+      const Quad h = __builtin_convertvector(fw, Quad);
+      // glm::cross(n, g), times the handedness.
+      const Quad bx = h * (n[1] * gz - gy * n[2]), by = h * (n[2] * gx - gz * n[0]),
+                 bz = h * (n[0] * gy - gx * n[1]);
+      Floats4v b[4];
+      transpose(__builtin_convertvector(bx, Floats4v), __builtin_convertvector(by, Floats4v),
+                __builtin_convertvector(bz, Floats4v), Floats4v{}, b);
+      float* bto = Binormals + 3 * v0;
+      for (int j = 0; j < 4; ++j)
+      {
+        std::memcpy(bto + 3 * j, &b[j], 3 * sizeof(float));
+      }
+    }
+  }
+  for (; v0 < end; ++v0) // the last few
+  {
+    const Frame& f = F[v0];
+    const dvec3 nv = NormalOf(v0);
+    const dvec3 t = FinalTangent(f.T, f.TanLength, nv);
+    Flags[v0] |= (f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
+      ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
+      (t == dvec3(0.0) ? TANGENT_MISSING : 0);
+    if (!(Flags[v0] & TANGENT_MISSING))
+    {
+      WriteOutput(v0, t, nv);
+    }
+  }
+#else
+  (void)begin;
+  (void)end;
+#endif
+}
+
 /// Face-normal sums for every point (the rare case of unusable input normals).
 template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::SumFaceNormals()
@@ -807,6 +1056,10 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
   Binormals = out.Binormals && !BinormalsLast ? &OwnBinormals[0] : nullptr;
   auto pass = [&](vtkIdType begin, vtkIdType end)
   {
+    if (WriteTangentsInVectors(begin, end))
+    {
+      return;
+    }
     // By blocks of points, step by step: the square roots and divisions of
     // neighbouring points run side by side, those of four TangentsOf blocks
     // too (one's chains are too short to hide their latency).

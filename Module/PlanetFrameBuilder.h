@@ -346,8 +346,20 @@ private:
   bool ListPoleTriangles(vtkIdType first, const SeamMarks& marks, const unsigned* inside, int count,
                          RangeResult& result) const;
   RangeResult SumRange(vtkIdType lo, vtkIdType hi);
+  /// SumRange's loop, compiled for AVX2 where the processor has it
+  /// (SumTrianglesIn<Plain, true>: the frames' vectors go straight into the
+  /// sums).
   template <bool Plain>
   RangeResult SumTriangles(vtkIdType lo, vtkIdType hi);
+  template <bool Plain, bool Quads>
+  RangeResult SumTrianglesIn(vtkIdType lo, vtkIdType hi);
+  template <bool Quads>
+  void FramesOfBlock(vtkIdType first, int count, FrameBlock& frames, SeamMarks* marks) const;
+  /// ComputeTangents' pass for points begin .. end - 1 in vectors from the
+  /// frames to the output's floats, where the processor has AVX2 and no
+  /// normals are written (WriteTangentsLanes); false where it does not apply.
+  bool WriteTangentsInVectors(vtkIdType begin, vtkIdType end);
+  void WriteTangentsLanes(vtkIdType begin, vtkIdType end);
   void ScanPoints(vtkIdType from, vtkIdType to, RangeResult& result) const;
   /// How far behind the first corner of its triangles SumRange takes the
   /// points' sums as complete, and how many it scans at a time.

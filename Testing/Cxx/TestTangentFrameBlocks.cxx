@@ -131,13 +131,18 @@ int CompareBlocks(const PT* p, const UT* uv, int uvStride, const NT* n, vtkIdTyp
 
 /// The filter's output arrays, byte by byte, with `lanes` per vector;
 /// `glTF`: 4-component tangents and no binormals (the other output layout
-/// that the vectors write).
-std::string FilterBytes(vtkPolyData* mesh, int weighting, int lanes, bool glTF = false)
+/// that the vectors write); `fastest`: without weld, split or seam cut (the
+/// sums' loop without edge parity).
+std::string FilterBytes(vtkPolyData* mesh, int weighting, int lanes, bool glTF = false,
+                        bool fastest = false)
 {
   SetFrameBlockLanes(lanes);
   vtkNew<vtkTangentSpaceFilter> f;
   f->SetInputData(mesh);
   f->SetWeighting(weighting);
+  f->SetWeldSeams(!fastest);
+  f->SetSplitMirroredVertices(!fastest);
+  f->SetCutPeriodicSeams(!fastest);
   f->SetTangentsWithHandedness(glTF);
   f->SetComputeBinormals(!glTF);
   f->GlobalWarningDisplayOff(); // the spoiled triangles are reported
@@ -268,11 +273,13 @@ int TestTangentFrameBlocks(int, char*[])
   const char* weightings[3] = { "Uniform", "Area", "Angle" };
   for (const auto& m : meshes)
   {
-    for (int w = 0; w < 4; ++w) // the three weightings, then Angle in the glTF layout
+    // The three weightings, Angle in the glTF layout, then Uniform and Area
+    // without weld, split or seam cut.
+    for (int w = 0; w < 6; ++w)
     {
-      const bool glTF = w == 3;
-      const int weighting = glTF ? 2 : w;
-      const std::string scalar = FilterBytes(m.second, weighting, 1, glTF);
+      const bool glTF = w == 3, fastest = w > 3;
+      const int weighting = glTF ? 2 : fastest ? w - 4 : w;
+      const std::string scalar = FilterBytes(m.second, weighting, 1, glTF, fastest);
       for (int requested : { 2, 4 })
       {
         SetFrameBlockLanes(requested);
@@ -280,11 +287,12 @@ int TestTangentFrameBlocks(int, char*[])
         {
           continue;
         }
-        check(FilterBytes(m.second, weighting, requested, glTF) == scalar && scalar.size() > 3,
-              "filter output, " + m.first + ", " + weightings[weighting] +
-                (glTF ? " (4-component tangents, no binormals)" : "") + ", " +
-                std::to_string(requested) + " lanes: the same bytes as FrameOf's alone (" +
-                std::to_string(scalar.size()) + ")");
+        check(
+          FilterBytes(m.second, weighting, requested, glTF, fastest) == scalar && scalar.size() > 3,
+          "filter output, " + m.first + ", " + weightings[weighting] +
+            (glTF ? " (4-component tangents, no binormals)" : "") +
+            (fastest ? " (no weld, split or seam cut)" : "") + ", " + std::to_string(requested) +
+            " lanes: the same bytes as FrameOf's alone (" + std::to_string(scalar.size()) + ")");
       }
     }
   }
