@@ -72,9 +72,10 @@
  * run time table): on a 1024x512 uv sphere Angle weighting has a mean error of
  * 0.000059 deg against the analytic tangent, 7x less than Uniform and Area
  * (0.00041 deg), and a maximum of 0.0005 deg (0.0028), for 1-7 % more run
- * time than Uniform with the same options (thirteenth session's run). Frames that look right matter more here than the last millisecond, so
- * Angle is the default; Uniform with WeldSeams and SplitMirroredVertices off is
- * the fastest setting.
+ * time than Uniform with the same options (thirteenth session's run). Frames
+ * that look right matter more here than the last millisecond, so Angle is the
+ * default; Uniform with WeldSeams and SplitMirroredVertices off is the fastest
+ * setting.
  *
  * Distributed data: the filter asks upstream for one more level of ghost
  * cells than downstream asks for and sums the ghost triangles too, so that a
@@ -87,7 +88,11 @@
  * without an error. The repair counts include the ghost triangles.
  * Threading: the per-triangle and per-vertex work runs through vtkSMPTools;
  * the accumulation happens in a fixed triangle order, so the result is
- * bit-identical whatever the number of threads.
+ * bit-identical whatever the number of threads. Vectors: the triangle frames
+ * and the per-point output are computed two or, where the processor has
+ * AVX2, four at a time, and with AVX2 a triangle's contribution is added to a
+ * point's sums in one vector; each lane does the scalar code's operations in
+ * its order (no fused multiply-add), so the result is bit-identical to it.
  *
  * @sa vtkPolyDataTangents vtkPolyDataNormals vtkPlanetMapper
  */
