@@ -382,42 +382,53 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::NormalLanes(vtkIdType v0, V 
 
 template <typename PT, typename UT, typename NT>
 template <typename V>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::TangentLanes(vtkIdType v0, V n[3], V u[3],
+                                                                 MaskOf<V>& fast,
+                                                                 MaskOf<V>& kept) const
+{
+  constexpr double r2 = kParallelRelative * kParallelRelative;
+  const Frame* f = &F[v0];
+  auto frameLanes = [&](int axis) PLANET_INLINE_LAMBDA
+  { return MakeLanes<V>([&](int j) PLANET_INLINE_LAMBDA { return f[j].T[axis]; }); };
+  const V tx = frameLanes(0), ty = frameLanes(1), tz = frameLanes(2);
+  const V tanLength = MakeLanes<V>([&](int j) PLANET_INLINE_LAMBDA { return f[j].TanLength; });
+  NormalLanes(v0, n, fast);
+  // FinalTangent: zero where the contributions cancel, or t is parallel to n.
+  const V tt = tx * tx + ty * ty + tz * tz;
+  fast = fast & (tanLength < 1e140) & (tt > 1e-280);
+  const V dn = n[0] * tx + n[1] * ty + n[2] * tz;
+  const V px = tx - dn * n[0], py = ty - dn * n[1], pz = tz - dn * n[2];
+  const V pp = px * px + py * py + pz * pz;
+  kept = (tt > r2 * (tanLength * tanLength)) & (pp > r2 * tt);
+  const V inverse = 1.0 / (kept ? Sqrt(pp) : Splat<V>(1.0));
+  u[0] = px * inverse;
+  u[1] = py * inverse;
+  u[2] = pz * inverse;
+}
+
+template <typename PT, typename UT, typename NT>
+template <typename V>
 PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::TangentsOfLanes(vtkIdType first, dvec3* normals,
                                                                     dvec3* tangents) const
 {
-  using Mask = MaskOf<V>;
   constexpr int L = LanesOf<V>();
-  constexpr double r2 = kParallelRelative * kParallelRelative;
   for (int i = 0; i < kFrameBlock; i += L)
   {
     const vtkIdType v0 = first + i;
-    const Frame* f = &F[v0];
-    auto frameLanes = [&](int axis) PLANET_INLINE_LAMBDA
-    { return MakeLanes<V>([&](int j) PLANET_INLINE_LAMBDA { return f[j].T[axis]; }); };
-    const V tx = frameLanes(0), ty = frameLanes(1), tz = frameLanes(2);
-    const V tanLength = MakeLanes<V>([&](int j) PLANET_INLINE_LAMBDA { return f[j].TanLength; });
-    V n[3];
-    Mask fast;
-    NormalLanes(v0, n, fast);
-    // FinalTangent: zero where the contributions cancel, or t is parallel to n.
-    const V tt = tx * tx + ty * ty + tz * tz;
-    fast = fast & (tanLength < 1e140) & (tt > 1e-280);
-    const V dn = n[0] * tx + n[1] * ty + n[2] * tz;
-    const V px = tx - dn * n[0], py = ty - dn * n[1], pz = tz - dn * n[2];
-    const V pp = px * px + py * py + pz * pz;
-    const Mask kept = (tt > r2 * (tanLength * tanLength)) & (pp > r2 * tt);
-    const V inverse = 1.0 / (kept ? Sqrt(pp) : Splat<V>(1.0));
-    const V ux = px * inverse, uy = py * inverse, uz = pz * inverse;
+    V n[3], u[3];
+    MaskOf<V> fast, kept;
+    TangentLanes(v0, n, u, fast, kept);
     for (int j = 0; j < L; ++j)
     {
       if (!fast[j])
       {
+        const Frame& f = F[v0 + j];
         normals[i + j] = NormalOf(v0 + j);
-        tangents[i + j] = FinalTangent(f[j].T, f[j].TanLength, normals[i + j]);
+        tangents[i + j] = FinalTangent(f.T, f.TanLength, normals[i + j]);
         continue;
       }
       normals[i + j] = dvec3(n[0][j], n[1][j], n[2][j]);
-      tangents[i + j] = kept[j] ? dvec3(ux[j], uy[j], uz[j]) : dvec3(0.0);
+      tangents[i + j] = kept[j] ? dvec3(u[0][j], u[1][j], u[2][j]) : dvec3(0.0);
     }
   }
 }
@@ -855,28 +866,15 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
 #if defined(PLANET_HAS_QUADS)
   using Mask = MaskOf<Quad>;
   typedef float Floats4v __attribute__((vector_size(16)));
-  constexpr double r2 = kParallelRelative * kParallelRelative;
   const int nc = Out.TangentComponents;
   vtkIdType v0 = begin;
   for (; v0 + 4 <= end; v0 += 4)
   {
     const Frame* f = &F[v0];
-    auto frameLanes = [&](int axis) PLANET_INLINE_LAMBDA
-    { return MakeLanes<Quad>([&](int j) PLANET_INLINE_LAMBDA { return f[j].T[axis]; }); };
-    const Quad tx = frameLanes(0), ty = frameLanes(1), tz = frameLanes(2);
-    const Quad tanLength =
-      MakeLanes<Quad>([&](int j) PLANET_INLINE_LAMBDA { return f[j].TanLength; });
-    Quad n[3];
-    Mask fast;
-    NormalLanes(v0, n, fast);
-    const Quad tt = tx * tx + ty * ty + tz * tz;
-    fast = fast & (tanLength < 1e140) & (tt > 1e-280);
-    const Quad dn = n[0] * tx + n[1] * ty + n[2] * tz;
-    const Quad px = tx - dn * n[0], py = ty - dn * n[1], pz = tz - dn * n[2];
-    const Quad pp = px * px + py * py + pz * pz;
-    const Mask kept = (tt > r2 * (tanLength * tanLength)) & (pp > r2 * tt);
-    const Quad inverse = 1.0 / (kept ? Sqrt(pp) : Splat<Quad>(1.0));
-    const Quad ux = px * inverse, uy = py * inverse, uz = pz * inverse;
+    Quad n[3], u[3];
+    Mask fast, kept;
+    TangentLanes(v0, n, u, fast, kept);
+    const Quad ux = u[0], uy = u[1], uz = u[2];
     const Mask whole = fast & kept;
     bool all = true;
     for (int j = 0; j < 4; ++j)

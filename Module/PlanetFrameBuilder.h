@@ -326,6 +326,11 @@ private:
   void TangentsOf(vtkIdType first, int count, dvec3* normals, dvec3* tangents) const;
   template <typename V>
   void TangentsOfLanes(vtkIdType first, dvec3* normals, dvec3* tangents) const;
+  /// The unit normals n and FinalTangent's unit tangents u of points v0 ..
+  /// v0 + L - 1 in lanes: u where `kept` (else the tangent is zero), and
+  /// `fast` false where NormalOf and FinalTangent must take a point over.
+  template <typename V>
+  void TangentLanes(vtkIdType v0, V n[3], V u[3], MaskOf<V>& fast, MaskOf<V>& kept) const;
   /// NormalOf for points first .. first + count - 1 in the same way.
   void NormalsOf(vtkIdType first, int count, dvec3* normals) const;
   template <typename V>
