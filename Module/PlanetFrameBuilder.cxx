@@ -840,7 +840,7 @@ void TangentSpaceBuilder<PT, UT, NT>::Accumulate(const SeamCheck& check)
 
 /// ComputeTangents' pass for points begin .. end - 1 where the processor has
 /// AVX2 and no normals are written: four points at a time, each step in
-/// vectors from the frames to the output's floats (TangentsOfLanes' and
+/// vectors from the frames to the output's floats (TangentLanes' and
 /// WritePoint's operations: the same bits). False where it does not apply.
 template <typename PT, typename UT, typename NT>
 bool TangentSpaceBuilder<PT, UT, NT>::WriteTangentsInVectors(vtkIdType begin, vtkIdType end)
