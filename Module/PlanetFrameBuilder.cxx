@@ -874,7 +874,6 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
     Quad n[3], u[3];
     Mask fast, kept;
     TangentLanes(v0, n, u, fast, kept);
-    const Quad ux = u[0], uy = u[1], uz = u[2];
     const Mask whole = fast & kept;
     bool all = true;
     for (int j = 0; j < 4; ++j)
@@ -884,9 +883,7 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
     std::uint8_t flags[4];
     for (int j = 0; j < 4; ++j)
     {
-      flags[j] =
-        static_cast<std::uint8_t>((f[j].SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
-                                  ((f[j].Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0));
+      flags[j] = FrameFlags(f[j]);
     }
     if (!all) // a point outside the fast ranges, or without a tangent: one by one
     {
@@ -896,7 +893,7 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
         if (fast[j])
         {
           nv[j] = dvec3(n[0][j], n[1][j], n[2][j]);
-          t[j] = kept[j] ? dvec3(ux[j], uy[j], uz[j]) : dvec3(0.0);
+          t[j] = kept[j] ? dvec3(u[0][j], u[1][j], u[2][j]) : dvec3(0.0);
         }
         else
         {
@@ -915,9 +912,9 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
       continue;
     }
     // The output's floats of the four points, lane by lane, then per point.
-    const Floats4v fx = __builtin_convertvector(ux, Floats4v),
-                   fy = __builtin_convertvector(uy, Floats4v),
-                   fz = __builtin_convertvector(uz, Floats4v);
+    const Floats4v fx = __builtin_convertvector(u[0], Floats4v),
+                   fy = __builtin_convertvector(u[1], Floats4v),
+                   fz = __builtin_convertvector(u[2], Floats4v);
     Floats4v fw;
     for (int j = 0; j < 4; ++j)
     {
@@ -970,9 +967,7 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
     const Frame& f = F[v0];
     const dvec3 nv = NormalOf(v0);
     const dvec3 t = FinalTangent(f.T, f.TanLength, nv);
-    Flags[v0] |= (f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
-      ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
-      (t == dvec3(0.0) ? TANGENT_MISSING : 0);
+    Flags[v0] |= FrameFlags(f) | (t == dvec3(0.0) ? TANGENT_MISSING : 0);
     if (!(Flags[v0] & TANGENT_MISSING))
     {
       WriteOutput(v0, t, nv);
@@ -1072,10 +1067,7 @@ void TangentSpaceBuilder<PT, UT, NT>::ComputeTangents(const Output& out)
       }
       for (int i = 0; i < count; ++i)
       {
-        const Frame& f = F[first + i];
-        Flags[first + i] |= (f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
-          ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0) |
-          (t[i] == dvec3(0.0) ? TANGENT_MISSING : 0);
+        Flags[first + i] |= FrameFlags(F[first + i]) | (t[i] == dvec3(0.0) ? TANGENT_MISSING : 0);
       }
       for (int i = 0; i < count; ++i) // the whole block is read: now its output
       {

@@ -464,6 +464,14 @@ private:
                         // line per corner
   };
   ZeroedArray<Frame> F;
+  /// What a point's frame says for Flags once the sums are complete (and
+  /// before the tangents go over it): its handedness, whether a used
+  /// triangle reached it.
+  static std::uint8_t FrameFlags(const Frame& f)
+  {
+    return static_cast<std::uint8_t>((f.SignSum < 0 ? NEGATIVE_HANDEDNESS : 0) |
+                                     ((f.Seen & SEEN_SIGNS) != 0 ? REACHED_BY_USED_TRIANGLE : 0));
+  }
   // The output, from ComputeTangents on: the tangents over F's block
   // (InPlace, a mapped block: no fresh pages for them) or in an array of
   // their own, the binormals in theirs.
