@@ -66,6 +66,16 @@ __attribute__((target("avx2"))) void OnQuads(const Fn& fn)
 {
   fn(LanesOfType<Quad>());
 }
+
+/// LaneBits of four lanes in one instruction (vmovmskpd), where the loop
+/// over the lanes extracts and tests each one; in code that OnQuads
+/// compiles for AVX2 only.
+PLANET_INLINE unsigned LaneBits(const MaskOf<Quad>& m)
+{
+  unsigned bits;
+  __asm__("vmovmskpd %1, %0" : "=r"(bits) : "x"(m));
+  return bits;
+}
 #endif
 } // namespace
 #endif
@@ -309,9 +319,16 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::FramesOfLanes(vtkIdType firs
     for (int j = 0; j < L; ++j)
     {
       frames.State[i + j] = TriangleFrame::USED;
-      if (!ok[j])
+    }
+    const unsigned okBits = LaneBits(ok);
+    if (okBits != (1u << L) - 1) // FrameOf takes over a lane
+    {
+      for (int j = 0; j < L; ++j)
       {
-        frames.Set(i + j, FrameOf(first + i + j, true));
+        if (!(okBits & (1u << j)))
+        {
+          frames.Set(i + j, FrameOf(first + i + j, true));
+        }
       }
     }
   }
@@ -510,8 +527,70 @@ PLANET_INLINE void TransposeContributions(const FrameBlock& frames, Quad* out)
     out[i + 3] = __builtin_shufflevector(xy13, zl13, 2, 3, 6, 7);
   }
 }
+
+/// Whether one of the n corners from c is a point below `bound`.
+PLANET_INLINE bool AnyCornerBelow(const vtkIdType* c, int n, vtkIdType bound)
+{
+  bool any = false;
+  for (int j = 0; j < n; ++j)
+  {
+    any |= c[j] < bound;
+  }
+  return any;
+}
 } // namespace
+
+/// SumTrianglesIn's additions for a block of the fastest mode (Plain, every
+/// corner in the range, no normals summed), with Quads: each used
+/// triangle's contribution and handedness go to its three corners, in
+/// SumTrianglesIn's order and operations.
+template <typename PT, typename UT, typename NT>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::AddPlainBlock(vtkIdType first, int count,
+                                                                  const FrameBlock& frames,
+                                                                  const Quad* contributions,
+                                                                  RangeResult& result)
+{
+  Frame* const f = &F[0];
+  const vtkIdType* c = Tris.Corners + 3 * first;
+  for (int i = 0; i < count; ++i, c += 3)
+  {
+    if (frames.State[i] != TriangleFrame::USED)
+    {
+      CountUnused(first + i, frames.State[i], result);
+      continue;
+    }
+    const std::uint32_t sign = frames.Sign[i] > 0 ? SEEN_POSITIVE : SEEN_NEGATIVE;
+    const float signSum = static_cast<float>(frames.Sign[i]);
+    for (int k = 0; k < 3; ++k)
+    {
+      Frame& fr = f[c[k]];
+      fr.Seen |= sign;
+      Quad sum;
+      std::memcpy(&sum, &fr.T.x, sizeof sum);
+      sum += contributions[i];
+      std::memcpy(&fr.T.x, &sum, sizeof sum);
+      fr.SignSum += signSum;
+    }
+  }
+}
 #endif
+
+/// Counts unused triangle t, and lists it (up to a limit) for the repair.
+template <typename PT, typename UT, typename NT>
+void TangentSpaceBuilder<PT, UT, NT>::CountUnused(vtkIdType t, TriangleFrame::Status state,
+                                                  RangeResult& result) const
+{
+  ++result.C.Skipped;
+  result.C.NonFinite += state == TriangleFrame::NON_FINITE;
+  if (result.Unused.size() < static_cast<std::size_t>(Tris.Count / 16))
+  {
+    result.Unused.push_back(t);
+  }
+  else
+  {
+    result.TooManyUnused = true;
+  }
+}
 
 /// Adds every triangle's contribution to those of its corners that are
 /// points lo .. hi - 1, in triangle order; counts the skipped triangles whose
@@ -559,14 +638,16 @@ PLANET_INLINE typename TangentSpaceBuilder<PT, UT, NT>::RangeResult
 TangentSpaceBuilder<PT, UT, NT>::SumTrianglesIn(vtkIdType lo, vtkIdType hi)
 {
   RangeResult result;
-  Counts& counts = result.C;
-  const std::size_t unusedLimit = static_cast<std::size_t>(Tris.Count / 16);
   const bool whole = lo == 0 && hi == NumberOfOutputPoints(); // one thread
   const bool split = !SplitCopy.empty();
   const bool sumNormals = N.size() > 0;
   // One thread without copies adds to every corner of the input's
   // triangles: no corner to look up or test.
   const bool allInside = whole && !split;
+  // The fastest mode's blocks (every weight 1, every corner this thread's,
+  // no normals summed) go to AddPlainBlock: the same additions without the
+  // tests per corner.
+  const bool plainBlocks = Quads && Plain && allInside && !sumNormals;
   const std::uint64_t span = static_cast<std::uint64_t>(hi - lo);
   FrameBlock frames = {};           // all lanes defined: TransposeContributions reads a whole block
   vtkIdType copies[kFrameBlock][3]; // with copies: the corners' output points
@@ -622,8 +703,13 @@ TangentSpaceBuilder<PT, UT, NT>::SumTrianglesIn(vtkIdType lo, vtkIdType hi)
     {
       TransposeContributions(frames, contributions);
     }
+    if (plainBlocks)
+    {
+      late = late || AnyCornerBelow(Tris.Corners + 3 * first, 3 * count, scanned);
+      AddPlainBlock(first, count, frames, contributions, result);
+    }
 #endif
-    for (int i = 0; i < count; ++i)
+    for (int i = 0; i < count && !plainBlocks; ++i)
     {
       if (!inside[i])
       {
@@ -696,16 +782,7 @@ TangentSpaceBuilder<PT, UT, NT>::SumTrianglesIn(vtkIdType lo, vtkIdType hi)
       // Each triangle is counted by the chunk that owns its corner 0.
       if ((inside[i] & 1u) && state != TriangleFrame::USED)
       {
-        ++counts.Skipped;
-        counts.NonFinite += state == TriangleFrame::NON_FINITE;
-        if (result.Unused.size() < unusedLimit)
-        {
-          result.Unused.push_back(first + i);
-        }
-        else
-        {
-          result.TooManyUnused = true;
-        }
+        CountUnused(first + i, state, result);
       }
     }
     // The points the triangles have passed by, scanned while their sums are
@@ -714,7 +791,7 @@ TangentSpaceBuilder<PT, UT, NT>::SumTrianglesIn(vtkIdType lo, vtkIdType hi)
     const vtkIdType behind = std::min(hi, corners[0][0] - kScanLag);
     if (!late && behind > scanned && (behind - scanned >= kScanStep || behind == hi))
     {
-      ScanPoints(scanned, behind, result);
+      ScanPointsIn<Quads>(scanned, behind, result);
       scanned = behind;
     }
   }
@@ -724,9 +801,65 @@ TangentSpaceBuilder<PT, UT, NT>::SumTrianglesIn(vtkIdType lo, vtkIdType hi)
     result.WeldCandidates.clear();
     scanned = lo;
   }
-  ScanPoints(scanned, hi, result);
+  ScanPointsIn<Quads>(scanned, hi, result);
   return result;
 }
+
+/// ScanPoints for SumTrianglesIn: with Quads and no weld candidates to
+/// find, ScanPointsInVectors first, then ScanPoints for the points it left.
+template <typename PT, typename UT, typename NT>
+template <bool Quads>
+PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::ScanPointsIn(vtkIdType from, vtkIdType to,
+                                                                 RangeResult& result) const
+{
+#if defined(PLANET_HAS_QUADS)
+  if (Quads && !FindWeldCandidates && to <= NumInputPoints)
+  {
+    from = ScanPointsInVectors(from, to, result);
+  }
+#endif
+  ScanPoints(from, to, result);
+}
+
+#if defined(PLANET_HAS_QUADS)
+/// ScanPoints without weld candidates, for input points, four at a time:
+/// whether one is mirrored, and HasDirection's first test of their input
+/// normals in lanes (four with a normal outside its range go to ScanPoints).
+/// Returns where it stopped: the last few points are ScanPoints' too.
+template <typename PT, typename UT, typename NT>
+PLANET_INLINE vtkIdType TangentSpaceBuilder<PT, UT, NT>::ScanPointsInVectors(
+  vtkIdType from, vtkIdType to, RangeResult& result) const
+{
+  const Frame* const f = &F[0];
+  const NT* const normals = InN;
+  std::uint32_t both = 0; // bit 0: both SEEN_SIGNS bits of a point
+  vtkIdType v = from;
+  for (; v + 4 <= to; v += 4)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      both |= f[v + j].Seen & (f[v + j].Seen >> 1);
+    }
+    if (normals)
+    {
+      auto lanes = [&](int axis) PLANET_INLINE_LAMBDA
+      {
+        return MakeLanes<Quad>([&](int j) PLANET_INLINE_LAMBDA
+                               { return double(normals[3 * (v + j) + axis]); });
+      };
+      const Quad x = lanes(0), y = lanes(1), z = lanes(2);
+      const Quad l2 = x * x + y * y + z * z; // glm::dot's order
+      if (LaneBits((l2 > 1e-280) & (l2 < 1e280)) != 15u)
+      {
+        ScanPoints(v, v + 4, result); // HasDirection's other tests
+      }
+    }
+  }
+  static_assert(SEEN_SIGNS == 3, "the mirrored test takes bits 0 and 1");
+  result.Mirrored = result.Mirrored || (both & 1u) != 0;
+  return v;
+}
+#endif
 
 /// What SumRange finds for points from .. to - 1 once their sums are
 /// complete: whether one is mirrored, which ones the seam weld searches,
@@ -735,22 +868,41 @@ template <typename PT, typename UT, typename NT>
 void TangentSpaceBuilder<PT, UT, NT>::ScanPoints(vtkIdType from, vtkIdType to,
                                                  RangeResult& result) const
 {
-  bool mirrored = false, unusable = false;
+  // The members in locals: the candidates' list is written in the loop, and
+  // the compiler would read every member again after each write.
+  const Frame* const f = &F[0];
+  const NT* const normals = InN;
+  const vtkIdType inputPoints = NumInputPoints;
+  const vtkIdType* const sources = SplitSource.data(); // SourceOf's
+  const bool findCandidates = FindWeldCandidates;
+  unsigned mirrored = 0;
+  bool unusable = false;
   for (vtkIdType v = from; v < to; ++v)
   {
-    const std::uint32_t seen = F[v].Seen;
-    mirrored = mirrored || (seen & SEEN_SIGNS) == SEEN_SIGNS;
+    const std::uint32_t seen = f[v].Seen;
+    mirrored |= (seen & SEEN_SIGNS) == SEEN_SIGNS;
     // A seam's points lie on edges of one triangle (either side of the cut):
     // only points with a nonzero edge parity, and those no used triangle
     // reached (unused, or all their triangles degenerate: welding can give
     // them a tangent), are searched.
-    if (FindWeldCandidates && ((seen & ~SEEN_SIGNS) != 0 || (seen & SEEN_SIGNS) == 0))
+    if (findCandidates && ((seen & ~SEEN_SIGNS) != 0 || (seen & SEEN_SIGNS) == 0))
     {
       result.WeldCandidates.push_back(v);
     }
-    unusable = unusable || (InN && !HasDirection(InputNormal(SourceOf(v))));
+    if (normals)
+    {
+      // HasDirection, its first test inline: the others only outside its
+      // fast range.
+      const NT* in = normals + 3 * (v < inputPoints ? v : sources[v - inputPoints]);
+      const dvec3 n(in[0], in[1], in[2]);
+      const double l2 = glm::dot(n, n);
+      if (!(l2 > 1e-280 && l2 < 1e280))
+      {
+        unusable = unusable || !HasDirection(n);
+      }
+    }
   }
-  result.Mirrored = result.Mirrored || mirrored;
+  result.Mirrored = result.Mirrored || mirrored != 0;
   result.UnusableNormal = result.UnusableNormal || unusable;
 }
 
@@ -867,19 +1019,12 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
   using Mask = MaskOf<Quad>;
   typedef float Floats4v __attribute__((vector_size(16)));
   const int nc = Out.TangentComponents;
-  vtkIdType v0 = begin;
-  for (; v0 + 4 <= end; v0 += 4)
+  // Points v0 .. v0 + 3 from their lanes to the output.
+  auto write = [&](vtkIdType v0, const Quad* n, const Quad* u, const Mask& fast, const Mask& kept)
+                 PLANET_INLINE_LAMBDA
   {
     const Frame* f = &F[v0];
-    Quad n[3], u[3];
-    Mask fast, kept;
-    TangentLanes(v0, n, u, fast, kept);
-    const Mask whole = fast & kept;
-    bool all = true;
-    for (int j = 0; j < 4; ++j)
-    {
-      all = all && whole[j] != 0;
-    }
+    const bool all = LaneBits(fast & kept) == 15u;
     std::uint8_t flags[4];
     for (int j = 0; j < 4; ++j)
     {
@@ -909,7 +1054,7 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
           WriteOutput(v0 + j, t[j], nv[j]);
         }
       }
-      continue;
+      return;
     }
     // The output's floats of the four points, lane by lane, then per point.
     const Floats4v fx = __builtin_convertvector(u[0], Floats4v),
@@ -918,8 +1063,10 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
     Floats4v fw;
     for (int j = 0; j < 4; ++j)
     {
-      Flags[v0 + j] |= flags[j];
-      fw[j] = static_cast<float>(Handedness(v0 + j));
+      // Handedness(v0 + j), from the flags as they are stored.
+      const std::uint8_t pointFlags = Flags[v0 + j] | flags[j];
+      Flags[v0 + j] = pointFlags;
+      fw[j] = pointFlags & NEGATIVE_HANDEDNESS ? -1.0f : 1.0f;
     }
     auto transpose = [](const Floats4v& a, const Floats4v& b, const Floats4v& c, const Floats4v& d,
                         Floats4v out[4]) PLANET_INLINE_LAMBDA
@@ -935,10 +1082,19 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
     };
     Floats4v points[4];
     transpose(fx, fy, fz, fw, points);
+    // Copies of constant size: stores, where a size known only at run
+    // time is a call to memcpy per point.
     float* to = Tangents + nc * v0;
     for (int j = 0; j < 4; ++j)
     {
-      std::memcpy(to + nc * j, &points[j], nc * sizeof(float));
+      if (nc == 4)
+      {
+        std::memcpy(to + 4 * j, &points[j], 4 * sizeof(float));
+      }
+      else
+      {
+        std::memcpy(to + 3 * j, &points[j], 3 * sizeof(float));
+      }
     }
     if (Binormals)
     {
@@ -961,6 +1117,18 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::WriteTangentsLanes(vtkIdType
         std::memcpy(bto + 3 * j, &b[j], 3 * sizeof(float));
       }
     }
+  };
+  // Two groups of four points at a time: the chains of one group's square
+  // roots and divisions run beside the other's, not after them.
+  vtkIdType v0 = begin;
+  for (; v0 + 8 <= end; v0 += 8)
+  {
+    Quad n[2][3], u[2][3];
+    Mask fast[2], kept[2];
+    TangentLanes(v0, n[0], u[0], fast[0], kept[0]);
+    TangentLanes(v0 + 4, n[1], u[1], fast[1], kept[1]);
+    write(v0, n[0], u[0], fast[0], kept[0]);
+    write(v0 + 4, n[1], u[1], fast[1], kept[1]);
   }
   for (; v0 < end; ++v0) // the last few
   {

@@ -358,6 +358,11 @@ private:
   RangeResult SumTriangles(vtkIdType lo, vtkIdType hi);
   template <bool Plain, bool Quads>
   RangeResult SumTrianglesIn(vtkIdType lo, vtkIdType hi);
+#if defined(PLANET_HAS_QUADS)
+  void AddPlainBlock(vtkIdType first, int count, const FrameBlock& frames,
+                     const Quad* contributions, RangeResult& result);
+#endif
+  void CountUnused(vtkIdType t, TriangleFrame::Status state, RangeResult& result) const;
   template <bool Quads>
   void FramesOfBlock(vtkIdType first, int count, FrameBlock& frames, SeamMarks* marks) const;
   /// ComputeTangents' pass for points begin .. end - 1 in vectors from the
@@ -366,6 +371,11 @@ private:
   bool WriteTangentsInVectors(vtkIdType begin, vtkIdType end);
   void WriteTangentsLanes(vtkIdType begin, vtkIdType end);
   void ScanPoints(vtkIdType from, vtkIdType to, RangeResult& result) const;
+  template <bool Quads>
+  void ScanPointsIn(vtkIdType from, vtkIdType to, RangeResult& result) const;
+#if defined(PLANET_HAS_QUADS)
+  vtkIdType ScanPointsInVectors(vtkIdType from, vtkIdType to, RangeResult& result) const;
+#endif
   /// How far behind the first corner of its triangles SumRange takes the
   /// points' sums as complete, and how many it scans at a time.
   static constexpr vtkIdType kScanLag = 8192, kScanStep = 1024;
@@ -405,7 +415,10 @@ private:
     const float* t = Tangents + Out.TangentComponents * v;
     return dvec3(t[0], t[1], t[2]);
   }
-  double Handedness(vtkIdType v) const { return Flags[v] & NEGATIVE_HANDEDNESS ? -1.0 : 1.0; }
+  double Handedness(vtkIdType v) const
+  {
+    return Flags[v] & NEGATIVE_HANDEDNESS ? -1.0 : 1.0;
+  }
   /// Point v's output tangent t, Out.TangentComponents floats, at `to`.
   void WriteTangent(vtkIdType v, const dvec3& t, float* to) const
   {

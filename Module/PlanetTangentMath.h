@@ -171,6 +171,18 @@ PLANET_INLINE bool AnyLane(const M& m)
   return any;
 }
 
+/// Bit j set where lane j of the mask is true.
+template <typename M>
+PLANET_INLINE unsigned LaneBits(const M& m)
+{
+  unsigned bits = 0;
+  for (int j = 0; j < static_cast<int>(sizeof(M) / sizeof(m[0])); ++j)
+  {
+    bits |= unsigned(m[j] != 0) << j;
+  }
+  return bits;
+}
+
 template <typename V>
 PLANET_INLINE V Sqrt(const V& x)
 {

@@ -18,6 +18,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkTangentSpaceFilter.h"
 
@@ -287,12 +288,25 @@ int TestTangentFrameBlocks(int, char*[])
         {
           continue;
         }
-        check(
-          FilterBytes(m.second, weighting, requested, glTF, fastest) == scalar && scalar.size() > 3,
-          "filter output, " + m.first + ", " + weightings[weighting] +
-            (glTF ? " (4-component tangents, no binormals)" : "") +
-            (fastest ? " (no weld, split or seam cut)" : "") + ", " + std::to_string(requested) +
-            " lanes: the same bytes as FrameOf's alone (" + std::to_string(scalar.size()) + ")");
+        // The fastest modes with one thread too, where the sums take whole
+        // blocks at once (every corner is the thread's).
+        for (int threads : { 2, 1 })
+        {
+          if (threads == 1 && !fastest)
+          {
+            continue;
+          }
+          vtkSMPTools::Initialize(threads);
+          check(FilterBytes(m.second, weighting, requested, glTF, fastest) == scalar &&
+                  scalar.size() > 3,
+                "filter output, " + m.first + ", " + weightings[weighting] +
+                  (glTF ? " (4-component tangents, no binormals)" : "") +
+                  (fastest ? " (no weld, split or seam cut)" : "") + ", " +
+                  std::to_string(requested) + " lanes, " + std::to_string(threads) +
+                  (threads == 1 ? " thread" : " threads") +
+                  ": the same bytes as FrameOf's alone (" + std::to_string(scalar.size()) + ")");
+        }
+        vtkSMPTools::Initialize(2);
       }
     }
   }
