@@ -528,15 +528,34 @@ PLANET_INLINE void TransposeContributions(const FrameBlock& frames, Quad* out)
   }
 }
 
-/// Whether one of the n corners from c is a point below `bound`.
-PLANET_INLINE bool AnyCornerBelow(const vtkIdType* c, int n, vtkIdType bound)
+/// Whether one of the n corners from c is a point below `bound` (n a
+/// constant: a few vector comparisons).
+template <int N>
+PLANET_INLINE bool AnyCornerBelow(const vtkIdType* c, vtkIdType bound)
 {
-  bool any = false;
-  for (int j = 0; j < n; ++j)
+  vtkIdType below = 0;
+  for (int j = 0; j < N; ++j)
   {
-    any |= c[j] < bound;
+    below |= static_cast<vtkIdType>(c[j] < bound);
   }
-  return any;
+  return below != 0;
+}
+
+/// The same for the corners of `count` triangles from c.
+PLANET_INLINE bool AnyCornerBelow(const vtkIdType* c, int count, vtkIdType bound)
+{
+  if (count == kFrameBlock)
+  {
+    return AnyCornerBelow<3 * kFrameBlock>(c, bound);
+  }
+  for (int j = 0; j < 3 * count; ++j)
+  {
+    if (c[j] < bound)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 } // namespace
 
@@ -550,6 +569,15 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::AddPlainBlock(vtkIdType firs
                                                                   const Quad* contributions,
                                                                   RangeResult& result)
 {
+  // The block's signs as floats, all at once: SignSum's addends, and from
+  // their sign bits SEEN_POSITIVE or SEEN_NEGATIVE (a used triangle's Sign
+  // is 1 or -1).
+  static_assert(SEEN_NEGATIVE == SEEN_POSITIVE + 1, "the sign bit selects the SeenSigns bit");
+  float signs[kFrameBlock];
+  for (int i = 0; i < kFrameBlock; ++i)
+  {
+    signs[i] = static_cast<float>(frames.Sign[i]);
+  }
   Frame* const f = &F[0];
   const vtkIdType* c = Tris.Corners + 3 * first;
   for (int i = 0; i < count; ++i, c += 3)
@@ -559,8 +587,10 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::AddPlainBlock(vtkIdType firs
       CountUnused(first + i, frames.State[i], result);
       continue;
     }
-    const std::uint32_t sign = frames.Sign[i] > 0 ? SEEN_POSITIVE : SEEN_NEGATIVE;
-    const float signSum = static_cast<float>(frames.Sign[i]);
+    const float signSum = signs[i];
+    std::uint32_t signBits;
+    std::memcpy(&signBits, &signSum, sizeof signBits);
+    const std::uint32_t sign = SEEN_POSITIVE + (signBits >> 31);
     for (int k = 0; k < 3; ++k)
     {
       Frame& fr = f[c[k]];
@@ -705,7 +735,7 @@ TangentSpaceBuilder<PT, UT, NT>::SumTrianglesIn(vtkIdType lo, vtkIdType hi)
     }
     if (plainBlocks)
     {
-      late = late || AnyCornerBelow(Tris.Corners + 3 * first, 3 * count, scanned);
+      late = late || AnyCornerBelow(Tris.Corners + 3 * first, count, scanned);
       AddPlainBlock(first, count, frames, contributions, result);
     }
 #endif
