@@ -76,10 +76,10 @@ if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # -march=native; CI's sanitizer build uses it).
   set_property(SOURCE ${tangent_maths} PlanetFrameOutput.cxx PlanetCoincidentPoints.cxx
     PlanetSeamCutter.cxx APPEND PROPERTY COMPILE_OPTIONS "-ffp-contract=off")
-  # The sums' loop ran 20 % slower, in the same machine code, when its
-  # function started 16 bytes into a cache line instead of 48 (an unrelated
-  # change elsewhere in the file moved it): functions on cache lines, loops
-  # on 32 bytes, so that timings measure the code and not where it landed.
+  # The sums' loop ran markedly slower, in the same machine code, when a
+  # change elsewhere in the file moved its function's start within a cache
+  # line: functions on cache lines, loops on 32 bytes, so that timings
+  # measure the code and not where it landed.
   set_property(SOURCE PlanetFrameBuilder.cxx APPEND PROPERTY COMPILE_OPTIONS
     "-falign-functions=64" "-falign-loops=32")
 endif ()
