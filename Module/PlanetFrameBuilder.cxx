@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <type_traits>
 #include <vector>
 
 namespace planetshading
@@ -528,6 +527,17 @@ PLANET_INLINE void TransposeContributions(const FrameBlock& frames, Quad* out)
   }
 }
 
+/// Adds a triangle's (T.x, T.y, T.z, TanLength) to a point's record of sums
+/// in one vector: lane by lane, the additions of the fields one by one.
+template <typename Record>
+PLANET_INLINE void AddToSums(Record& r, const Quad& add)
+{
+  Quad sum;
+  std::memcpy(&sum, &r.T.x, sizeof sum);
+  sum += add;
+  std::memcpy(&r.T.x, &sum, sizeof sum);
+}
+
 /// Whether one of the n corners from c is a point below `bound` (n a
 /// constant: a few vector comparisons).
 template <int N>
@@ -587,19 +597,16 @@ PLANET_INLINE void TangentSpaceBuilder<PT, UT, NT>::AddPlainBlock(vtkIdType firs
       CountUnused(first + i, frames.State[i], result);
       continue;
     }
-    const float signSum = signs[i];
+    const float handedness = signs[i];
     std::uint32_t signBits;
-    std::memcpy(&signBits, &signSum, sizeof signBits);
+    std::memcpy(&signBits, &handedness, sizeof signBits);
     const std::uint32_t sign = SEEN_POSITIVE + (signBits >> 31);
     for (int k = 0; k < 3; ++k)
     {
       Frame& fr = f[c[k]];
       fr.Seen |= sign;
-      Quad sum;
-      std::memcpy(&sum, &fr.T.x, sizeof sum);
-      sum += contributions[i];
-      std::memcpy(&fr.T.x, &sum, sizeof sum);
-      fr.SignSum += signSum;
+      AddToSums(fr, contributions[i]);
+      fr.SignSum += handedness;
     }
   }
 }
@@ -780,11 +787,7 @@ TangentSpaceBuilder<PT, UT, NT>::SumTrianglesIn(vtkIdType lo, vtkIdType hi)
         if (Quads && sign)
         {
           // The same additions and products, lane by lane.
-          const Quad add = Plain ? contributions[i] : frames.Weight[k][i] * contributions[i];
-          Quad sum;
-          std::memcpy(&sum, &fr.T.x, sizeof sum);
-          sum += add;
-          std::memcpy(&fr.T.x, &sum, sizeof sum);
+          AddToSums(fr, Plain ? contributions[i] : frames.Weight[k][i] * contributions[i]);
           fr.SignSum +=
             static_cast<float>(Plain ? frames.Sign[i] : frames.Weight[k][i] * frames.Sign[i]);
           continue;
