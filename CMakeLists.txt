@@ -49,13 +49,24 @@ if (PLANETSHADING_WRAP_PYTHON)
   vtk_module_python_default_destination(PLANETSHADING_PYTHON_DESTINATION)
 endif ()
 
+# Three modules, one folder each under Module/: Filters (data processing),
+# Astronomy (the sun and the atmosphere's physics, no OpenGL) and Rendering
+# (the mappers). Their C++ tests are in each module's Testing/ folder.
+set(planetshading_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Module/Filters/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Module/Astronomy/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Module/Rendering/vtk.module")
 vtk_module_scan(
-  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/Module/vtk.module"
-  REQUEST_MODULES   PlanetShading::PlanetShading
+  MODULE_FILES      ${planetshading_module_files}
+  REQUEST_MODULES   PlanetShading::Filters PlanetShading::Astronomy PlanetShading::Rendering
   PROVIDES_MODULES  planetshading_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 
-# The module lives in Module/, its tests in the top-level Testing/ folder.
+if (BUILD_TESTING)
+  # The X display fixture that the modules' rendering tests use.
+  include(Testing/Display/PlanetDisplay.cmake)
+endif ()
+
 vtk_module_build(
   MODULES             ${planetshading_modules}
   PACKAGE             PlanetShading
@@ -63,7 +74,6 @@ vtk_module_build(
   INSTALL_HEADERS     ON
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/PlanetShading"
   CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/PlanetShading"
-  TEST_DIRECTORY_NAME "../Testing"
   TEST_INPUT_DATA_DIRECTORY  "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data"
   TEST_OUTPUT_DATA_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data"
   TEST_OUTPUT_DIRECTORY      "${CMAKE_CURRENT_BINARY_DIR}/Testing/Temporary")
@@ -78,12 +88,13 @@ if (PLANETSHADING_WRAP_PYTHON)
     INSTALL_EXPORT      PlanetShadingPython
     INSTALL_HEADERS     OFF
     TARGET              PlanetShading::PythonModules)
-  # VTK 9.1 writes no __init__.py: the package re-exports the module's classes,
-  # so that `from planetshading import vtkPlanetMapper` works.
+  # VTK 9.1 writes no __init__.py. Ours exposes every class under the package
+  # (`from planetshading import vtkPlanetMapper`), importing a module only
+  # when one of its classes is first asked for, so that a script that uses
+  # the filters alone loads no rendering module.
   set(python_init "${CMAKE_BINARY_DIR}/${PLANETSHADING_PYTHON_DESTINATION}/planetshading/__init__.py")
-  file(WRITE "${python_init}"
-    "\"\"\"PlanetShading: tangent frames and layered planet shading for VTK.\"\"\"\n"
-    "from .PlanetShading import *  # noqa: F401,F403\n")
+  get_property(planetshading_python_classes GLOBAL PROPERTY planetshading_python_classes)
+  configure_file(Module/planetshading_init.py.in "${python_init}" @ONLY)
   install(FILES "${python_init}"
     DESTINATION "${PLANETSHADING_PYTHON_DESTINATION}/planetshading")
 endif ()
@@ -107,6 +118,9 @@ install(FILES
 
 add_subdirectory(Examples)
 add_subdirectory(Testing/Benchmarks)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()
 if (PLANETSHADING_FUZZ)
   add_subdirectory(Testing/Fuzz)
 endif ()

@@ -1,7 +1,7 @@
 # PlanetViewer: the program a user runs first (interactive, or batch to PNG).
 add_executable(PlanetViewer PlanetViewer.cxx)
 target_link_libraries(PlanetViewer PRIVATE
-  PlanetShading::PlanetShading
+  PlanetShading::Rendering
   VTK::FiltersSources VTK::IOImage VTK::InteractionStyle VTK::RenderingAnnotation
   VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::CommonSystem VTK::ImagingCore)
 # The bundled textures: the source tree when run from the build tree; an
@@ -9,7 +9,7 @@ target_link_libraries(PlanetViewer PRIVATE
 target_compile_definitions(PlanetViewer PRIVATE
   "PLANETSHADING_TEXTURE_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/Textures\"")
 vtk_module_autoinit(TARGETS PlanetViewer
-  MODULES PlanetShading::PlanetShading VTK::InteractionStyle VTK::RenderingAnnotation
+  MODULES PlanetShading::Rendering VTK::InteractionStyle VTK::RenderingAnnotation
           VTK::RenderingFreeType VTK::RenderingOpenGL2)
 install(TARGETS PlanetViewer RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 install(DIRECTORY "${PROJECT_SOURCE_DIR}/Testing/Data/Textures/"
@@ -18,5 +18,5 @@ install(DIRECTORY "${PROJECT_SOURCE_DIR}/Testing/Data/Textures/"
 # TangentFrames: the smallest pipeline, writing a .vtp file.
 add_executable(TangentFrames TangentFrames.cxx)
 target_link_libraries(TangentFrames PRIVATE
-  PlanetShading::PlanetShading VTK::FiltersSources VTK::IOXML)
-vtk_module_autoinit(TARGETS TangentFrames MODULES PlanetShading::PlanetShading VTK::IOXML)
+  PlanetShading::Filters VTK::FiltersSources VTK::IOXML)
+vtk_module_autoinit(TARGETS TangentFrames MODULES PlanetShading::Filters VTK::IOXML)

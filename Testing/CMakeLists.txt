@@ -1,15 +1,6 @@
-# The rendering tests need an X server (VTK 9.1 on Debian has no EGL or
-# OSMesa). With DISPLAY set they use it; without, the fixture starts a private
-# Xvfb for them and stops it after, so plain `ctest` works too.
-set(xvfb_state "${CMAKE_BINARY_DIR}/Testing/Temporary/xvfb-fixture.state")
-set(xvfb_fixture "${CMAKE_CURRENT_SOURCE_DIR}/Display/xvfb-fixture.sh")
-set(with_display bash "${CMAKE_CURRENT_SOURCE_DIR}/Display/with-display.sh" "${xvfb_state}")
-add_test(NAME PlanetShading::XvfbStart COMMAND bash "${xvfb_fixture}" start "${xvfb_state}")
-add_test(NAME PlanetShading::XvfbStop COMMAND bash "${xvfb_fixture}" stop "${xvfb_state}")
-set_tests_properties(PlanetShading::XvfbStart PROPERTIES FIXTURES_SETUP PlanetShadingDisplay)
-set_tests_properties(PlanetShading::XvfbStop PROPERTIES FIXTURES_CLEANUP PlanetShadingDisplay)
-
-add_subdirectory(Cxx)
+# The tests of the programs, the Python package and the installed package;
+# each module's own C++ tests are in Module/<module>/Testing. The X display
+# fixture (with_display, PlanetShadingDisplay) is Display/PlanetDisplay.cmake.
 
 # The Python interpreter that sees Debian's vtkmodules (a pyenv shim on PATH
 # does not).
@@ -33,11 +24,14 @@ if (PLANETSHADING_WRAP_PYTHON)
   add_test(NAME PlanetShading::PythonTangentSpace
     COMMAND "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestTangentSpacePython.py"
             "$<TARGET_FILE:TangentFrames>" "${CMAKE_BINARY_DIR}/Testing/Temporary/python")
+  # The package: every class by name, the filters without rendering.
+  add_test(NAME PlanetShading::PythonPackage
+    COMMAND "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPythonPackage.py")
   # An Earth built in Python matches the C++ test's baseline.
   add_test(NAME PlanetShading::PythonEarth
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestPlanetEarthPython.py"
             "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures"
-            "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/TestPlanetEarthDay.png"
+            "${PROJECT_SOURCE_DIR}/Module/Rendering/Testing/Data/Baseline/TestPlanetEarthDay.png"
             "${CMAKE_BINARY_DIR}/Testing/Temporary")
   # The Python example's batch mode.
   add_test(NAME PlanetShading::PythonViewerExample
@@ -60,7 +54,7 @@ if (PLANETSHADING_WRAP_PYTHON)
             --textures "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures")
   set_tests_properties(PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     PASS_REGULAR_EXPRESSION "layers: day[^\n]*\\|atmosphere")
-  set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonEarth
+  set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonPackage PlanetShading::PythonEarth
     PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere
     PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     ENVIRONMENT "PYTHONPATH=${python_path}"

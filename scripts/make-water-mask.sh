@@ -15,9 +15,14 @@ scripts/install-packages.sh gmt gmt-gshhg-low
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fine=$((4 * width))
-gmt grdlandmask -R-180/180/-90/90 -I${fine}+n/$((fine / 2))+n -r -Dl -N1/0/1/0/1 -G"$work/water.nc"
-# One value per line, top row first.
-gmt grd2xyz "$work/water.nc" -ZTLa >"$work/water.txt"
+# GMT writes a gmt.history into the folder it runs in whatever its history
+# switch says: it runs in the temporary folder.
+(
+  cd "$work"
+  gmt grdlandmask -R-180/180/-90/90 -I${fine}+n/$((fine / 2))+n -r -Dl -N1/0/1/0/1 -G"$work/water.nc"
+  # One value per line, top row first.
+  gmt grd2xyz "$work/water.nc" -ZTLa >"$work/water.txt"
+)
 /usr/bin/python3 - "$work/water.txt" "$fine" "$out" <<'PY'
 import sys
 from vtkmodules.vtkCommonCore import vtkUnsignedCharArray

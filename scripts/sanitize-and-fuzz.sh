@@ -12,7 +12,7 @@ scripts/install-packages.sh clang-14 libclang-rt-14-dev
 
 # -march=native: this build also checks that the module's results do not
 # change where the compiler may fuse multiplies and adds (FMA), which the
-# default build for baseline x86-64 never does (Module/CMakeLists.txt).
+# default build for baseline x86-64 never does (Module/Filters/CMakeLists.txt).
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 flags="$flags -march=native"
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -22,7 +22,8 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DPLANETSHADING_WRAP_PYTHON=OFF -DPLANETSHADING_FUZZ=ON > "${TMPDIR:-/tmp}/planetshading-asan-configure.log" ||
   { cat "${TMPDIR:-/tmp}/planetshading-asan-configure.log"; exit 1; }
-cmake --build build-asan -j "${PLANETSHADING_JOBS:-2}" --target PlanetShadingCxxTests FuzzTangentSpace
+cmake --build build-asan -j "${PLANETSHADING_JOBS:-2}" --target PlanetShadingFiltersCxxTests PlanetShadingAstronomyCxxTests \
+  PlanetShadingRenderingCxxTests FuzzTangentSpace
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export LSAN_OPTIONS="suppressions=$PWD/Testing/Sanitizers/lsan.supp:print_suppressions=0"
@@ -33,7 +34,7 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 # reachable again, so the report stays clean without suppressing anything.
 dri=$(ls /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so 2>/dev/null || true)
 LD_PRELOAD="${dri}" xvfb-run -a -s "-screen 0 1920x1080x24 -noreset" ctest --test-dir build-asan --output-on-failure -j 2 \
-  -R "PlanetShadingCxx-"
+  -R "^PlanetShading::[A-Za-z]+Cxx-"
 
 corpus="build-asan/fuzz-corpus"
 mkdir -p "$corpus"

@@ -1,7 +1,10 @@
 paraview_add_plugin(PlanetShadingPlugin
   VERSION           "0.1"
-  MODULES           PlanetShading::PlanetShading PlanetShading::PlanetParaView
-  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/vtk.module"
+  MODULES           PlanetShading::Filters PlanetShading::Astronomy PlanetShading::Rendering
+                    PlanetShading::PlanetParaView
+  MODULE_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/Filters/vtk.module"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/Astronomy/vtk.module"
+                    "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/Rendering/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/../Representation/vtk.module"
   SERVER_MANAGER_XML PlanetShading.xml
   # The Qt help build needs Qt5 development files (the XML documents everything).

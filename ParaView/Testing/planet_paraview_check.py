@@ -22,7 +22,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkTestingRendering import vtkTesting
 
-THRESHOLD = 0.15  # the main suite's (Testing/Cxx/PlanetRegressionTest.h)
+THRESHOLD = 0.15  # the main suite's (Module/Rendering/Testing/Cxx/PlanetRegressionTest.h)
 failures = 0
 
 

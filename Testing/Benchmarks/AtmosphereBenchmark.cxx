@@ -7,7 +7,7 @@
 // the machine's noise hits every variant alike.
 //
 // Usage: AtmosphereBenchmark TEXTURE_DIR [--quick] [--no-errors]
-#include "../Cxx/PlanetAtmosphereScene.h"
+#include "PlanetAtmosphereScene.h"
 
 #include "vtkJPEGReader.h"
 #include "vtkOpenGLRenderWindow.h"

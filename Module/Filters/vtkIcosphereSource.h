@@ -15,10 +15,10 @@
 #ifndef vtkIcosphereSource_h
 #define vtkIcosphereSource_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class PLANETSHADING_EXPORT vtkIcosphereSource : public vtkPolyDataAlgorithm
+class PLANETSHADINGFILTERS_EXPORT vtkIcosphereSource : public vtkPolyDataAlgorithm
 {
 public:
   static vtkIcosphereSource* New();

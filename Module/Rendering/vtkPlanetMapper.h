@@ -82,7 +82,7 @@
 #ifndef vtkPlanetMapper_h
 #define vtkPlanetMapper_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingRenderingModule.h" // for export macro
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 #include "vtkWeakPointer.h"  // for vtkWeakPointer
@@ -101,7 +101,7 @@ namespace planetshading
 class LayerShading;
 }
 
-class PLANETSHADING_EXPORT vtkPlanetMapper : public vtkOpenGLPolyDataMapper
+class PLANETSHADINGRENDERING_EXPORT vtkPlanetMapper : public vtkOpenGLPolyDataMapper
 {
 public:
   static vtkPlanetMapper* New();

@@ -80,13 +80,13 @@
 #ifndef vtkPlanetAtmosphere_h
 #define vtkPlanetAtmosphere_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingAstronomyModule.h" // for export macro
 #include "vtkObject.h"
 
 class vtkActor;
 class vtkRenderer;
 
-class PLANETSHADING_EXPORT vtkPlanetAtmosphere : public vtkObject
+class PLANETSHADINGASTRONOMY_EXPORT vtkPlanetAtmosphere : public vtkObject
 {
 public:
   static vtkPlanetAtmosphere* New();

@@ -21,12 +21,12 @@
 #ifndef vtkPlanetShaderComposer_h
 #define vtkPlanetShaderComposer_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingRenderingModule.h" // for export macro
 #include "vtkObject.h"
 
 #include <string> // for std::string
 
-class PLANETSHADING_EXPORT vtkPlanetShaderComposer : public vtkObject
+class PLANETSHADINGRENDERING_EXPORT vtkPlanetShaderComposer : public vtkObject
 {
 public:
   static vtkPlanetShaderComposer* New();

@@ -100,10 +100,10 @@
 #ifndef vtkTangentSpaceFilter_h
 #define vtkTangentSpaceFilter_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-class PLANETSHADING_EXPORT vtkTangentSpaceFilter : public vtkPolyDataAlgorithm
+class PLANETSHADINGFILTERS_EXPORT vtkTangentSpaceFilter : public vtkPolyDataAlgorithm
 {
 public:
   static vtkTangentSpaceFilter* New();

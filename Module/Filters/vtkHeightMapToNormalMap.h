@@ -27,10 +27,10 @@
 #ifndef vtkHeightMapToNormalMap_h
 #define vtkHeightMapToNormalMap_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingFiltersModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
-class PLANETSHADING_EXPORT vtkHeightMapToNormalMap : public vtkImageAlgorithm
+class PLANETSHADINGFILTERS_EXPORT vtkHeightMapToNormalMap : public vtkImageAlgorithm
 {
 public:
   static vtkHeightMapToNormalMap* New();

@@ -42,7 +42,7 @@
 #ifndef vtkPlanetAtmosphereMapper_h
 #define vtkPlanetAtmosphereMapper_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingRenderingModule.h" // for export macro
 #include "vtkNew.h"              // for vtkNew
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
@@ -51,7 +51,7 @@ class vtkPlanetAtmosphere;
 class vtkPoints;
 class vtkPolyData;
 
-class PLANETSHADING_EXPORT vtkPlanetAtmosphereMapper : public vtkOpenGLPolyDataMapper
+class PLANETSHADINGRENDERING_EXPORT vtkPlanetAtmosphereMapper : public vtkOpenGLPolyDataMapper
 {
 public:
   static vtkPlanetAtmosphereMapper* New();

@@ -42,7 +42,7 @@
 #ifndef vtkSunEphemeris_h
 #define vtkSunEphemeris_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingAstronomyModule.h" // for export macro
 #include "vtkObject.h"
 
 #include <string> // for std::string
@@ -50,7 +50,7 @@
 class vtkLight;
 class vtkProp3D;
 
-class PLANETSHADING_EXPORT vtkSunEphemeris : public vtkObject
+class PLANETSHADINGASTRONOMY_EXPORT vtkSunEphemeris : public vtkObject
 {
 public:
   static vtkSunEphemeris* New();

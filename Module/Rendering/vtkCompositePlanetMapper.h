@@ -32,7 +32,7 @@
 #ifndef vtkCompositePlanetMapper_h
 #define vtkCompositePlanetMapper_h
 
-#include "PlanetShadingModule.h" // for export macro
+#include "PlanetShadingRenderingModule.h" // for export macro
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
@@ -41,7 +41,7 @@
 
 class vtkPlanetMapper;
 
-class PLANETSHADING_EXPORT vtkCompositePlanetMapper : public vtkCompositePolyDataMapper2
+class PLANETSHADINGRENDERING_EXPORT vtkCompositePlanetMapper : public vtkCompositePolyDataMapper2
 {
 public:
   static vtkCompositePlanetMapper* New();
