@@ -209,7 +209,8 @@ def build(args):
     sun.SetConeAngle(180)
     if args.sun:
         x, y, z = geo_direction(args.sun[0], args.sun[1], args.rotation)
-        sun.SetPosition(26 * x, 26 * y, 26 * z)
+        distance = 15.0 * math.sqrt(3.0)  # as far as the seed's sun, as PlanetViewer
+        sun.SetPosition(distance * x, distance * y, distance * z)
     else:
         sun.SetPosition(15, 15, 15)  # the seed's sun
     sun.SetFocalPoint(0, 0, 0)

@@ -38,6 +38,11 @@ if (PLANETSHADING_WRAP_PYTHON)
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
             1 --offscreen --size 320x240 --output "${CMAKE_BINARY_DIR}/Testing/Temporary/python-moon.png"
             --textures "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures")
+  # The C++ and the Python viewer draw the same pictures, value by value.
+  add_test(NAME PlanetShading::ViewersAgree
+    COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestViewersAgree.py"
+            "$<TARGET_FILE:PlanetViewer>" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures" "${CMAKE_BINARY_DIR}/Testing/Temporary/agree")
   # ... on an icosphere without texture coordinates (spherical ones per fragment).
   add_test(NAME PlanetShading::PythonViewerIcosphere
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
@@ -54,7 +59,7 @@ if (PLANETSHADING_WRAP_PYTHON)
             --textures "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures")
   set_tests_properties(PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     PASS_REGULAR_EXPRESSION "layers: day[^\n]*\\|atmosphere")
-  set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonPackage PlanetShading::PythonEarth
+  set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonPackage PlanetShading::ViewersAgree PlanetShading::PythonEarth
     PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere
     PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     ENVIRONMENT "PYTHONPATH=${python_path}"
@@ -77,7 +82,7 @@ set_tests_properties(PlanetShading::SoakShort PROPERTIES FAIL_REGULAR_EXPRESSION
 
 set(display_tests PlanetShading::PlanetViewerBatch PlanetShading::SoakShort)
 if (PLANETSHADING_WRAP_PYTHON)
-  list(APPEND display_tests PlanetShading::PythonEarth PlanetShading::PythonViewerExample
+  list(APPEND display_tests PlanetShading::ViewersAgree PlanetShading::PythonEarth PlanetShading::PythonViewerExample
     PlanetShading::PythonViewerIcosphere PlanetShading::PythonViewerMarsAtmosphere)
 endif ()
 set_tests_properties(${display_tests} PROPERTIES FIXTURES_REQUIRED PlanetShadingDisplay)

@@ -3,8 +3,8 @@
 # CMAKE_BUILD_TYPE=Debug (no optimisation, assertions on) in build-debug/, and
 # the whole suite run there as run-tests.sh runs it. A Release build inlines
 # what a Debug build calls, so code that works only when inlined fails here
-# first: on 2026-12-19 the AVX2 frame path passed four-double vectors to a
-# lambda compiled without AVX2, and every Debug build crashed in the filter
+# first: a path compiled for AVX2 that passes four-double vectors to a
+# lambda compiled without AVX2 works only when inlined, and crashes in Debug
 # (docs/robustness.md, "Debug builds").
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -29,7 +29,7 @@
  * over 14,181 day-side channel samples of three views (the disc at phase 60
  * degrees, the day-side limb, the limb near the terminator), Earth preset,
  * and the full Earth's frame on llvmpipe, from AtmosphereBenchmark
- * (docs/atmosphere.md, 2026-12-14, 2-core VM):
+ * (docs/atmosphere.md has the run, its machine and its command):
  *
  * | view segments | GPU relative RMS | algorithm max | frame, 800x600 / 1920x1080, vs no air |
  * |---|---|---|---|

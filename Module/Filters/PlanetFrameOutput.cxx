@@ -4,7 +4,7 @@
 //
 // When the sums' block was mapped (a large mesh, or a process's first
 // execution: PlanetZeroedMemory.h), the tangents take no fresh pages: on
-// this project's virtual machines a fresh page costs more than the maths
+// a virtual machine a fresh page can cost more than the maths
 // that fills it. They are written over that block as the points are
 // computed, each point's landing only on the sums of points of lower index,
 // and the block is then cut to them. The binormals, and the tangents of a

@@ -91,7 +91,7 @@ std::size_t MappedFrom()
 
 /// Asks the kernel to map every page of [p, p + bytes) for writing now
 /// (MADV_POPULATE_WRITE, Linux 5.14): one call per range instead of one page
-/// fault per page, which on this project's virtual machines took a third
+/// fault per page, which on a virtual machine can take a third
 /// less time for the same pages. False where the kernel cannot.
 bool PopulatePages(char* p, std::size_t bytes)
 {

@@ -1,16 +1,16 @@
 // Zeroed memory for vtkTangentSpaceFilter's large per-point buffers (a
 // private unit of the module).
 //
-// On this project's virtual machines a fresh page costs more than the maths
+// On a virtual machine a fresh page can cost more than the maths
 // that fills it, so how the pages arrive matters:
 // - Large blocks are mapped, and the kernel populates each thread's ranges in
 //   one call (MADV_POPULATE_WRITE, Linux 5.14) instead of one fault per page.
 //   Where the kernel offers transparent huge pages for madvise, they are
 //   mapped on 2 MiB boundaries in huge pages: one fault per 2 MiB
-//   (PLANETSHADING_HUGE_PAGES=0 turns that off). On the 2026-12-18 machine
-//   (AMD EPYC) huge pages and the output written over the work buffer
-//   (PlanetFrameOutput.cxx) more than halved a fresh process's run on
-//   1024x512 (docs/benchmarks.md, ninth session).
+//   (PLANETSHADING_HUGE_PAGES=0 turns that off). Huge pages and the output
+//   written over the work buffer (PlanetFrameOutput.cxx) more than halve a
+//   fresh process's run on 1024x512 (`TangentBenchmark --fresh`,
+//   docs/benchmarks.md).
 // - Mapped are blocks from 32 MiB (which glibc's malloc would map afresh
 //   anyway), and in a process's first execution (StartExecution), with huge
 //   pages, from 4 MiB.
@@ -26,7 +26,7 @@
 // them: calloc's unwritten pages were faulted in as the shared zero page, then
 // copied on the first write, with a TLB flush that interrupts every other core
 // of the process (with two threads on a virtual machine that doubled the run
-// time; the sixth session's huge pages, without populating, paid that too).
+// time; huge pages without populating pay that too).
 // The blocks can be handed to a vtkFloatArray with FreeZeroed as its free
 // function.
 #ifndef PlanetZeroedMemory_h

@@ -72,7 +72,7 @@
  * run time table): on a 1024x512 uv sphere Angle weighting has a mean error of
  * 0.000059 deg against the analytic tangent, 7x less than Uniform and Area
  * (0.00041 deg), and a maximum of 0.0005 deg (0.0028), for 1-7 % more run
- * time than Uniform with the same options (thirteenth session's run). Frames
+ * time than Uniform with the same options (TangentBenchmark). Frames
  * that look right matter more here than the last millisecond, so Angle is the
  * default; Uniform with WeldSeams and SplitMirroredVertices off is the fastest
  * setting.

@@ -5,7 +5,7 @@
 // module.
 //
 // On a software rasteriser the frame follows the number of texture reads,
-// whatever the textures' sizes (docs/benchmarks.md, tenth session), so a
+// whatever the textures' sizes (RenderBenchmark, docs/benchmarks.md), so a
 // read saved is a large part of a frame. The array holds the two images'
 // pixels as they are, sampled as the first layer's texture is (VTK 9.1's
 // vtkTexture makes only 2D and cube textures, so the array is made here with

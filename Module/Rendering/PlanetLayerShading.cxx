@@ -267,6 +267,19 @@ LayerShading::LayerShading()
 
 LayerShading::~LayerShading() = default;
 
+/// The first layer before `layer` with the same texture and the other colour space, or -1.
+static int SameTextureOtherColourSpace(vtkTexture* const textures[], int layer)
+{
+  for (int earlier = 0; textures[layer] && earlier < layer; ++earlier)
+  {
+    if (textures[earlier] == textures[layer] && IsColourLayer(earlier) != IsColourLayer(layer))
+    {
+      return earlier;
+    }
+  }
+  return -1;
+}
+
 //------------------------------------------------------------------------------
 int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
                          const std::vector<vtkPolyData*>& meshes, const double bounds[6],
@@ -291,7 +304,17 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
       this->LayerUsed[layer] = false;
       textures[layer] = nullptr;
     }
-    if (textures[layer])
+    const int sharedWith = SameTextureOtherColourSpace(textures, layer);
+    if (sharedWith >= 0)
+    {
+      // Set as one colour space each render and the other, it would be
+      // uploaded again every frame; the first layer's is kept.
+      warning = std::string("The texture of \"") + name + "\" is also \"" +
+        vtkPlanetMapper::GetTextureName(sharedWith) +
+        "\"'s, which is sampled in the other colour space: it is sampled as that layer's. "
+        "Give each layer a texture of its own (vtkPlanetMapper::SetLayerTexture does).";
+    }
+    else if (textures[layer])
     {
       // vtkSetMacro: modifies the texture only when the value changes.
       textures[layer]->SetUseSRGBColorSpace(IsColourLayer(layer));

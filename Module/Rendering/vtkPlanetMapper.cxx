@@ -1,5 +1,6 @@
 #include "vtkPlanetMapper.h"
 
+#include "PlanetLayerPack.h" // CopySampling
 #include "PlanetLayerShading.h"
 #include "PlanetVertexModel.h"
 
@@ -47,8 +48,44 @@ const char* vtkPlanetMapper::GetTextureName(int layer)
 }
 
 //------------------------------------------------------------------------------
-void vtkPlanetMapper::SetLayerTexture(vtkProperty* property, int layer, vtkTexture* texture)
+namespace
 {
+/**
+ * `texture`, or a texture of the same image for `layer` when `texture` already
+ * serves a layer of the other colour space on `property` (a grey cloud image
+ * as its own density mask, say): one texture cannot be sampled as sRGB for one
+ * layer and linearly for the other.
+ */
+vtkSmartPointer<vtkTexture> TextureOfItsOwn(vtkProperty* property, int layer, vtkTexture* texture)
+{
+  for (int other = 0; other < vtkPlanetMapper::NUMBER_OF_LAYERS; ++other)
+  {
+    if (other != layer && property->GetTexture(vtkPlanetMapper::GetTextureName(other)) == texture &&
+      planetshading::IsColourLayer(other) != planetshading::IsColourLayer(layer))
+    {
+      vtkTexture* current = property->GetTexture(vtkPlanetMapper::GetTextureName(layer));
+      auto own = current && current != texture && current->GetInput() == texture->GetInput()
+        ? vtkSmartPointer<vtkTexture>(current)
+        : vtkSmartPointer<vtkTexture>::New();
+      if (texture->GetNumberOfInputConnections(0) > 0)
+      {
+        own->SetInputConnection(texture->GetInputConnection(0, 0));
+      }
+      else
+      {
+        own->SetInputData(texture->GetInput());
+      }
+      planetshading::CopySampling(texture, own);
+      return own;
+    }
+  }
+  return texture;
+}
+} // namespace
+
+void vtkPlanetMapper::SetLayerTexture(vtkProperty* property, int layer, vtkTexture* textureIn)
+{
+  vtkSmartPointer<vtkTexture> texture = textureIn;
   const char* name = GetTextureName(layer);
   if (!property || !name)
   {
@@ -59,6 +96,7 @@ void vtkPlanetMapper::SetLayerTexture(vtkProperty* property, int layer, vtkTextu
     property->RemoveTexture(name);
     return;
   }
+  texture = TextureOfItsOwn(property, layer, texture);
   texture->SetUseSRGBColorSpace(planetshading::IsColourLayer(layer));
   texture->InterpolateOn();
   texture->MipmapOn();

@@ -6,6 +6,8 @@ paraview_add_plugin(PlanetShadingPlugin
                     "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/Astronomy/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/../../Module/Rendering/vtk.module"
                     "${CMAKE_CURRENT_SOURCE_DIR}/../Representation/vtk.module"
+  # The modules' own tests belong to the main build.
+  MODULE_ARGS       TEST_DIRECTORY_NAME NONE
   SERVER_MANAGER_XML PlanetShading.xml
   # The Qt help build needs Qt5 development files (the XML documents everything).
   XML_DOCUMENTATION OFF)

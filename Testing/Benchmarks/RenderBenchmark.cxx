@@ -323,8 +323,8 @@ int main(int argc, char* argv[])
     };
   };
   // An ambient term lights the day colour on the unlit side too, so day and
-  // night cannot share one read there: the previous session's three-read
-  // layout, with the same shader otherwise.
+  // night cannot share one read there: the three-read layout, with the same
+  // shader otherwise.
   auto withAmbient = [&](Options options)
   {
     return [&, options](vtkActor* a) -> vtkSmartPointer<vtkMapper>

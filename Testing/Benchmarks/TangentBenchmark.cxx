@@ -243,8 +243,8 @@ vtkSmartPointer<vtkPolyData> RunPlainSeed(vtkPolyData* in)
 /// contributions (float points p and uv t, corners c) to the per-point sums,
 /// then each point's sum is made perpendicular to its normal and normalised.
 /// Raw float and 64-bit id pointers, into buffers allocated once outside the
-/// timing (on this virtual machine first-touch page faults otherwise
-/// dominate). Float points, uv and normals and single-type triangles only;
+/// timing (first-touch page faults would otherwise dominate on a virtual
+/// machine). Float points, uv and normals and single-type triangles only;
 /// other inputs return their input unchanged (no Tangents: counted as zero
 /// vectors). Each instantiation keeps its own buffers.
 template <typename AddTriangle>

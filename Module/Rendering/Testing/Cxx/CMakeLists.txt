@@ -18,6 +18,7 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests property_tests
   TestPlanetMapperInputs.cxx
   TestPlanetMapperRobustness.cxx
   TestPlanetPhotometry.cxx
+  TestPlanetSharedTexture.cxx
   TestPlanetSphericalUV.cxx)
 
 # Image regression tests: each compares against ../Data/Baseline/<name>.png
