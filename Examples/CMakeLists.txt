@@ -1,12 +1,13 @@
 # PlanetViewer: the program a user runs first (interactive, or batch to PNG).
-add_executable(PlanetViewer PlanetViewer.cxx)
+add_executable(PlanetViewer PlanetViewer.cxx
+  Viewer/ViewerKeys.cxx Viewer/ViewerOptions.cxx Viewer/ViewerScene.cxx Viewer/ViewerTextures.cxx)
 target_link_libraries(PlanetViewer PRIVATE
   PlanetShading::Rendering
   VTK::FiltersSources VTK::IOImage VTK::InteractionStyle VTK::RenderingAnnotation
   VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::CommonSystem VTK::ImagingCore)
 # The bundled textures: the source tree when run from the build tree; an
 # installed viewer finds <prefix>/share/PlanetShading/textures.
-target_compile_definitions(PlanetViewer PRIVATE
+set_source_files_properties(Viewer/ViewerOptions.cxx PROPERTIES COMPILE_DEFINITIONS
   "PLANETSHADING_TEXTURE_DIR=\"${PROJECT_SOURCE_DIR}/Testing/Data/Textures\"")
 vtk_module_autoinit(TARGETS PlanetViewer
   MODULES PlanetShading::Rendering VTK::InteractionStyle VTK::RenderingAnnotation
