@@ -8,6 +8,7 @@
 //
 // Usage: AtmosphereBenchmark TEXTURE_DIR [--quick] [--no-errors]
 #include "PlanetAtmosphereScene.h"
+#include "PlanetBenchmark.h"
 
 #include "vtkJPEGReader.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -19,25 +20,7 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-
-double Ms(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-vtkSmartPointer<vtkTexture> Texture(const std::string& dir, const char* name, bool srgb)
-{
-  vtkNew<vtkJPEGReader> reader;
-  reader->SetFileName((dir + "/" + name).c_str());
-  reader->Update();
-  auto t = vtkSmartPointer<vtkTexture>::New();
-  t->SetInputConnection(reader->GetOutputPort());
-  t->InterpolateOn();
-  t->MipmapOn();
-  t->SetUseSRGBColorSpace(srgb);
-  return t;
-}
+using planet_benchmark::ReadTexture;
 
 /// One variant of the timing: a planet actor, with the aerial perspective
 /// and/or a sky actor.
@@ -139,18 +122,9 @@ void PrintErrorByRayKind(const std::vector<int>& segments)
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2)
-  {
-    std::fprintf(stderr, "Usage: AtmosphereBenchmark TEXTURE_DIR [--quick] [--no-errors]\n");
-    return 2;
-  }
-  const std::string dir = argv[1];
-  bool quick = false, withErrors = true;
-  for (int i = 2; i < argc; ++i)
-  {
-    quick = quick || std::strcmp(argv[i], "--quick") == 0;
-    withErrors = withErrors && std::strcmp(argv[i], "--no-errors") != 0;
-  }
+  const auto args = planet_benchmark::ParseArguments(argc, argv, { "--quick", "--no-errors" });
+  const std::string& dir = args.TextureDir;
+  const bool quick = args.Has("--quick"), withErrors = !args.Has("--no-errors");
   const int frames = quick ? 5 : 30;
   const std::vector<int> segments = { 4, 6, 8, 12, 16, 24, 32 };
 
@@ -181,9 +155,9 @@ int main(int argc, char* argv[])
   sphere->SetThetaResolution(512);
   sphere->SetPhiResolution(256);
   sphere->Update();
-  auto day = Texture(dir, "earth_day.jpg", true), night = Texture(dir, "earth_night.jpg", true);
-  auto clouds = Texture(dir, "earth_clouds.jpg", true),
-       mask = Texture(dir, "earth_clouds.jpg", false);
+  auto day = ReadTexture(dir, "earth_day.jpg", true), night = ReadTexture(dir, "earth_night.jpg", true);
+  auto clouds = ReadTexture(dir, "earth_clouds.jpg", true),
+       mask = ReadTexture(dir, "earth_clouds.jpg", false);
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
@@ -257,37 +231,15 @@ int main(int argc, char* argv[])
     }
     variants[k].Planet->RotateZ(0.5); // every frame really draws
   };
-  auto frame = [&]()
-  {
-    window->Render();
-    vtkOpenGLRenderWindow::SafeDownCast(window)->WaitForCompletion();
-  };
   const int sizes[2][2] = { { 800, 600 }, { 1920, 1080 } };
   std::vector<std::array<double, 2>> median(variants.size());
   for (int s = 0; s < 2; ++s)
   {
     window->SetSize(sizes[s][0], sizes[s][1]);
-    std::vector<std::vector<double>> ms(variants.size());
+    const auto timings = planet_benchmark::TimeInterleaved(window, variants.size(), show, frames);
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
-      show(v);
-      frame(); // compile and upload
-      frame();
-    }
-    for (int f = 0; f < frames; ++f)
-    {
-      for (std::size_t v = 0; v < variants.size(); ++v)
-      {
-        show(v);
-        const auto a = Clock::now();
-        frame();
-        ms[v].push_back(Ms(a, Clock::now()));
-      }
-    }
-    for (std::size_t v = 0; v < variants.size(); ++v)
-    {
-      std::sort(ms[v].begin(), ms[v].end());
-      median[v][s] = ms[v][ms[v].size() / 2];
+      median[v][s] = timings.MedianMs[v];
     }
   }
 

@@ -5,6 +5,7 @@
 // reference. Prints Markdown tables. Needs an X server (xvfb-run -a).
 //
 // Usage: RenderBenchmark TEXTURE_DIR [--quick]
+#include "PlanetBenchmark.h"
 #include "vtkPlanetMapper.h"
 #include "vtkTangentSpaceFilter.h"
 
@@ -40,32 +41,9 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
-
-double Ms(Clock::time_point a, Clock::time_point b)
-{
-  return std::chrono::duration<double, std::milli>(b - a).count();
-}
-
-vtkSmartPointer<vtkTexture> Texture(const std::string& dir, const char* name, bool srgb)
-{
-  const std::string file = dir + "/" + name;
-  vtkSmartPointer<vtkImageReader2> reader = vtkSmartPointer<vtkImageReader2>::Take(
-    vtkImageReader2Factory::CreateImageReader2(file.c_str()));
-  if (!reader)
-  {
-    std::fprintf(stderr, "cannot read %s\n", file.c_str());
-    std::exit(1);
-  }
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  auto t = vtkSmartPointer<vtkTexture>::New();
-  t->SetInputData(reader->GetOutput());
-  t->InterpolateOn();
-  t->MipmapOn();
-  t->SetUseSRGBColorSpace(srgb);
-  return t;
-}
+using planet_benchmark::Clock;
+using planet_benchmark::Ms;
+using planet_benchmark::ReadTexture;
 
 /// A colour texture whose alpha is the first channel of `mask`'s image.
 vtkSmartPointer<vtkTexture> TextureWithAlpha(vtkTexture* colour, vtkTexture* mask)
@@ -160,11 +138,7 @@ struct Scene
     return Actor;
   }
 
-  void Frame()
-  {
-    Window->Render();
-    vtkOpenGLRenderWindow::SafeDownCast(Window)->WaitForCompletion();
-  }
+  void Frame() { planet_benchmark::Frame(Window); }
 };
 
 struct Timing
@@ -228,22 +202,18 @@ void Difference(vtkImageData* a, vtkImageData* b, double& mean, double& rms, dou
 
 int main(int argc, char* argv[])
 {
-  if (argc < 2)
-  {
-    std::fprintf(stderr, "Usage: RenderBenchmark TEXTURE_DIR [--quick]\n");
-    return 2;
-  }
-  const std::string dir = argv[1];
-  const bool quick = argc > 2 && std::strcmp(argv[2], "--quick") == 0;
+  const auto args = planet_benchmark::ParseArguments(argc, argv, { "--quick" });
+  const std::string& dir = args.TextureDir;
+  const bool quick = args.Has("--quick");
   const int frames = quick ? 5 : 40;
   const int theta = 512, phi = 256;
   auto mesh = Sphere(theta, phi);
-  auto day = Texture(dir, "earth_day.jpg", true);
-  auto night = Texture(dir, "earth_night.jpg", true);
-  auto clouds = Texture(dir, "earth_clouds.jpg", true);
-  auto mask = Texture(dir, "earth_clouds.jpg", false);
-  auto moon = Texture(dir, "moon_color.jpg", true);
-  auto moonNormal = Texture(dir, "moon_normal.png", false);
+  auto day = ReadTexture(dir, "earth_day.jpg", true);
+  auto night = ReadTexture(dir, "earth_night.jpg", true);
+  auto clouds = ReadTexture(dir, "earth_clouds.jpg", true);
+  auto mask = ReadTexture(dir, "earth_clouds.jpg", false);
+  auto moon = ReadTexture(dir, "moon_color.jpg", true);
+  auto moonNormal = ReadTexture(dir, "moon_normal.png", false);
 
   struct Variant
   {
@@ -289,7 +259,7 @@ int main(int argc, char* argv[])
   // Surface realism on the full Earth: the water mask in the day texture's
   // alpha (no extra read), or as a texture of its own (one more read: the
   // same-run bound for every option that needs one, the cloud shadows too).
-  auto water = Texture(dir, "earth_water.png", false);
+  auto water = ReadTexture(dir, "earth_water.png", false);
   auto dayWithWater = TextureWithAlpha(day, water);
   Layers earthWaterInDay = earth;
   earthWaterInDay[0].second = dayWithWater;
@@ -304,7 +274,7 @@ int main(int argc, char* argv[])
   // A night texture sampled unlike the clouds (clamped at the image's edges
   // instead of repeated; after SetLayerTexture, which turns repeat on) cannot
   // take the shadows' density: they read a one-channel map of their own.
-  auto clampedNight = Texture(dir, "earth_night.jpg", true);
+  auto clampedNight = ReadTexture(dir, "earth_night.jpg", true);
   Layers earthClampedNight = earth;
   earthClampedNight[1] = { vtkPlanetMapper::NIGHT, clampedNight };
   // The lit side's reads: the day colour and the clouds with their mask, as
@@ -419,9 +389,7 @@ int main(int argc, char* argv[])
               "1920x1080) | median frame ms | frames |\n");
   std::printf("|---|---|---|---|---|\n");
   const int sizes[2][2] = { { 800, 600 }, { 1920, 1080 } };
-  // All variants live in one window, one visible at a time, and the frames
-  // are interleaved round-robin: the machine's noise then hits every variant
-  // alike, which the ratios need.
+  // All variants in one window, their frames interleaved (PlanetBenchmark.h).
   std::vector<std::array<double, 2>> median(variants.size());
   Scene scene;
   std::vector<vtkSmartPointer<vtkActor>> actors;
@@ -452,32 +420,13 @@ int main(int argc, char* argv[])
   for (int s = 0; s < 2; ++s)
   {
     scene.Window->SetSize(sizes[s][0], sizes[s][1]);
-    std::vector<double> first(variants.size());
-    std::vector<std::vector<double>> ms(variants.size());
+    const auto timings =
+      planet_benchmark::TimeInterleaved(scene.Window, variants.size(), show, frames);
     for (std::size_t v = 0; v < variants.size(); ++v)
     {
-      show(v);
-      const auto t0 = Clock::now();
-      scene.Frame(); // shader compile (first size only) and uploads
-      first[v] = Ms(t0, Clock::now());
-      scene.Frame();
-    }
-    for (int f = 0; f < frames; ++f)
-    {
-      for (std::size_t v = 0; v < variants.size(); ++v)
-      {
-        show(v);
-        const auto a = Clock::now();
-        scene.Frame();
-        ms[v].push_back(Ms(a, Clock::now()));
-      }
-    }
-    for (std::size_t v = 0; v < variants.size(); ++v)
-    {
-      std::sort(ms[v].begin(), ms[v].end());
-      median[v][s] = ms[v][ms[v].size() / 2];
+      median[v][s] = timings.MedianMs[v];
       std::printf("| %s | %dx%d | %.1f | %.2f | %d |\n", variants[v].Name, sizes[s][0], sizes[s][1],
-                  first[v], median[v][s], frames);
+                  timings.FirstMs[v], median[v][s], frames);
       std::fflush(stdout);
     }
   }
