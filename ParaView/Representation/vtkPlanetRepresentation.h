@@ -31,9 +31,32 @@
 #include "vtkNew.h"                     // for vtkNew
 #include "vtkPlanetAtmosphereMapper.h" // for vtkNew<vtkPlanetAtmosphereMapper>
 
+#include "vtkPlanetMapper.h"           // for the forwarding setters
+
 class vtkPlanetAtmosphere;
-class vtkPlanetMapper;
 class vtkTexture;
+
+/**
+ * A mapper parameter exposed to ParaView in one line: the setter forwards to
+ * the shared vtkPlanetMapper settings and asks for a render (the parameters
+ * are uniforms: nothing is rebuilt). The server-manager XML names the same
+ * setter. The boolean form takes ParaView's int.
+ */
+#define vtkPlanetForwardMacro(name, type)                                                         \
+  void Set##name(type value)                                                                       \
+  {                                                                                                \
+    this->GetPlanetMapper()->Set##name(value);                                                     \
+    this->Modified();                                                                              \
+  }
+#define vtkPlanetForwardBooleanMacro(name)                                                        \
+  void Set##name(int value)                                                                        \
+  {                                                                                                \
+    this->GetPlanetMapper()->Set##name(value != 0);                                                \
+    this->Modified();                                                                              \
+  }
+/// A layer's texture, set from ParaView's texture list (an ImageTexture proxy).
+#define vtkPlanetLayerMacro(name, layer)                                                          \
+  void Set##name##Texture(vtkTexture* texture) { this->SetLayer(vtkPlanetMapper::layer, texture); }
 
 class PLANETPARAVIEW_EXPORT vtkPlanetRepresentation : public vtkGeometryRepresentationWithFaces
 {
@@ -44,29 +67,33 @@ public:
 
   ///@{
   /// The layers (null removes one); see vtkPlanetMapper's table.
-  void SetDayTexture(vtkTexture* texture);
-  void SetNightTexture(vtkTexture* texture);
-  void SetCloudTexture(vtkTexture* texture);
-  void SetCloudMaskTexture(vtkTexture* texture);
-  void SetNormalMapTexture(vtkTexture* texture);
-  void SetWaterMaskTexture(vtkTexture* texture);
+  vtkPlanetLayerMacro(Day, DAY);
+  vtkPlanetLayerMacro(Night, NIGHT);
+  vtkPlanetLayerMacro(Cloud, CLOUDS);
+  vtkPlanetLayerMacro(CloudMask, CLOUD_MASK);
+  vtkPlanetLayerMacro(NormalMap, NORMAL_MAP);
+  vtkPlanetLayerMacro(WaterMask, SPECULAR_MASK);
   ///@}
 
   ///@{
-  /// Forwarded to the shared vtkPlanetMapper settings.
-  void SetNightLightGain(double gain);
-  void SetTwilightWidth(double width);
-  void SetNormalMapStrength(double strength);
-  void SetNormalMapGreenUp(int up);
-  void SetGlintColor(double r, double g, double b);
-  void SetGlintPower(double power);
-  void SetGlintFromDayAlpha(int fromAlpha);
-  void SetCloudShadowStrength(double strength);
-  void SetCloudHeight(double height);
-  void SetPlanetRadius(double radius);
-  void SetPhotometry(int model);
-  void SetSphericalTextureCoordinates(int spherical);
-  void SetPackLayers(int pack);
+  /// Forwarded to the shared vtkPlanetMapper settings (see its documentation).
+  vtkPlanetForwardMacro(NightLightGain, double);
+  vtkPlanetForwardMacro(TwilightWidth, double);
+  vtkPlanetForwardMacro(NormalMapStrength, double);
+  vtkPlanetForwardBooleanMacro(NormalMapGreenUp);
+  vtkPlanetForwardMacro(GlintPower, double);
+  vtkPlanetForwardBooleanMacro(GlintFromDayAlpha);
+  vtkPlanetForwardMacro(CloudShadowStrength, double);
+  vtkPlanetForwardMacro(CloudHeight, double);
+  vtkPlanetForwardMacro(PlanetRadius, double);
+  vtkPlanetForwardMacro(Photometry, int);
+  vtkPlanetForwardBooleanMacro(SphericalTextureCoordinates);
+  vtkPlanetForwardBooleanMacro(PackLayers);
+  void SetGlintColor(double r, double g, double b)
+  {
+    this->GetPlanetMapper()->SetGlintColor(r, g, b);
+    this->Modified();
+  }
   ///@}
 
   /// Atmosphere presets for SetAtmosphere.
