@@ -11,6 +11,7 @@ set(shader_files
   planet_atmosphere
   planet_cloud_shadows
   planet_clouds
+  planet_data
   planet_day
   planet_glint
   planet_light_directional
@@ -47,7 +48,7 @@ if (PLANETSHADING_PLUGIN_STATIC_MODULES)
 endif ()
 vtk_module_add_module(PlanetShading::Rendering ${planetshading_force_static}
   CLASSES         ${classes}
-  SOURCES         ${shader_sources} PlanetAtmosphereUniforms.cxx PlanetDensityMap.cxx
+  SOURCES         ${shader_sources} PlanetAtmosphereUniforms.cxx PlanetDataColors.cxx PlanetDensityMap.cxx
                   PlanetLayerArray.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx
-  PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereUniforms.h PlanetDensityMap.h
+  PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereUniforms.h PlanetDataColors.h PlanetDensityMap.h
                   PlanetLayerArray.h PlanetLayerPack.h PlanetLayerShading.h PlanetVertexModel.h)

@@ -1,6 +1,7 @@
 #include "PlanetLayerShading.h"
 
 #include "PlanetAtmosphereUniforms.h"
+#include "PlanetDataColors.h"
 #include "PlanetDensityMap.h"
 #include "PlanetLayerArray.h"
 #include "PlanetLayerPack.h"
@@ -8,6 +9,7 @@
 #include "vtkActor.h"
 #include "vtkBoundingBox.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -260,8 +262,14 @@ struct LayerShading::Packs
   LayerArray DayNight;
 };
 
+struct LayerShading::DataColours
+{
+  planetshading::DataLookupTable Table;
+};
+
 LayerShading::LayerShading()
-  : Packed(new Packs)
+  : Data(new DataColours)
+  , Packed(new Packs)
 {
 }
 
@@ -280,8 +288,47 @@ static int SameTextureOtherColourSpace(vtkTexture* const textures[], int layer)
   return -1;
 }
 
+/// Whether VTK draws `colouring`'s scalar colours on any of the meshes.
+static bool DrawsScalarColours(vtkMapper* colouring, const std::vector<vtkPolyData*>& meshes)
+{
+  if (!colouring || !colouring->GetScalarVisibility())
+  {
+    return false;
+  }
+  return std::any_of(meshes.begin(), meshes.end(),
+                     [colouring](vtkPolyData* mesh)
+                     {
+                       int cellFlag = 0;
+                       return mesh &&
+                         vtkAbstractMapper::GetScalars(mesh, colouring->GetScalarMode(),
+                                                       colouring->GetArrayAccessMode(),
+                                                       colouring->GetArrayId(),
+                                                       colouring->GetArrayName(), cellFlag);
+                     });
+}
+
 //------------------------------------------------------------------------------
-int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
+vtkScalarsToColors* LayerShading::DataLookupTable(vtkPlanetMapper* settings,
+                                                  vtkScalarsToColors* table, vtkObject* reporter)
+{
+  if (this->Composer->GetDataLayer() == vtkPlanetShaderComposer::NO_DATA_LAYER)
+  {
+    return table;
+  }
+  std::string warning;
+  vtkScalarsToColors* mapWith = this->Data->Table.For(table, settings->GetDataNanTransparent(),
+                                                      settings->GetDataTransparentOutsideRange(),
+                                                      warning);
+  if (!warning.empty() && warning != this->DataWarning)
+  {
+    vtkWarningWithObjectMacro(reporter, << warning);
+  }
+  this->DataWarning = warning;
+  return mapWith;
+}
+
+//------------------------------------------------------------------------------
+int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkProperty* prop,
                          const std::vector<vtkPolyData*>& meshes, const double bounds[6],
                          vtkObject* reporter, std::set<std::string>* reportedThisRender)
 {
@@ -422,6 +469,11 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkProperty* prop,
   c->SetSphericalTextureCoordinates(spherical);
   c->SetAtmosphere(settings->GetAtmosphere() != nullptr);
   c->SetDayNightInOneRead(this->DayNightArray);
+  const int mode = settings->GetDataLayerMode();
+  c->SetDataLayer(mode == vtkPlanetMapper::DATA_MULTIPLIES_DAY || !DrawsScalarColours(colouring, meshes)
+      ? vtkPlanetShaderComposer::NO_DATA_LAYER
+      : mode == vtkPlanetMapper::DATA_ABOVE_CLOUDS ? vtkPlanetShaderComposer::DATA_ABOVE_CLOUDS
+                                                   : vtkPlanetShaderComposer::DATA_BELOW_CLOUDS);
 
   // On spherical coordinates the normal map uses the sphere's own frame.
   const bool frames = used[Layers::NORMAL_MAP] && !spherical;
@@ -755,6 +807,10 @@ void LayerShading::SetUniforms(vtkShaderProgram* program, vtkPlanetMapper* setti
   if (program->IsUniformUsed("planetDayNight"))
   {
     program->SetUniformi("planetDayNight", this->DayNightUnit);
+  }
+  if (program->IsUniformUsed("planetDataOpacity"))
+  {
+    program->SetUniformf("planetDataOpacity", static_cast<float>(settings->GetDataOpacity()));
   }
   if (program->IsUniformUsed("planetNightGain"))
   {

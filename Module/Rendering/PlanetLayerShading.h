@@ -55,9 +55,12 @@ public:
    * warning, and not when `reportedThisRender` (the warnings other shadings
    * of the same mapper gave in this render) has it. Returns the tangent
    * attributes the meshes should upload: 0 none, 3 tangents + binormals, 4
-   * tangents with handedness.
+   * tangents with handedness. `colouring` is the mapper whose scalar
+   * colours VTK draws (the settings, or a composite mapper's helper): with
+   * them the data layer is on, unless the settings' mode is
+   * DATA_MULTIPLIES_DAY.
    */
-  int Update(vtkPlanetMapper* settings, vtkProperty* property,
+  int Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkProperty* property,
              const std::vector<vtkPolyData*>& meshes, const double bounds[6], vtkObject* reporter,
              std::set<std::string>* reportedThisRender = nullptr);
 
@@ -66,6 +69,15 @@ public:
   void RenderPacks(vtkRenderer* renderer);
   void PostRenderPacks(vtkRenderer* renderer);
   ///@}
+
+  /**
+   * The lookup table the mapper `colouring` should map its scalars with
+   * while it builds its buffers: `table`, or for the data layer a copy with
+   * NaN (and, as the settings say, values outside the range) transparent.
+   * Warns once through `reporter` when the table cannot be made transparent.
+   */
+  vtkScalarsToColors* DataLookupTable(vtkPlanetMapper* settings, vtkScalarsToColors* table,
+                                      vtkObject* reporter);
 
   /// VTK's textures of the actor less the layers without an image, with the packs swapped in.
   void FilterTextures(std::vector<std::pair<vtkTexture*, std::string>>& textures) const;
@@ -134,6 +146,9 @@ private:
   bool ProgramCompiles(std::map<vtkShader::Type, vtkShader*>& shaders, const std::string& layers,
                        vtkObject* reporter);
 
+  struct DataColours; // the data layer's lookup table
+  std::unique_ptr<DataColours> Data;
+  std::string DataWarning; // the last one given
   struct Packs; // the masks in the day's, the clouds' and the night's alpha
   std::unique_ptr<Packs> Packed;
   vtkTexture* PackedDay = nullptr; // this render's packs (owned by Packed)

@@ -77,7 +77,7 @@ protected:
     this->GetPlanetBounds(bounds);
     auto* parent = static_cast<vtkCompositePlanetMapper*>(this->Parent);
     const int frames =
-      this->Shading.Update(this->GetSettings(), act->GetProperty(), this->GetMeshes(), bounds,
+      this->Shading.Update(this->GetSettings(), this, act->GetProperty(), this->GetMeshes(), bounds,
                            this->Parent, &parent->Internals->ReportedThisRender);
     if (frames != this->Frames)
     {
@@ -87,6 +87,16 @@ protected:
     this->Shading.RenderPacks(ren);
     this->Superclass::RenderPiece(ren, act);
     this->Shading.PostRenderPacks(ren);
+  }
+
+  /// The data layer maps the scalars with its copy of the lookup table.
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override
+  {
+    this->GetLookupTable(); // VTK's default table when none is set
+    vtkScalarsToColors* table = this->LookupTable;
+    this->LookupTable = this->Shading.DataLookupTable(this->GetSettings(), table, this->Parent);
+    this->Superclass::BuildBufferObjects(ren, act);
+    this->LookupTable = table;
   }
 
   std::vector<std::pair<vtkTexture*, std::string>> GetTextures(vtkActor* actor) override

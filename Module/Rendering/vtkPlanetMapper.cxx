@@ -179,6 +179,41 @@ void vtkPlanetMapper::SetPackLayers(bool pack)
   this->PackLayers = pack;
 }
 
+// The data layer's mode and transparencies change the mapped colours: the
+// buffers are rebuilt (Modified), the shader follows the layer key.
+void vtkPlanetMapper::SetDataLayerMode(int mode)
+{
+  mode = std::min<int>(DATA_MULTIPLIES_DAY, std::max<int>(DATA_BELOW_CLOUDS, mode));
+  if (mode != this->DataLayerMode)
+  {
+    this->DataLayerMode = mode;
+    this->Modified();
+  }
+}
+
+void vtkPlanetMapper::SetDataOpacity(double opacity)
+{
+  this->DataOpacity = std::min(1.0, std::max(0.0, opacity));
+}
+
+void vtkPlanetMapper::SetDataNanTransparent(bool transparent)
+{
+  if (transparent != this->DataNanTransparent)
+  {
+    this->DataNanTransparent = transparent;
+    this->Modified();
+  }
+}
+
+void vtkPlanetMapper::SetDataTransparentOutsideRange(bool transparent)
+{
+  if (transparent != this->DataTransparentOutsideRange)
+  {
+    this->DataTransparentOutsideRange = transparent;
+    this->Modified();
+  }
+}
+
 // Adding or removing the atmosphere changes the layer key: the shader is rebuilt.
 void vtkPlanetMapper::SetAtmosphere(vtkPlanetAtmosphere* atmosphere)
 {
@@ -300,7 +335,7 @@ void vtkPlanetMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     input->GetBounds(bounds);
   }
   this->UpdateTangentAttributes(
-    this->Shading->Update(this, act->GetProperty(), meshes, bounds, this));
+    this->Shading->Update(this, this, act->GetProperty(), meshes, bounds, this));
   // The property loads and binds its own textures; the packs are ours.
   this->Shading->RenderPacks(ren);
   this->Superclass::RenderPiece(ren, act);
@@ -313,7 +348,12 @@ void vtkPlanetMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
   vtkPolyData* input = this->CurrentInput;
   vtkSmartPointer<vtkPolyData> view = planetshading::LayerShading::BufferView(input);
   this->CurrentInput = view ? view.Get() : input;
+  // The data layer maps the scalars with its copy of the lookup table.
+  this->GetLookupTable(); // VTK's default table when none is set
+  vtkScalarsToColors* table = this->LookupTable;
+  this->LookupTable = this->Shading->DataLookupTable(this, table, this);
   this->Superclass::BuildBufferObjects(ren, act);
+  this->LookupTable = table;
   this->CurrentInput = input;
 }
 
@@ -389,6 +429,13 @@ void vtkPlanetMapper::PrintSelf(ostream& os, vtkIndent indent)
      << "BinormalArrayName: " << (this->BinormalArrayName ? this->BinormalArrayName : "(none)")
      << "\n";
   os << indent << "PackLayers: " << (this->PackLayers ? "On" : "Off") << "\n";
+  const char* data[] = { "below the clouds", "above the clouds", "multiplies the day colour" };
+  os << indent << "DataLayerMode: " << data[this->DataLayerMode] << "\n";
+  os << indent << "DataOpacity: " << this->DataOpacity << "\n";
+  os << indent << "DataNanTransparent: " << (this->DataNanTransparent ? "On" : "Off") << "\n";
+  os << indent
+     << "DataTransparentOutsideRange: " << (this->DataTransparentOutsideRange ? "On" : "Off")
+     << "\n";
   os << indent << "Atmosphere: " << (this->Atmosphere ? "" : "(none)") << "\n";
   if (this->Atmosphere)
   {

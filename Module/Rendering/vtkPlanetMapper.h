@@ -43,10 +43,10 @@
  * 3 (their u and v are used, as readers and vtkTransformTextureCoords make
  * them). Without usable texture coordinates every layer is ignored with one
  * warning and the mesh is lit in the property's colour. Scalar colours
- * (ScalarVisibility with point or cell scalars) take the place of the
- * property's diffuse colour, as in VTK, and so multiply the day layer, as
- * VTK's textures modulate the colour; like the property's colours they are
- * taken as linear factors. Cell normals alone light with the facet normals.
+ * (ScalarVisibility with point or cell scalars, through the lookup table with
+ * all of VTK's colouring switches) are the data layer: blended over the day
+ * colour and lit like it (see SetDataLayerMode). Cell normals alone light
+ * with the facet normals.
  * A composite input (vtkMultiBlockDataSet) draws nothing: the mapper says so
  * once with an error; draw it with vtkCompositePlanetMapper, or merge its
  * blocks first (vtkCompositeDataGeometryFilter).
@@ -312,6 +312,65 @@ public:
   bool GetPackLayers() const { return this->PackLayers; }
   ///@}
 
+  /// How scalar colours (the data layer) combine with the planet's layers.
+  enum DataLayerModes
+  {
+    /**
+     * The default: the colour VTK maps the scalars to through the lookup
+     * table is blended over the day colour with DataOpacity (times the
+     * colour's own alpha) and lit by the sun as the surface is: under the
+     * clouds, the city lights and the air. Colours are taken as display
+     * (sRGB) values, so a fully lit datum shows the table's colour.
+     */
+    DATA_BELOW_CLOUDS = 0,
+    /// As DATA_BELOW_CLOUDS, but over the clouds and the city lights (still lit, under the air).
+    DATA_ABOVE_CLOUDS = 1,
+    /**
+     * VTK's own way: the scalar colours take the place of the property's
+     * diffuse colour and so multiply the day layer, as VTK's textures
+     * modulate the colour; like the property's colours they are taken as
+     * linear factors (a tint, not a colour map).
+     */
+    DATA_MULTIPLIES_DAY = 2
+  };
+
+  ///@{
+  /**
+   * The data layer: how scalar colours combine with the layers (default
+   * DATA_BELOW_CLOUDS). Without scalar colours (ScalarVisibility off, or no
+   * scalars) there is no data layer: no code and no change to the image.
+   * Changing the mode rebuilds the shader and remaps the colours.
+   */
+  void SetDataLayerMode(int mode);
+  int GetDataLayerMode() const { return this->DataLayerMode; }
+  ///@}
+
+  ///@{
+  /**
+   * The data layer's opacity over the day colour, 0 to 1 (default 1), a
+   * uniform. The colour's own alpha (the lookup table's, and the property's
+   * opacity) multiplies it; the surface under a datum of opacity 1 is not seen.
+   */
+  void SetDataOpacity(double opacity);
+  double GetDataOpacity() const { return this->DataOpacity; }
+  ///@}
+
+  ///@{
+  /**
+   * Where the data has no value, the day colour shows: NaN is transparent
+   * (default on), and with DataTransparentOutsideRange (default off, VTK's
+   * clamping to the ends' colours) so are values below and above the scalar
+   * range. Done on a copy of the lookup table (the user's is not changed):
+   * NaN for a vtkLookupTable or vtkColorTransferFunction, the range for a
+   * vtkLookupTable; another table is used as it is, with one warning.
+   * Changing either remaps the colours.
+   */
+  void SetDataNanTransparent(bool transparent);
+  bool GetDataNanTransparent() const { return this->DataNanTransparent; }
+  void SetDataTransparentOutsideRange(bool transparent);
+  bool GetDataTransparentOutsideRange() const { return this->DataTransparentOutsideRange; }
+  ///@}
+
   ///@{
   /// Point arrays with the tangent frames (defaults "Tangents", "Binormals").
   vtkSetStringMacro(TangentArrayName);
@@ -384,6 +443,10 @@ protected:
   char* BinormalArrayName = nullptr;
   vtkSmartPointer<vtkPlanetAtmosphere> Atmosphere;
   bool PackLayers = true;
+  int DataLayerMode = DATA_BELOW_CLOUDS;
+  double DataOpacity = 1.0;
+  bool DataNanTransparent = true;
+  bool DataTransparentOutsideRange = false;
 
   // Layers, packs, shader code and uniforms (shared with vtkCompositePlanetMapper).
   std::unique_ptr<planetshading::LayerShading> Shading;

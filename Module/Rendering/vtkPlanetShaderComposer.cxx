@@ -7,6 +7,7 @@
 #include "planet_atmosphere.h"
 #include "planet_cloud_shadows.h"
 #include "planet_clouds.h"
+#include "planet_data.h"
 #include "planet_day.h"
 #include "planet_glint.h"
 #include "planet_light_directional.h"
@@ -166,9 +167,13 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
 {
   std::string code = "// PlanetShading layers: " + this->GetKey() + "\n";
   code += Section(planet_lighting, "FSDec");
-  if (this->DecodesDay() || this->DecodesNight() || this->DecodesClouds())
+  if (this->DecodesDay() || this->DecodesNight() || this->DecodesClouds() || this->DataLayer)
   {
     code += Section(planet_lighting, "FSDecSRGBToLinear");
+  }
+  if (this->DataLayer)
+  {
+    code += Section(planet_data, "FSDec");
   }
   if (this->NightLayer)
   {
@@ -225,6 +230,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
     : this->UsesNormalMap()                       ? planet_normal_map_spherical
                                                   : planet_shading_geometric;
   std::string code;
+  if (this->DataLayer)
+  {
+    code += Section(planet_data, "FSTake"); // before anything reads VTK's material colours
+  }
   if (this->ReadsTextures())
   {
     code += Section(planet_texcoords, this->SphericalTextureCoordinates ? "FSSpherical" : "FSMesh");
@@ -290,6 +299,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   {
     code += Section(planet_day, "FSDecode");
   }
+  if (this->DataLayer == DATA_BELOW_CLOUDS)
+  {
+    code += Section(planet_data, "FSBelowClouds");
+  }
   code += Section(planet_lighting, this->LightsInCode() ? "FSSurface" : "FSSurfaceUnlit");
   if (this->UsesGlint())
   {
@@ -320,6 +333,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
       : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "FSDensityAlpha"
                                                        : "FSDensityLuminance";
     code += Section(planet_clouds, density) + Section(planet_clouds, "FSComposite");
+  }
+  if (this->DataLayer == DATA_ABOVE_CLOUDS)
+  {
+    code += Section(planet_data, "FSAboveClouds");
   }
   if (this->UsesAtmosphere())
   {
@@ -361,6 +378,8 @@ std::string vtkPlanetShaderComposer::GetKey() const
         : this->TangentsWithHandedness  ? "normalmap(T4)"
                                         : "normalmap(T3+B)");
   add(this->UsesGlint(), this->SpecularMaskLayer ? "glint(mask)" : "glint(day alpha)");
+  add(this->DataLayer != NO_DATA_LAYER,
+    this->DataLayer == DATA_BELOW_CLOUDS ? "data(below clouds)" : "data(above clouds)");
   if (*sep == '\0')
   {
     key << "colour only";

@@ -184,6 +184,26 @@ public:
   vtkBooleanMacro(Atmosphere, bool);
   ///@}
 
+  /// Where the data layer goes (see vtkPlanetMapper::SetDataLayerMode).
+  enum DataLayers
+  {
+    NO_DATA_LAYER = 0,          ///< no code: VTK's colours multiply the day colour
+    DATA_BELOW_CLOUDS = 1,      ///< the data takes the day colour's place
+    DATA_ABOVE_CLOUDS = 2       ///< the data over the clouds, under the air
+  };
+
+  ///@{
+  /**
+   * The data layer: VTK's scalar colours (at Light::Impl they are in
+   * diffuseColor, ambientColor and opacity) blended over the day colour
+   * instead of multiplying it. Set it only when VTK colours the mesh by
+   * scalars: the code takes the data colour out of VTK's material colours.
+   * Default NO_DATA_LAYER.
+   */
+  vtkSetClampMacro(DataLayer, int, NO_DATA_LAYER, DATA_ABOVE_CLOUDS);
+  vtkGetMacro(DataLayer, int);
+  ///@}
+
   ///@{
   /**
    * The sky shell's code (vtkPlanetAtmosphereMapper): vertex code for the
@@ -252,6 +272,7 @@ protected:
   bool SphericalTextureCoordinates = false;
   bool Atmosphere = false;
   bool DayNightInOneRead = false;
+  int DataLayer = NO_DATA_LAYER;
 
 private:
   vtkPlanetShaderComposer(const vtkPlanetShaderComposer&) = delete;

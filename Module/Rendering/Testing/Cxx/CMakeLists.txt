@@ -12,6 +12,7 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests property_tests
   TestPlanetAtmosphereProperties.cxx
   TestPlanetAtmosphereReference.cxx
   TestPlanetCloudShadows.cxx
+  TestPlanetDataLayer.cxx
   TestPlanetGlint.cxx
   TestPlanetLayerPacking.cxx
   TestPlanetLayerProperties.cxx

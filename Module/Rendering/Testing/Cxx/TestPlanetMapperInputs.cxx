@@ -4,7 +4,7 @@
 // - no texture coordinates (vtkSphereSource): layers ignored, one warning;
 // - 3-component texture coordinates: drawn with (u, v), the 2-component image;
 // - 1-component texture coordinates: layers ignored, one warning;
-// - point scalars with ScalarVisibility on: they multiply the day colour;
+// - point scalars with ScalarVisibility on, DATA_MULTIPLIES_DAY: they multiply the day colour;
 // - cell normals only: lit with the facet normals;
 // - triangle strips only (day and normal map): the triangles' image;
 // - a vtkMultiBlockDataSet: one error, nothing drawn.
@@ -57,9 +57,11 @@ vtkSmartPointer<vtkPolyData> SceneMesh(Scene& s)
 }
 
 /// Draws `mesh` with the scene's actor through a new planet mapper.
-vtkSmartPointer<vtkImageData> Draw(Scene& s, vtkDataObject* mesh, vtkTest::ErrorObserver* observer)
+vtkSmartPointer<vtkImageData> Draw(Scene& s, vtkDataObject* mesh, vtkTest::ErrorObserver* observer,
+                                   int dataMode = vtkPlanetMapper::DATA_BELOW_CLOUDS)
 {
   vtkNew<vtkPlanetMapper> mapper;
+  mapper->SetDataLayerMode(dataMode);
   mapper->AddObserver(vtkCommand::WarningEvent, observer);
   mapper->AddObserver(vtkCommand::ErrorEvent, observer);
   mapper->SetInputDataObject(mesh);
@@ -135,8 +137,9 @@ void OneComponentTextureCoordinates()
          "1-component texture coordinates: a warning, drawn without the layers");
 }
 
-// Scalar colours take the place of the property's diffuse colour, as in VTK,
-// and multiply the day layer, as VTK's textures modulate the colour.
+// In the DATA_MULTIPLIES_DAY mode scalar colours take the place of the
+// property's diffuse colour, as in VTK, and multiply the day layer, as VTK's
+// textures modulate the colour (TestPlanetDataLayer has the other modes).
 void ScalarColours()
 {
   Scene s(120, 120, 32);
@@ -154,7 +157,7 @@ void ScalarColours()
     colours->SetTuple3(i, 255, 128, 0);
   }
   mesh->GetPointData()->SetScalars(colours);
-  auto tinted = Draw(s, mesh, messages);
+  auto tinted = Draw(s, mesh, messages, vtkPlanetMapper::DATA_MULTIPLIES_DAY);
   const unsigned char* p = Pixel(plain, 60, 60);
   const unsigned char* t = Pixel(tinted, 60, 60);
   std::cout << "  centre without scalars " << int(p[0]) << " " << int(p[1]) << " " << int(p[2])

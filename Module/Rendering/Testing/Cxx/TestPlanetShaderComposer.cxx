@@ -367,6 +367,39 @@ int TestPlanetShaderComposer(int, char*[])
            "sky shell: the same model, back faces, its own output");
   }
 
+  // The data layer: no code without it; with it, the data colour taken out
+  // of VTK's material colours before anything reads them, and blended where
+  // the mode says.
+  {
+    vtkNew<vtkPlanetShaderComposer> c;
+    c->SetDayLayer(true);
+    c->SetCloudLayer(true);
+    c->SetLightComplexity(2);
+    c->SetNumberOfLights(1);
+    const std::string plain = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
+    Expect(!Has(plain, "planetData"), "no data layer: no data code");
+    c->SetDataLayer(vtkPlanetShaderComposer::DATA_BELOW_CLOUDS);
+    std::string impl = c->GetFragmentImplementation();
+    Expect(Has(c->GetFragmentDeclarations(), "uniform float planetDataOpacity;") &&
+        Has(c->GetFragmentDeclarations(), "vec3 planetSRGBToLinear("),
+      "data layer: its opacity and the sRGB decoding declared");
+    Expect(impl.find("vec3 planetDataColor") < impl.find("diffuseColor * planetDiffuseLight") &&
+        impl.find("planetAlbedo = mix(planetAlbedo, planetDataColor") <
+          impl.find("vec3 planetColor = planetAlbedo") &&
+        impl.find("vec3 planetColor = planetAlbedo") < impl.find("planetCloudDensity"),
+      "data below the clouds: taken first, blended into the albedo before the surface and clouds");
+    Expect(Has(c->GetKey(), "data(below clouds)"), "data below the clouds: in the key");
+    c->SetDataLayer(vtkPlanetShaderComposer::DATA_ABOVE_CLOUDS);
+    impl = c->GetFragmentImplementation();
+    Expect(!Has(impl, "planetAlbedo = mix(planetAlbedo, planetDataColor") &&
+        impl.find("planetColor = mix(planetColor,\n    planetDataColor") >
+          impl.find("mix(planetColor, planetCloudColor"),
+      "data above the clouds: blended after the clouds");
+    c->SetDataLayer(vtkPlanetShaderComposer::NO_DATA_LAYER);
+    Expect(c->GetFragmentDeclarations() + c->GetFragmentImplementation() == plain,
+      "data layer off again: the same code as before");
+  }
+
   // Section(): extraction and light index substitution.
   const char* snippet = "//@section A\nx@N@ = 1;\n//@section B\ny = 2;\n";
   Expect(vtkPlanetShaderComposer::Section(snippet, "A", 3) == "x3 = 1;\n", "Section A, light 3");
