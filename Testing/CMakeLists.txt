@@ -38,6 +38,10 @@ if (PLANETSHADING_WRAP_PYTHON)
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
             1 --offscreen --size 320x240 --output "${CMAKE_BINARY_DIR}/Testing/Temporary/python-moon.png"
             --textures "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures")
+  # NetCDF model grids (made with ncgen) drawn with the data layer.
+  add_test(NAME PlanetShading::NetCDFDataLayer
+    COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestNetCDFDataLayer.py"
+            "${CMAKE_BINARY_DIR}/Testing/Temporary/netcdf")
   # The C++ and the Python viewer draw the same pictures, value by value.
   add_test(NAME PlanetShading::ViewersAgree
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestViewersAgree.py"
@@ -59,7 +63,8 @@ if (PLANETSHADING_WRAP_PYTHON)
             --textures "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures")
   set_tests_properties(PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     PASS_REGULAR_EXPRESSION "layers: day[^\n]*\\|atmosphere")
-  set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonPackage PlanetShading::ViewersAgree PlanetShading::PythonEarth
+  set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonPackage PlanetShading::ViewersAgree PlanetShading::NetCDFDataLayer
+    PlanetShading::PythonEarth
     PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere
     PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     ENVIRONMENT "PYTHONPATH=${python_path}"
@@ -82,7 +87,7 @@ set_tests_properties(PlanetShading::SoakShort PROPERTIES FAIL_REGULAR_EXPRESSION
 
 set(display_tests PlanetShading::PlanetViewerBatch PlanetShading::SoakShort)
 if (PLANETSHADING_WRAP_PYTHON)
-  list(APPEND display_tests PlanetShading::ViewersAgree PlanetShading::PythonEarth PlanetShading::PythonViewerExample
+  list(APPEND display_tests PlanetShading::ViewersAgree PlanetShading::NetCDFDataLayer PlanetShading::PythonEarth PlanetShading::PythonViewerExample
     PlanetShading::PythonViewerIcosphere PlanetShading::PythonViewerMarsAtmosphere)
 endif ()
 set_tests_properties(${display_tests} PROPERTIES FIXTURES_REQUIRED PlanetShadingDisplay)

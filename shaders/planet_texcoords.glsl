@@ -1,6 +1,9 @@
 //@section FSMesh
   // Texture coordinates: the mesh's.
   vec2 planetTexCoord = tcoordVCVSOutput;
+//@section FSDecShifted
+// The map's u at the model's +x (vtkPlanetMapper::SetSphericalLongitudeAtX).
+uniform float planetUAtX;
 //@section FSSpherical
   // Texture coordinates from the surface direction in model space,
   // equirectangular as on vtkTexturedSphereSource: u = longitude from +x
@@ -14,5 +17,15 @@
   float planetUCentred = length(planetDirMC.xy) > 0.0 ?
     atan(planetDirMC.y, planetDirMC.x) * 0.15915494 : 0.0;
   float planetUWrapped = fract(planetUCentred);
+  vec2 planetTexCoord = vec2(fwidth(planetUWrapped) > 0.5 ? planetUCentred : planetUWrapped,
+    0.5 + asin(clamp(planetDirMC.z, -1.0, 1.0)) * 0.31830989);
+//@section FSSphericalShifted
+  // As FSSpherical, with the map's u turned by planetUAtX: the first form cut
+  // where u is whole, the second half a turn away from it.
+  vec3 planetDirMC = normalize(planetPositionMC);
+  float planetU = (length(planetDirMC.xy) > 0.0 ?
+    atan(planetDirMC.y, planetDirMC.x) * 0.15915494 : 0.0) + planetUAtX;
+  float planetUWrapped = fract(planetU);
+  float planetUCentred = fract(planetU + 0.5) - 0.5;
   vec2 planetTexCoord = vec2(fwidth(planetUWrapped) > 0.5 ? planetUCentred : planetUWrapped,
     0.5 + asin(clamp(planetDirMC.z, -1.0, 1.0)) * 0.31830989);

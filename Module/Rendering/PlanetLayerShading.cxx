@@ -467,6 +467,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
   c->SetShadowDensityMap(this->ShadowMap != nullptr);
   c->SetShadowDensityInNightAlpha(this->PackedNight != nullptr);
   c->SetSphericalTextureCoordinates(spherical);
+  c->SetShiftedLongitude(settings->GetSphericalLongitudeAtX() != -180.0);
   c->SetAtmosphere(settings->GetAtmosphere() != nullptr);
   c->SetDayNightInOneRead(this->DayNightArray);
   const int mode = settings->GetDataLayerMode();
@@ -807,6 +808,11 @@ void LayerShading::SetUniforms(vtkShaderProgram* program, vtkPlanetMapper* setti
   if (program->IsUniformUsed("planetDayNight"))
   {
     program->SetUniformi("planetDayNight", this->DayNightUnit);
+  }
+  if (program->IsUniformUsed("planetUAtX"))
+  {
+    program->SetUniformf("planetUAtX",
+      static_cast<float>((settings->GetSphericalLongitudeAtX() + 180.0) / 360.0));
   }
   if (program->IsUniformUsed("planetDataOpacity"))
   {

@@ -15,6 +15,7 @@
 #include "vtkTexture.h"
 
 #include <algorithm>
+#include <cmath>
 
 vtkStandardNewMacro(vtkPlanetMapper);
 
@@ -151,6 +152,11 @@ void vtkPlanetMapper::SetGlintPower(double power)
 void vtkPlanetMapper::SetGlintFromDayAlpha(bool fromAlpha)
 {
   this->GlintFromDayAlpha = fromAlpha;
+}
+
+void vtkPlanetMapper::SetSphericalLongitudeAtX(double longitude)
+{
+  this->SphericalLongitudeAtX = std::isfinite(longitude) ? longitude : -180.0;
 }
 
 void vtkPlanetMapper::SetSphericalTextureCoordinates(bool spherical)
@@ -419,6 +425,7 @@ void vtkPlanetMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "SphericalTextureCoordinates: " << (this->SphericalTextureCoordinates ? "On" : "Off")
      << "\n";
+  os << indent << "SphericalLongitudeAtX: " << this->SphericalLongitudeAtX << "\n";
   os << indent << "CloudShadowStrength: " << this->CloudShadowStrength << "\n";
   os << indent << "CloudHeight: " << this->CloudHeight << "\n";
   os << indent << "PlanetRadius: " << this->PlanetRadius << "\n";

@@ -200,6 +200,20 @@ public:
 
   ///@{
   /**
+   * With spherical texture coordinates: the map longitude, in degrees, that
+   * lies along the model's +x (default -180, as vtkTexturedSphereSource puts
+   * a map's left edge there). Meshes in geographic coordinates, as VTK's
+   * NetCDF readers make them with SphericalCoordinates on (longitude 0 along
+   * +x, 90 E along +y), take 0, so that the texture layers lie under their
+   * data. For a map whose left edge is not 180 W, add that edge's longitude
+   * plus 180. Only the default puts no code of its own in the shader.
+   */
+  void SetSphericalLongitudeAtX(double longitude);
+  double GetSphericalLongitudeAtX() const { return this->SphericalLongitudeAtX; }
+  ///@}
+
+  ///@{
+  /**
    * Cloud shadows: how much a cloud of density 1 darkens the sunlit surface
    * under it, 0 to 1 (default 0: off, no shadow code in the shader). The
    * shadow falls where the ray from the surface point towards each light
@@ -436,6 +450,7 @@ protected:
   double GlintPower = 120.0;
   bool GlintFromDayAlpha = false;
   bool SphericalTextureCoordinates = false;
+  double SphericalLongitudeAtX = -180.0;
   double CloudShadowStrength = 0.0;
   double CloudHeight = 7.0;
   double PlanetRadius = 6371.0;

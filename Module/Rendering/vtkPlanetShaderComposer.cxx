@@ -187,6 +187,10 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   {
     code += Section(planet_model_position, "FSDec");
   }
+  if (this->SphericalTextureCoordinates && this->ShiftedLongitude && this->ReadsTextures())
+  {
+    code += Section(planet_texcoords, "FSDecShifted");
+  }
   if (this->UsesPhotometry())
   {
     code += Section(planet_photometry, "FSDec");
@@ -236,7 +240,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   }
   if (this->ReadsTextures())
   {
-    code += Section(planet_texcoords, this->SphericalTextureCoordinates ? "FSSpherical" : "FSMesh");
+    code += Section(planet_texcoords,
+                    !this->SphericalTextureCoordinates ? "FSMesh"
+                      : this->ShiftedLongitude         ? "FSSphericalShifted"
+                                                       : "FSSpherical");
   }
   code += Section(planet_lighting, this->LightsInCode() ? "FSNormal" : "FSNoNormal") +
     Section(planet_lighting, this->LightsInCode() ? "FSEye" : "FSNoEye") +
@@ -397,7 +404,7 @@ std::string vtkPlanetShaderComposer::GetKey() const
   }
   if (this->SphericalTextureCoordinates && this->ReadsTextures())
   {
-    key << "|spherical uv";
+    key << (this->ShiftedLongitude ? "|spherical uv(turned)" : "|spherical uv");
   }
   if (this->UsesAtmosphere())
   {

@@ -131,6 +131,10 @@ public:
   vtkSetMacro(SphericalTextureCoordinates, bool);
   vtkGetMacro(SphericalTextureCoordinates, bool);
   vtkBooleanMacro(SphericalTextureCoordinates, bool);
+  /// The spherical u turned by the uniform planetUAtX (default off: u = 0 at +x, no uniform).
+  vtkSetMacro(ShiftedLongitude, bool);
+  vtkGetMacro(ShiftedLongitude, bool);
+  vtkBooleanMacro(ShiftedLongitude, bool);
   ///@}
 
   ///@{
@@ -273,6 +277,7 @@ protected:
   bool Atmosphere = false;
   bool DayNightInOneRead = false;
   int DataLayer = NO_DATA_LAYER;
+  bool ShiftedLongitude = false;
 
 private:
   vtkPlanetShaderComposer(const vtkPlanetShaderComposer&) = delete;
