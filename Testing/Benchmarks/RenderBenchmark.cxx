@@ -6,6 +6,7 @@
 //
 // Usage: RenderBenchmark TEXTURE_DIR [--quick]
 #include "PlanetBenchmark.h"
+#include "vtkIcosphereSource.h"
 #include "vtkPlanetMapper.h"
 #include "vtkTangentSpaceFilter.h"
 
@@ -16,10 +17,13 @@
 #include "vtkImageExtractComponents.h"
 #include "vtkImageReader2.h"
 #include "vtkImageReader2Factory.h"
+#include "vtkFloatArray.h"
 #include "vtkLight.h"
+#include "vtkLookupTable.h"
 #include "vtkNew.h"
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -92,6 +96,36 @@ vtkSmartPointer<vtkPolyData> Sphere(int theta, int phi)
   auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->ShallowCopy(frames->GetOutput());
   return pd;
+}
+
+/// A field on the mesh's points, named "data" and not the active scalars
+/// (so only the variants that select it colour by it): a smooth function of
+/// the position with NaN in a polar cap, as a model field over land would be.
+void AddDataField(vtkPolyData* mesh)
+{
+  vtkNew<vtkFloatArray> data;
+  data->SetName("data");
+  data->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    const double* p = mesh->GetPoint(i);
+    data->SetValue(i, p[2] > 0.9 ? std::nanf("") : static_cast<float>(0.5 + 0.4 * p[0] * p[1] - 0.3 * p[2]));
+  }
+  mesh->GetPointData()->AddArray(data);
+}
+
+/// Colours `mapper` by the "data" field through a 256-colour table.
+void ColourByData(vtkMapper* mapper, bool interpolateBeforeMapping)
+{
+  vtkNew<vtkLookupTable> table;
+  table->SetNumberOfTableValues(256);
+  table->SetHueRange(0.66, 0.0);
+  table->Build();
+  mapper->SetLookupTable(table);
+  mapper->SetScalarRange(0.0, 1.0);
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("data");
+  mapper->SetInterpolateScalarsBeforeMapping(interpolateBeforeMapping);
 }
 
 /// One window per run (X servers limit how many GLX windows come and go);
@@ -208,6 +242,7 @@ int main(int argc, char* argv[])
   const int frames = quick ? 5 : 40;
   const int theta = 512, phi = 256;
   auto mesh = Sphere(theta, phi);
+  AddDataField(mesh);
   auto day = ReadTexture(dir, "earth_day.jpg", true);
   auto night = ReadTexture(dir, "earth_night.jpg", true);
   auto clouds = ReadTexture(dir, "earth_clouds.jpg", true);
@@ -307,6 +342,13 @@ int main(int argc, char* argv[])
   const Options lunarLambert = [](vtkPlanetMapper* m) { m->SetPhotometryToLunarLambert(); };
   const Options sphericalUV = [](vtkPlanetMapper* m) { m->SetSphericalTextureCoordinates(true); };
   const Options unpacked = [](vtkPlanetMapper* m) { m->SetPackLayers(false); };
+  const Options dataBelow = [](vtkPlanetMapper* m) { ColourByData(m, false); };
+  const Options dataInterpolated = [](vtkPlanetMapper* m) { ColourByData(m, true); };
+  const Options dataAbove = [](vtkPlanetMapper* m)
+  {
+    ColourByData(m, false);
+    m->SetDataLayerMode(vtkPlanetMapper::DATA_ABOVE_CLOUDS);
+  };
   const std::vector<Variant> variants = {
     { "stock vtkOpenGLPolyDataMapper, 1 texture",
       [&](vtkActor* a)
@@ -355,6 +397,10 @@ int main(int argc, char* argv[])
       "3 reads)",
       withAmbient(Options()) },
     { "full Earth + cloud shadows, a faint ambient term", withAmbient(shadows) },
+    { "full Earth + data layer (point field through a lookup table, below the clouds)",
+      planet(earth, true, dataBelow) },
+    { "full Earth + data layer, interpolated before mapping", planet(earth, true, dataInterpolated) },
+    { "full Earth + data layer above the clouds", planet(earth, true, dataAbove) },
   };
   enum
   {
@@ -379,7 +425,10 @@ int main(int argc, char* argv[])
     LIT_SIDE,
     LIT_SIDE_SHADOWS,
     EARTH_AMBIENT,
-    EARTH_AMBIENT_SHADOWS
+    EARTH_AMBIENT_SHADOWS,
+    EARTH_DATA,
+    EARTH_DATA_INTERPOLATED,
+    EARTH_DATA_ABOVE
   };
 
   std::printf(
@@ -500,6 +549,83 @@ int main(int argc, char* argv[])
         EARTH_GLINT_MASK_UNPACKED, EARTH_UNPACKED, "");
   ratio("Lunar-Lambert / full Earth (Lambert)", EARTH_LUNAR_LAMBERT, EARTH, "<= 1.1");
   ratio("spherical texture coordinates / full Earth (mesh uv)", EARTH_SPHERICAL_UV, EARTH, "");
+  ratio("data layer, below the clouds / full Earth", EARTH_DATA, EARTH, "<= 1.1");
+  ratio("data layer, interpolated before mapping / full Earth", EARTH_DATA_INTERPOLATED, EARTH,
+        "<= 1.1");
+  ratio("data layer, above the clouds / full Earth", EARTH_DATA_ABOVE, EARTH, "<= 1.1");
+
+  // A model grid of the MPAS 30-km mesh's size: an icosphere of 655,362
+  // points (subdivision 8; MPAS's cells are the Voronoi cells around them)
+  // coloured by a field, as ParaView's Surface representation draws it (VTK's
+  // mapper, lit by a light) and with the planet look (the full Earth's layers
+  // by spherical texture coordinates and the data layer), interleaved.
+  vtkNew<vtkIcosphereSource> grid;
+  grid->SetSubdivisions(8);
+  grid->Update();
+  auto model = vtkSmartPointer<vtkPolyData>::New();
+  model->ShallowCopy(grid->GetOutput());
+  AddDataField(model);
+  std::vector<vtkSmartPointer<vtkActor>> gridActors;
+  const char* gridNames[2] = { "stock vtkOpenGLPolyDataMapper coloured by the field (Surface)",
+                               "vtkPlanetMapper: full Earth by spherical uv + data layer" };
+  for (int k = 0; k < 2; ++k)
+  {
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->GetProperty()->SetAmbient(0.0);
+    actor->GetProperty()->SetDiffuse(1.0);
+    actor->GetProperty()->SetSpecular(0.1);
+    vtkSmartPointer<vtkMapper> mapper;
+    if (k == 0)
+    {
+      mapper = vtkSmartPointer<vtkOpenGLPolyDataMapper>::New();
+      ColourByData(mapper, false);
+    }
+    else
+    {
+      mapper = planet(earth, true, [](vtkPlanetMapper* m)
+        {
+          m->SetSphericalTextureCoordinates(true);
+          ColourByData(m, false);
+        })(actor);
+    }
+    mapper->SetInputDataObject(model);
+    actor->SetMapper(mapper);
+    actor->VisibilityOff();
+    scene.Renderer->AddActor(actor);
+    gridActors.push_back(actor);
+  }
+  for (auto& a : actors)
+  {
+    a->VisibilityOff();
+  }
+  auto showGrid = [&](std::size_t k)
+  {
+    for (std::size_t j = 0; j < gridActors.size(); ++j)
+    {
+      gridActors[j]->SetVisibility(j == k);
+    }
+    gridActors[k]->RotateZ(0.5);
+  };
+  std::printf("\nModel grid: vtkIcosphereSource subdivision 8, %lld points, %lld triangles, a "
+              "point field\n\n| variant | size | median frame ms | / Surface |\n|---|---|---|---|\n",
+              static_cast<long long>(model->GetNumberOfPoints()),
+              static_cast<long long>(model->GetNumberOfPolys()));
+  for (int s = 0; s < 2; ++s)
+  {
+    scene.Window->SetSize(sizes[s][0], sizes[s][1]);
+    const auto t = planet_benchmark::TimeInterleaved(scene.Window, gridActors.size(), showGrid,
+                                                     quick ? 3 : 20);
+    for (std::size_t k = 0; k < gridActors.size(); ++k)
+    {
+      std::printf("| %s | %dx%d | %.2f | %.2f |\n", gridNames[k], sizes[s][0], sizes[s][1],
+                  t.MedianMs[k], t.MedianMs[k] / t.MedianMs[0]);
+    }
+    std::fflush(stdout);
+  }
+  for (auto& a : gridActors)
+  {
+    scene.Renderer->RemoveActor(a);
+  }
 
   // Error against run time: the normal map carries the detail, so how coarse
   // can the sphere be? Reference: 2048x1024.
