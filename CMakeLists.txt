@@ -15,7 +15,8 @@ find_package(MPI COMPONENTS C REQUIRED)
 # Always name components: without them Debian's VTK config asks for Qt.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-  FiltersCore FiltersSources FiltersGeneral FiltersModeling FiltersParallel FiltersTexture ImagingCore IOImage IOXML
+  FiltersCore FiltersSources FiltersGeneral FiltersGeometry FiltersModeling FiltersParallel FiltersTexture
+  ImagingCore IOImage IONetCDF IOXML
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
   CommonSystem
   TestingCore TestingRendering)

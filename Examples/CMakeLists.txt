@@ -1,10 +1,10 @@
 # PlanetViewer: the program a user runs first (interactive, or batch to PNG).
 add_executable(PlanetViewer PlanetViewer.cxx
-  Viewer/ViewerKeys.cxx Viewer/ViewerOptions.cxx Viewer/ViewerScene.cxx Viewer/ViewerTextures.cxx)
+  Viewer/ViewerData.cxx Viewer/ViewerKeys.cxx Viewer/ViewerOptions.cxx Viewer/ViewerScene.cxx Viewer/ViewerTextures.cxx)
 target_link_libraries(PlanetViewer PRIVATE
   PlanetShading::Rendering
-  VTK::FiltersSources VTK::IOImage VTK::InteractionStyle VTK::RenderingAnnotation
-  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::CommonSystem VTK::ImagingCore)
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::IOImage
+  VTK::IONetCDF VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::CommonSystem VTK::ImagingCore)
 # The bundled textures: the source tree when run from the build tree; an
 # installed viewer finds <prefix>/share/PlanetShading/textures.
 set_source_files_properties(Viewer/ViewerOptions.cxx PROPERTIES COMPILE_DEFINITIONS

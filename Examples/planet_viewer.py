@@ -9,10 +9,15 @@
                      [--atmosphere on|off] [--exposure E]
                      [--night-gain G] [--textures DIR] [--resolution N]
                      [--mesh uv|sphere|ico]
+                     [--data FILE.nc --array NAME [--range LO,HI]
+                      [--colormap cool-warm|rainbow|grey] [--opacity A]
+                      [--data-layer below|above|multiply]]
 
 0 the Earth with all four layers, 1 the Moon normal-mapped, 2 Mars
 normal-mapped (relief derived from its albedo); the Earth and Mars with their
-atmospheres (sky shell and aerial perspective) unless --atmosphere off. Run it with Debian's
+atmospheres (sky shell and aerial perspective) unless --atmosphere off; with
+--data, a field of a NetCDF (CF) file as the data layer on the model's own
+grid, with a scalar bar. Run it with Debian's
 /usr/bin/python3 and PYTHONPATH pointing at the built or installed
 `planetshading` package, e.g.
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/planet_viewer.py 1
@@ -25,7 +30,15 @@ import sys
 from planetshading import (vtkHeightMapToNormalMap, vtkIcosphereSource, vtkPlanetAtmosphere,
                            vtkPlanetAtmosphereMapper, vtkPlanetMapper, vtkSunEphemeris,
                            vtkTangentSpaceFilter)
+from vtkmodules.vtkCommonCore import vtkCommand, vtkLookupTable
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
+from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkTexturedSphereSource
+from vtkmodules.vtkIONetCDF import vtkNetCDFCFReader
+from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
+from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
 from vtkmodules.vtkImagingCore import (vtkImageAppendComponents, vtkImageExtractComponents,
                                        vtkImageResize)
 from vtkmodules.vtkIOImage import vtkImageReader2Factory, vtkPNGWriter
@@ -36,6 +49,7 @@ import vtkmodules.vtkInteractionStyle  # noqa: F401  (trackball camera)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL implementation)
 
 PHOTOMETRY = ("lambert", "lunar-lambert", "lommel-seeliger")
+DATA_LAYERS = ("below", "above", "multiply")  # vtkPlanetMapper's order
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_TEXTURES = os.path.join(HERE, "..", "Testing", "Data", "Textures")
 
@@ -76,6 +90,12 @@ def parse(argv):
     p.add_argument("--mesh", choices=("uv", "sphere", "ico"), default="uv",
                    help="the uv sphere with frames, or vtkSphereSource / vtkIcosphereSource "
                         "drawn with spherical texture coordinates per fragment")
+    p.add_argument("--data", help="a NetCDF (CF) file whose field is drawn as the data layer")
+    p.add_argument("--array", help="the field's name in --data")
+    p.add_argument("--range", type=lambda t: numbers(t, (2,)), help="LO,HI of the colour map")
+    p.add_argument("--colormap", choices=("cool-warm", "rainbow", "grey"), default="cool-warm")
+    p.add_argument("--opacity", type=float, default=1.0, help="the data layer's opacity, 0 to 1")
+    p.add_argument("--data-layer", choices=DATA_LAYERS, default="below")
     args = p.parse_args(argv)
     if args.offscreen and not args.output:
         p.error("--offscreen needs --output FILE.png")
@@ -91,6 +111,14 @@ def parse(argv):
         p.error("--exposure expects a factor above 0 and up to 1000")
     if not 0.0 <= args.cloud_height <= 1000.0:
         p.error("--cloud-height expects kilometres from 0 to 1000")
+    if bool(args.data) != bool(args.array):
+        p.error("--array needs --data FILE.nc" if args.array else "--data needs --array NAME")
+    if args.data and not os.path.isfile(args.data):
+        p.error("--data: no file '%s'" % args.data)
+    if args.range and not args.range[0] < args.range[1]:
+        p.error("--range expects LO,HI with LO < HI")
+    if not 0.0 <= args.opacity <= 1.0:
+        p.error("--opacity expects a value from 0 to 1")
     if args.utc:
         clock = vtkSunEphemeris()
         clock.AddObserver("ErrorEvent", lambda caller, event: None)  # said below
@@ -136,6 +164,74 @@ def texture(image):
     return t
 
 
+def colour_map(name, lo, hi):
+    """Moreland's cool-warm diverging map, VTK's rainbow, or grey, over [lo, hi]."""
+    if name == "cool-warm":
+        ctf = vtkColorTransferFunction()
+        ctf.SetColorSpaceToDiverging()
+        ctf.AddRGBPoint(lo, 0.230, 0.299, 0.754)
+        ctf.AddRGBPoint(hi, 0.706, 0.016, 0.150)
+        return ctf
+    table = vtkLookupTable()
+    table.SetNumberOfTableValues(256)
+    if name == "grey":
+        table.SetHueRange(0.0, 0.0)
+        table.SetSaturationRange(0.0, 0.0)
+        table.SetValueRange(0.0, 1.0)
+    else:
+        table.SetHueRange(0.667, 0.0)
+    table.Build()
+    table.SetRange(lo, hi)
+    return table
+
+
+def read_field(args):
+    """The field of --data as the planet's mesh: the reader's sphere turned to
+    the viewer's frame (180 W along +x) and scaled to radius 1; with its colours."""
+    reader = vtkNetCDFCFReader()
+    errors = []
+    reader.AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    reader.GetExecutive().AddObserver(vtkCommand.ErrorEvent, lambda o, e: errors.append(e))
+    reader.SetFileName(args.data)
+    reader.SphericalCoordinatesOn()
+    reader.SetReplaceFillValueWithNan(True)
+    reader.UpdateInformation()
+    for i in range(reader.GetNumberOfVariableArrays()):
+        reader.SetVariableArrayStatus(reader.GetVariableArrayName(i), 1)
+    reader.Update()
+    grid = reader.GetOutputDataObject(0)
+    if errors or grid is None or grid.GetNumberOfCells() == 0:
+        sys.exit("planet_viewer.py: cannot read the NetCDF file %s" % args.data)
+    values, cells = grid.GetCellData().GetArray(args.array), True
+    if values is None:
+        values, cells = grid.GetPointData().GetArray(args.array), False
+    if values is None:
+        names = [grid.GetCellData().GetArrayName(i) for i in range(grid.GetCellData().GetNumberOfArrays())]
+        names += [grid.GetPointData().GetArrayName(i) for i in range(grid.GetPointData().GetNumberOfArrays())]
+        sys.exit("planet_viewer.py: --array: no array '%s' in %s (it has: %s)"
+                 % (args.array, args.data, ", ".join(names) or "none"))
+    lo, hi = args.range if args.range else values.GetRange()
+    hi = hi if lo < hi else lo + 1.0
+    surface = vtkGeometryFilter()
+    surface.SetInputConnection(reader.GetOutputPort())
+    surface.Update()
+    bounds = surface.GetOutput().GetBounds()
+    radius = 0.5 * (bounds[1] - bounds[0])
+    normals = vtkPolyDataNormals()
+    normals.SetInputConnection(surface.GetOutputPort())
+    normals.SplittingOff()
+    turn = vtkTransform()
+    turn.RotateZ(180.0)
+    turn.Scale(1.0 / radius, 1.0 / radius, 1.0 / radius)
+    frame = vtkTransformFilter()
+    frame.SetTransform(turn)
+    frame.SetInputConnection(normals.GetOutputPort())
+    frame.Update()
+    print("data: %s (%s, %d values, %g to %g)"
+          % (args.array, "cells" if cells else "points", values.GetNumberOfTuples(), lo, hi))
+    return frame, cells, (lo, hi), colour_map(args.colormap, lo, hi), reader
+
+
 def geo_direction(lon, lat, rotation):
     lon, lat = math.radians(lon + 180.0 + rotation), math.radians(lat)
     return (math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat))
@@ -162,6 +258,24 @@ def build(args):
             sphere.SetSubdivisions(max(1, min(8, levels)))
         mapper.SetInputConnection(sphere.GetOutputPort())
         mapper.SetSphericalTextureCoordinates(True)
+    field = None
+    if args.data:  # the model's grid is the planet's mesh, without uv
+        field = read_field(args)
+        frame, cells, value_range, colours, _ = field
+        mapper.SetInputConnection(frame.GetOutputPort())
+        mapper.SetSphericalTextureCoordinates(True)
+        mapper.SetLookupTable(colours)
+        mapper.UseLookupTableScalarRangeOff()
+        mapper.SetScalarRange(*value_range)
+        if cells:
+            mapper.SetScalarModeToUseCellFieldData()
+        else:
+            mapper.SetScalarModeToUsePointFieldData()
+        mapper.SelectColorArray(args.array)
+        mapper.SetDataOpacity(args.opacity)
+        mapper.SetDataLayerMode(DATA_LAYERS.index(args.data_layer))
+    else:
+        mapper.ScalarVisibilityOff()  # the meshes' own arrays are no data layer
     mapper.SetNightLightGain(args.night_gain)
     # the Moon and Mars are not Lambertian: their full disc is bright to the limb
     model = args.photometry or ("lambert" if args.body == 0 else "lunar-lambert")
@@ -232,6 +346,18 @@ def build(args):
         renderer.AddActor(sky)
     renderer.AddLight(sun)
     renderer.SetBackground(0, 0, 0)
+    if field:
+        bar = vtkScalarBarActor()  # as PlanetViewer's
+        bar.SetLookupTable(field[3])
+        bar.SetTitle(args.array)
+        bar.SetNumberOfLabels(5)
+        bar.SetMaximumWidthInPixels(90)
+        bar.SetPosition(0.88, 0.1)
+        bar.SetWidth(0.1)
+        bar.SetHeight(0.8)
+        bar.GetTitleTextProperty().SetFontSize(14)
+        bar.GetLabelTextProperty().SetFontSize(12)
+        renderer.AddViewProp(bar)
     distance = args.camera[2] if len(args.camera) == 3 else 4.4
     x, y, z = geo_direction(args.camera[0], args.camera[1], args.rotation)
     camera = renderer.GetActiveCamera()
@@ -245,7 +371,7 @@ def build(args):
     window.SetSize(*args.size)
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
-    return window, mapper, (frames, sphere, layers, air)
+    return window, mapper, (frames, sphere, layers, air, field)
 
 
 def write_png(window, path):

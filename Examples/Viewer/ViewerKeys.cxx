@@ -75,6 +75,9 @@ void ViewerStyle::OnChar()
     case 'g':
       Target->ToggleGlint();
       break;
+    case 'd':
+      Target->ToggleData();
+      break;
     case 'o':
       Target->Reset();
       break;
@@ -117,6 +120,10 @@ void Viewer::UpdateLegend()
   if (HasAtmosphere)
   {
     s << "\na  atmosphere" << (Mapper->GetAtmosphere() ? "  on" : "  off");
+  }
+  if (Data)
+  {
+    s << "\nd  data: " << Data->Describe() << (Mapper->GetScalarVisibility() ? "  on" : "  off");
   }
   if (Layers[vtkPlanetMapper::CLOUDS])
   {

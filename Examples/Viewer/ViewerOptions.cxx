@@ -34,6 +34,9 @@ void Usage(std::ostream& os)
         "                    [--atmosphere on|off] [--exposure E]\n"
         "                    [--night-gain G] [--textures DIR] [--resolution N]\n"
         "                    [--mesh uv|sphere|ico]\n"
+        "                    [--data FILE.nc --array NAME [--range LO,HI]\n"
+        "                     [--colormap cool-warm|rainbow|grey] [--opacity A]\n"
+        "                     [--data-layer below|above|multiply]]\n"
         "  0 Earth with day, night lights, clouds and cloud mask (default)\n"
         "  1 Moon, normal-mapped    2 Mars, normal-mapped (relief derived from albedo)\n";
 }
@@ -196,6 +199,56 @@ void ApplyOption(Options& o, const std::string& a, const std::string& value)
       throw std::runtime_error("--exposure expects a factor above 0 and up to 1000");
     }
   }
+  else if (a == "--data")
+  {
+    o.DataFile = value;
+    if (!vtksys::SystemTools::FileExists(o.DataFile, true))
+    {
+      throw std::runtime_error("--data: no file '" + o.DataFile + "'");
+    }
+  }
+  else if (a == "--array")
+  {
+    o.DataArray = value;
+  }
+  else if (a == "--range")
+  {
+    const auto v = Numbers(value, ',', "--range");
+    if (v.size() != 2 || !(v[0] < v[1]))
+    {
+      throw std::runtime_error("--range expects LO,HI with LO < HI");
+    }
+    o.HasDataRange = true;
+    o.DataRange[0] = v[0];
+    o.DataRange[1] = v[1];
+  }
+  else if (a == "--colormap")
+  {
+    o.Colormap = value;
+    if (o.Colormap != "cool-warm" && o.Colormap != "rainbow" && o.Colormap != "grey")
+    {
+      throw std::runtime_error("--colormap expects cool-warm, rainbow or grey, got '" + o.Colormap +
+                               "'");
+    }
+  }
+  else if (a == "--opacity")
+  {
+    o.DataOpacity = Numbers(value, ',', "--opacity").at(0);
+    if (o.DataOpacity < 0 || o.DataOpacity > 1)
+    {
+      throw std::runtime_error("--opacity expects a value from 0 to 1");
+    }
+  }
+  else if (a == "--data-layer")
+  {
+    const std::string mode = value;
+    const char* modes[] = { "below", "above", "multiply" }; // vtkPlanetMapper's order
+    o.DataLayer = static_cast<int>(std::find(modes, modes + 3, mode) - modes);
+    if (o.DataLayer == 3)
+    {
+      throw std::runtime_error("--data-layer expects below, above or multiply, got '" + mode + "'");
+    }
+  }
   else if (a == "--mesh")
   {
     o.Mesh = value;
@@ -261,7 +314,8 @@ Options Parse(int argc, char* argv[])
   for (const char* option :
        { "--output", "--size", "--camera", "--look-at", "--view-angle", "--sun", "--utc",
          "--photometry", "--cloud-shadows", "--cloud-height", "--atmosphere", "--exposure",
-         "--mesh", "--rotation", "--night-gain", "--textures", "--resolution" })
+         "--mesh", "--rotation", "--night-gain", "--textures", "--resolution", "--data", "--array",
+         "--range", "--colormap", "--opacity", "--data-layer" })
   {
     args.AddCallback(option, vtksys::CommandLineArguments::SPACE_ARGUMENT, OptionCallback, &o,
                      "see --help");
@@ -301,6 +355,11 @@ Options Parse(int argc, char* argv[])
         ".png")
   {
     throw std::runtime_error("--output must name a .png file");
+  }
+  if (o.DataFile.empty() != o.DataArray.empty())
+  {
+    throw std::runtime_error(o.DataFile.empty() ? "--array needs --data FILE.nc"
+                                                : "--data needs --array NAME");
   }
   if (o.Textures.empty())
   {

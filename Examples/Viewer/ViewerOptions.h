@@ -34,6 +34,13 @@ struct Options
   std::string Textures;
   int Resolution = 256;
   std::string Mesh = "uv";
+  // A field of a NetCDF file drawn as the data layer (empty: none).
+  std::string DataFile, DataArray;
+  bool HasDataRange = false;
+  double DataRange[2] = { 0, 1 };
+  std::string Colormap = "cool-warm";
+  double DataOpacity = 1.0;
+  int DataLayer = 0; // vtkPlanetMapper::DATA_BELOW_CLOUDS
 };
 
 /// The short usage text.

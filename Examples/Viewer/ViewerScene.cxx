@@ -38,6 +38,17 @@ Viewer::Viewer(const Options& o)
   Sphere->SetPhiResolution(o.Resolution);
   Frames->SetInputConnection(Sphere->GetOutputPort());
   ConnectMesh(o);
+  if (!o.DataFile.empty())
+  {
+    Data.reset(new ViewerData(o));
+    Data->ApplyTo(Mapper); // the model grid is the planet's mesh
+    Renderer->AddViewProp(Data->GetScalarBar());
+    std::cout << "data: " << Data->Describe() << "\n";
+  }
+  else
+  {
+    Mapper->ScalarVisibilityOff(); // the meshes' own arrays are no data layer
+  }
   Mapper->SetNightLightGain(o.NightGain);
   Mapper->SetCloudHeight(o.CloudHeight);
   Mapper->SetPlanetRadius(6371.0);
@@ -106,6 +117,17 @@ void Viewer::ToggleAtmosphere()
   if (HasAtmosphere)
   {
     SetAtmosphere(Mapper->GetAtmosphere() == nullptr);
+    UpdateLegend();
+  }
+}
+
+//------------------------------------------------------------------------------
+void Viewer::ToggleData()
+{
+  if (Data)
+  {
+    Mapper->SetScalarVisibility(!Mapper->GetScalarVisibility());
+    Data->GetScalarBar()->SetVisibility(Mapper->GetScalarVisibility());
     UpdateLegend();
   }
 }

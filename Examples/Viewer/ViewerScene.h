@@ -4,6 +4,7 @@
 #ifndef ViewerScene_h
 #define ViewerScene_h
 
+#include "ViewerData.h"
 #include "ViewerOptions.h"
 
 #include "vtkActor.h"
@@ -23,6 +24,7 @@
 #include "vtkTexture.h"
 #include "vtkTexturedSphereSource.h"
 
+#include <memory>
 #include <string>
 
 namespace planetviewer
@@ -43,6 +45,9 @@ public:
   void SetAtmosphere(bool on);
 
   void ToggleAtmosphere();
+
+  /// With --data: the data layer and its scalar bar on or off.
+  void ToggleData();
 
   /// The uv sphere with frames, or a mesh without texture coordinates drawn
   /// with spherical ones (and the normal map on the sphere's own frame).
@@ -88,6 +93,7 @@ public:
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkCornerAnnotation> Legend;
+  std::unique_ptr<ViewerData> Data; // --data: the field and its scalar bar
   vtkNew<vtkPlanetAtmosphere> Air;
   vtkNew<vtkPlanetAtmosphereMapper> SkyMapper;
   vtkNew<vtkActor> Sky;

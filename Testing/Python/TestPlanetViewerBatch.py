@@ -133,6 +133,29 @@ with open(os.path.join(broken, "mars_color.jpg"), "wb") as f:
 cases.append((["0", "--textures", broken, "--offscreen", "--output", bad_out], "earth_day.jpg"))
 cases.append((["1", "--textures", broken, "--offscreen", "--output", bad_out], "missing texture"))
 cases.append((["2", "--textures", broken, "--offscreen", "--output", bad_out], "not a PNG or JPEG image"))
+# The data layer's options: a file that is not there, an array without a
+# file, a file that is not NetCDF, an array the file does not have.
+not_netcdf = os.path.join(temp, "not-netcdf.nc")
+with open(not_netcdf, "w") as f:
+    f.write("this is not a NetCDF file\n")
+cases.append((["--data", os.path.join(temp, "none.nc"), "--array", "sst", "--offscreen", "--output", bad_out],
+              "--data: no file"))
+cases.append((["--array", "sst", "--offscreen", "--output", bad_out], "--array needs --data"))
+cases.append((["--data", not_netcdf, "--array", "sst", "--offscreen", "--output", bad_out],
+              "cannot read the NetCDF file " + not_netcdf))
+cases.append((["--opacity", "2", "--offscreen", "--output", bad_out], "--opacity expects"))
+cases.append((["--data-layer", "sideways", "--offscreen", "--output", bad_out], "--data-layer expects"))
+cdl = os.path.join(temp, "tiny.cdl")
+with open(cdl, "w") as f:
+    f.write("netcdf tiny {\ndimensions: lat = 2 ; lon = 4 ;\nvariables:\n"
+            "  double lat(lat) ; lat:units = \"degrees_north\" ;\n"
+            "  double lon(lon) ; lon:units = \"degrees_east\" ;\n"
+            "  float t(lat, lon) ;\ndata:\n  lat = -45, 45 ;\n  lon = 45, 135, 225, 315 ;\n"
+            "  t = 1, 2, 3, 4, 5, 6, 7, 8 ;\n}\n")
+tiny = os.path.join(temp, "tiny.nc")
+subprocess.run(["ncgen", "-o", tiny, cdl], check=True)
+cases.append((["--data", tiny, "--array", "sst", "--offscreen", "--output", bad_out],
+              "no array 'sst' in " + tiny + " (it has: t)"))
 for args, message in cases:
     if os.path.exists(bad_out):
         os.remove(bad_out)

@@ -27,6 +27,33 @@ CASES = [
 ]
 
 
+def sample_field():
+    """A small CF field (10-degree cells, fill values in a box) made with ncgen."""
+    lats = [-85.0 + 10.0 * j for j in range(18)]
+    lons = [5.0 + 10.0 * i for i in range(36)]
+    values = ["-999" if 10 < la < 50 and 100 < lo < 150 else "%.3f" % (30 - 0.3 * abs(la) + 0.01 * lo)
+              for la in lats for lo in lons]
+    cdl = os.path.join(temp, "field.cdl")
+    nc = os.path.join(temp, "field.nc")
+    with open(cdl, "w") as f:
+        f.write("netcdf field {\ndimensions: lat = 18 ; lon = 36 ;\nvariables:\n"
+                "  double lat(lat) ; lat:units = \"degrees_north\" ;\n"
+                "  double lon(lon) ; lon:units = \"degrees_east\" ;\n"
+                "  float sst(lat, lon) ; sst:_FillValue = -999.f ;\n"
+                "data:\n  lat = %s ;\n  lon = %s ;\n  sst = %s ;\n}\n"
+                % (", ".join(map(str, lats)), ", ".join(map(str, lons)), ", ".join(values)))
+    subprocess.run(["ncgen", "-o", nc, cdl], check=True)
+    return nc
+
+
+FIELD = sample_field()
+CASES += [
+    ("earth-data", ["0", "--data", FIELD, "--array", "sst", "--camera", "120,20"]),
+    ("earth-data-above", ["0", "--data", FIELD, "--array", "sst", "--data-layer", "above",
+                          "--colormap", "rainbow", "--opacity", "0.7", "--range", "5,30"]),
+]
+
+
 def pixels(path):
     reader = vtkPNGReader()
     reader.SetFileName(path)
