@@ -26,6 +26,11 @@ render earth-terminator 0 --camera -10,25 --sun 80,5
 render earth-glint 0 --camera -40,-10 --sun -20,-5
 # The sun of an instant: the 2024 June solstice, 2024-06-20 20:51 UTC.
 render earth-solstice 0 --camera -60,30 --utc 2024-06-20T20:51:00Z
+# A NetCDF field as the data layer over the Pacific: a synthetic sea-surface
+# temperature (real GSHHG coasts through GMT), over the clouds.
+scripts/make-sample-field.sh build/data/sample-sst.nc
+render earth-data 0 --camera -150,15 --sun -120,10 --data build/data/sample-sst.nc --array sst \
+  --range -2,30 --data-layer above --opacity 0.9
 # The full Moon with Lunar-Lambert photometry (bright to the limb) and with Lambert's.
 render moon-full 1 --camera 0,0,6 --sun 0,0
 render moon-full-lambert 1 --camera 0,0,6 --sun 0,0 --photometry lambert
