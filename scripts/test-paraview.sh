@@ -40,6 +40,21 @@ port=$((20000 + RANDOM % 20000))
   kill \$server 2>/dev/null; wait \$server 2>/dev/null
   exit \$status"
 
+echo "== the Moon (normal map): pvbatch, then a 3-rank pvserver rendering on the client and on the server"
+moon="$PWD/ParaView/Testing/planet_paraview_moon.py"
+"${xvfb[@]}" "$bin/pvbatch3.11" "$moon" --plugin "$plugin" --image "$out/moon-batch.png"
+for mode in client:20 server:0; do
+  port=$((20000 + RANDOM % 20000))
+  "${xvfb[@]}" bash -c "mpiexec -np 3 '$bin/pvserver' --server-port=$port --force-offscreen-rendering &
+    server=\$!
+    for i in \$(seq 60); do (exec 3<>/dev/tcp/localhost/$port) 2>/dev/null && break; sleep 0.5; done
+    '$bin/pvpython3.11' '$moon' --plugin '$plugin' --server localhost:$port \
+      --threshold ${mode#*:} --image '$out/moon-${mode%%:*}.png'
+    status=\$?
+    kill \$server 2>/dev/null; wait \$server 2>/dev/null
+    exit \$status"
+done
+
 echo "== the GUI (paraview --script)"
 rm -f "$out/gui.png"
 PLANETSHADING_PLUGIN="$plugin" PLANETSHADING_IMAGE="$out/gui.png" PLANETSHADING_TABLE="$out/gui.txt" \
@@ -52,5 +67,6 @@ echo "== checks"
   "$out/serial.png" "$out/serial.txt" \
   "mpiexec-2" "$out/mpi2.png" "$out/mpi2.txt" 2 \
   "client-server-2" "$out/client-server.png" "$out/client-server.txt" 2 \
-  "gui" "$out/gui.png" "$out/gui.txt" 1
+  "gui" "$out/gui.png" "$out/gui.txt" 1 \
+  --moon "$out/moon-batch.png" "$out/moon-client.png" "$out/moon-server.png"
 echo "ParaView stage: $(( $(date +%s) - start )) s"

@@ -209,6 +209,29 @@
         <BooleanDomain name="bool"/>
         <Documentation>Compute equirectangular texture coordinates per pixel from the direction to the model's centre (any closed mesh around the centre, no seam); the normal map then needs no tangent frames.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SphericalLongitudeAtX" command="SetSphericalLongitudeAtX" number_of_elements="1" default_values="-180" panel_visibility="advanced">
+        <Documentation>With spherical texture coordinates: the map longitude along the model's +x. -180 for a sphere whose u starts at +x (the default); 0 for grids in geographic coordinates, as the NetCDF reader makes them with Spherical Coordinates on.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DataLayer" command="SetDataLayerMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Below the clouds"/>
+          <Entry value="1" text="Above the clouds"/>
+          <Entry value="2" text="Multiply the day colour"/>
+        </EnumerationDomain>
+        <Documentation>When coloured by an array (Coloring), the array's colours are the data layer: blended over the day colour and lit by the sun, below or above the clouds; or, VTK's way, they multiply the day colour.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DataOpacity" command="SetDataOpacity" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>The data layer's opacity over the day colour (times the colour map's own opacity).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DataNanTransparent" command="SetDataNanTransparent" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>NaN values (a model's fill values) show the day map.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="DataTransparentOutsideRange" command="SetDataTransparentOutsideRange" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Values outside the colour map's range show the day map (a lookup table only; a colour transfer function warns).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="PackPlanetLayers" command="SetPackLayers" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Pack each mask into its colour layer's alpha when lossless (fewer texture reads).</Documentation>
@@ -264,6 +287,11 @@
             <Property name="PlanetRadius"/>
             <Property name="Photometry"/>
             <Property name="SphericalTextureCoordinates"/>
+            <Property name="SphericalLongitudeAtX"/>
+            <Property name="DataLayer"/>
+            <Property name="DataOpacity"/>
+            <Property name="DataNanTransparent"/>
+            <Property name="DataTransparentOutsideRange"/>
             <Property name="PackPlanetLayers"/>
             <Property name="PlanetAtmosphere"/>
             <Property name="AtmosphereModelRadius"/>

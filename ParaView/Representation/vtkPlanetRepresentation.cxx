@@ -1,6 +1,12 @@
 #include "vtkPlanetRepresentation.h"
 
 #include "vtkCompositePlanetMapper.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
 #include "vtkInformation.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
@@ -14,6 +20,38 @@
 #include "vtkTexture.h"
 
 vtkStandardNewMacro(vtkPlanetRepresentation);
+
+namespace
+{
+/// `data` with its point tangents as a plain array: a dataset's own
+/// attribute table unmarked, a composite's blocks replaced by shallow copies
+/// so unmarked (the blocks may be shared with the pipeline's output).
+void WithPlainTangents(vtkDataObject* data)
+{
+  if (auto* dataset = vtkDataSet::SafeDownCast(data))
+  {
+    dataset->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::TANGENTS);
+    return;
+  }
+  auto* composite = vtkCompositeDataSet::SafeDownCast(data);
+  if (!composite)
+  {
+    return;
+  }
+  auto it = vtkSmartPointer<vtkCompositeDataIterator>::Take(composite->NewIterator());
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    auto* block = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+    if (block && block->GetPointData()->GetTangents())
+    {
+      auto copy = vtkSmartPointer<vtkDataSet>::Take(block->NewInstance());
+      copy->ShallowCopy(block);
+      copy->GetPointData()->SetActiveAttribute(-1, vtkDataSetAttributes::TANGENTS);
+      composite->SetDataSet(it, copy);
+    }
+  }
+}
+} // namespace
 
 //------------------------------------------------------------------------------
 vtkPlanetRepresentation::vtkPlanetRepresentation()
@@ -107,7 +145,16 @@ int vtkPlanetRepresentation::ProcessViewRequest(vtkInformationRequestKey* reques
     this->SkyActor->SetUserMatrix(this->Actor->GetMatrix());
     this->UpdateSky(true);
   }
-  return this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
+  const int result = this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
+  if (result && request == vtkPVView::REQUEST_UPDATE())
+  {
+    // The piece the view keeps for delivery (its own shallow copy): VTK's
+    // legacy writer, through which ParaView moves it to the client or to one
+    // rank, and the gathering of pieces drop the TANGENTS attribute's array,
+    // so the tangents go as a plain array, which is how the mapper finds them.
+    WithPlainTangents(vtkPVView::GetPiece(inInfo, this));
+  }
+  return result;
 }
 
 void vtkPlanetRepresentation::UpdateSky(bool rendering)

@@ -89,6 +89,11 @@ public:
   vtkPlanetForwardMacro(Photometry, int);
   vtkPlanetForwardBooleanMacro(SphericalTextureCoordinates);
   vtkPlanetForwardBooleanMacro(PackLayers);
+  vtkPlanetForwardMacro(SphericalLongitudeAtX, double);
+  vtkPlanetForwardMacro(DataLayerMode, int);
+  vtkPlanetForwardMacro(DataOpacity, double);
+  vtkPlanetForwardBooleanMacro(DataNanTransparent);
+  vtkPlanetForwardBooleanMacro(DataTransparentOutsideRange);
   void SetGlintColor(double r, double g, double b)
   {
     this->GetPlanetMapper()->SetGlintColor(r, g, b);
@@ -122,7 +127,10 @@ public:
   ///@}
 
   ///@{
-  /// The sky shell's actor joins and leaves the view with the surface's.
+  /**
+   * The sky shell's actor joins and leaves the view with the surface's; the
+   * piece to deliver carries its tangents as a plain array.
+   */
   void SetVisibility(bool visible) override;
   int ProcessViewRequest(vtkInformationRequestKey* request, vtkInformation* inInfo,
                          vtkInformation* outInfo) override;

@@ -75,6 +75,16 @@ def main(argv):
     check(images_match(serial_png, baseline), "1 rank: the image matches the baseline")
     serial = frames_by_key(numpy.loadtxt(serial_txt))
     runs = argv[4:]
+    moon = []
+    if "--moon" in runs:  # the normal-mapped Moon: pvbatch, then client- and server-side rendering
+        at = runs.index("--moon")
+        moon, runs = runs[at + 1:at + 4], runs[:at]
+    for name, png in zip(("client-side rendering", "server-side rendering"), moon[1:]):
+        written = os.path.exists(png)
+        check(written, f"moon, {name}: the run wrote its image")
+        if written:
+            check(values_match(png, moon[0]),
+                  f"moon, {name}: the image equals pvbatch's value by value (0.1 % over 8 levels)")
     for i in range(0, len(runs), 4):
         name, png, txt, ranks = runs[i], runs[i + 1], runs[i + 2], int(runs[i + 3])
         written = os.path.exists(png) and os.path.exists(txt)
