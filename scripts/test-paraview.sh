@@ -4,8 +4,10 @@
 # then renders the Earth and gathers the tangent frames with pvbatch on 1 rank,
 # with `mpiexec -np 2 pvbatch`, with a pvpython client on a 2-rank pvserver
 # over localhost, and in ParaView's GUI, and checks them
-# (ParaView/Testing/planet_paraview_check.py); and the SunEphemeris proxy
-# (ParaView/Testing/planet_paraview_sun.py).
+# (ParaView/Testing/planet_paraview_check.py); the SunEphemeris proxy
+# (ParaView/Testing/planet_paraview_sun.py); the normal-mapped Moon rendered on
+# a client and on a server (planet_paraview_moon.py); a NetCDF field coloured
+# with the Planet look on 1 and 2 ranks (planet_paraview_data.py).
 # Prints the stage's time. PLANETSHADING_PV_OUT keeps the outputs somewhere.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -55,6 +57,12 @@ for mode in client:20 server:0; do
     exit \$status"
 done
 
+echo "== a NetCDF field with the Planet look: pvbatch on 1 and 2 ranks"
+data="$PWD/ParaView/Testing/planet_paraview_data.py"
+"${xvfb[@]}" "$bin/pvbatch3.11" "$data" --plugin "$plugin" --image "$out/data1.png" --work "$out/data"
+"${xvfb[@]}" mpiexec -np 2 "$bin/pvbatch3.11" "$data" --plugin "$plugin" --image "$out/data2.png" \
+  --work "$out/data"
+
 echo "== the GUI (paraview --script)"
 rm -f "$out/gui.png"
 PLANETSHADING_PLUGIN="$plugin" PLANETSHADING_IMAGE="$out/gui.png" PLANETSHADING_TABLE="$out/gui.txt" \
@@ -68,5 +76,6 @@ echo "== checks"
   "mpiexec-2" "$out/mpi2.png" "$out/mpi2.txt" 2 \
   "client-server-2" "$out/client-server.png" "$out/client-server.txt" 2 \
   "gui" "$out/gui.png" "$out/gui.txt" 1 \
-  --moon "$out/moon-batch.png" "$out/moon-client.png" "$out/moon-server.png"
+  --moon "$out/moon-batch.png" "$out/moon-client.png" "$out/moon-server.png" \
+  --data "$out/data1.png" "$out/data2.png"
 echo "ParaView stage: $(( $(date +%s) - start )) s"

@@ -28,6 +28,9 @@ std::string MakeTransparent(vtkScalarsToColors* copy, bool nan, bool outside)
       lut->SetBelowRangeColor(0.0, 0.0, 0.0, 0.0);
       lut->SetAboveRangeColor(0.0, 0.0, 0.0, 0.0);
     }
+    // The table's special entries (NaN, below, above) after its colours:
+    // mapping reads them from there (Build would remake the colours).
+    lut->BuildSpecialColors();
     return cannot;
   }
   // A discretized colour transfer function maps through its own lookup
@@ -71,6 +74,22 @@ vtkSmartPointer<vtkScalarsToColors> CopyOf(vtkScalarsToColors* table, bool nan)
   }
   auto copy = vtkSmartPointer<vtkScalarsToColors>::Take(table->NewInstance());
   copy->DeepCopy(table);
+  // vtkDiscretizableColorTransferFunction::DeepCopy (and ParaView's
+  // subclass) copies the nodes but not how the table is sampled, nor the
+  // NaN colour: copied here, so the copy maps every value as the table does.
+  if (discretizable)
+  {
+    auto* to = vtkDiscretizableColorTransferFunction::SafeDownCast(copy);
+    to->SetDiscretize(discretizable->GetDiscretize());
+    to->SetNumberOfValues(discretizable->GetNumberOfValues());
+    to->SetNanColor(discretizable->GetNanColor());
+    to->SetNanOpacity(discretizable->GetNanOpacity());
+    to->SetUseAboveRangeColor(discretizable->GetUseAboveRangeColor());
+    to->SetAboveRangeColor(discretizable->GetAboveRangeColor());
+    to->SetUseBelowRangeColor(discretizable->GetUseBelowRangeColor());
+    to->SetBelowRangeColor(discretizable->GetBelowRangeColor());
+    to->Build();
+  }
   return copy;
 }
 } // namespace

@@ -304,6 +304,92 @@
         </ExposedProperties>
       </SubProxy>
     </Extension>
+    <Extension name="UnstructuredGridRepresentation">
+      <Documentation>Adds "Planet" to the representation types of unstructured data (a model grid from a reader, e.g. NetCDF).</Documentation>
+      <RepresentationType subproxy="PlanetRepresentation" text="Planet"/>
+      <SubProxy>
+        <Proxy name="PlanetRepresentation" proxygroup="representations" proxyname="PlanetRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation"/>
+        <ExposedProperties>
+          <PropertyGroup label="Planet">
+            <Property name="PlanetDayTexture"/>
+            <Property name="PlanetNightTexture"/>
+            <Property name="PlanetCloudTexture"/>
+            <Property name="PlanetCloudMaskTexture"/>
+            <Property name="PlanetNormalMapTexture"/>
+            <Property name="PlanetWaterMaskTexture"/>
+            <Property name="NightLightGain"/>
+            <Property name="TwilightWidth"/>
+            <Property name="NormalMapStrength"/>
+            <Property name="NormalMapGreenUp"/>
+            <Property name="GlintColor"/>
+            <Property name="GlintPower"/>
+            <Property name="GlintFromDayAlpha"/>
+            <Property name="CloudShadowStrength"/>
+            <Property name="CloudHeight"/>
+            <Property name="PlanetRadius"/>
+            <Property name="Photometry"/>
+            <Property name="SphericalTextureCoordinates"/>
+            <Property name="SphericalLongitudeAtX"/>
+            <Property name="DataLayer"/>
+            <Property name="DataOpacity"/>
+            <Property name="DataNanTransparent"/>
+            <Property name="DataTransparentOutsideRange"/>
+            <Property name="PackPlanetLayers"/>
+            <Property name="PlanetAtmosphere"/>
+            <Property name="AtmosphereModelRadius"/>
+            <Property name="AtmosphereExposure"/>
+            <Property name="SkyShell"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Planet"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
+    <Extension name="StructuredGridRepresentation">
+      <Documentation>Adds "Planet" to the representation types of structured data (a model grid from a reader, e.g. NetCDF).</Documentation>
+      <RepresentationType subproxy="PlanetRepresentation" text="Planet"/>
+      <SubProxy>
+        <Proxy name="PlanetRepresentation" proxygroup="representations" proxyname="PlanetRepresentation"/>
+        <ShareProperties subproxy="SurfaceRepresentation"/>
+        <ExposedProperties>
+          <PropertyGroup label="Planet">
+            <Property name="PlanetDayTexture"/>
+            <Property name="PlanetNightTexture"/>
+            <Property name="PlanetCloudTexture"/>
+            <Property name="PlanetCloudMaskTexture"/>
+            <Property name="PlanetNormalMapTexture"/>
+            <Property name="PlanetWaterMaskTexture"/>
+            <Property name="NightLightGain"/>
+            <Property name="TwilightWidth"/>
+            <Property name="NormalMapStrength"/>
+            <Property name="NormalMapGreenUp"/>
+            <Property name="GlintColor"/>
+            <Property name="GlintPower"/>
+            <Property name="GlintFromDayAlpha"/>
+            <Property name="CloudShadowStrength"/>
+            <Property name="CloudHeight"/>
+            <Property name="PlanetRadius"/>
+            <Property name="Photometry"/>
+            <Property name="SphericalTextureCoordinates"/>
+            <Property name="SphericalLongitudeAtX"/>
+            <Property name="DataLayer"/>
+            <Property name="DataOpacity"/>
+            <Property name="DataNanTransparent"/>
+            <Property name="DataTransparentOutsideRange"/>
+            <Property name="PackPlanetLayers"/>
+            <Property name="PlanetAtmosphere"/>
+            <Property name="AtmosphereModelRadius"/>
+            <Property name="AtmosphereExposure"/>
+            <Property name="SkyShell"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Planet"/>
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
   </ProxyGroup>
   <ProxyGroup name="misc">
     <Proxy name="SunEphemeris" class="vtkSunEphemeris">

@@ -3,6 +3,7 @@
 vtk_add_test_cxx(PlanetShadingRenderingCxxTests unit_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPlanetAtmosphereModel.cxx
+  TestPlanetDataColors.cxx
   TestPlanetShaderComposer.cxx)
 
 # Rendering tests that measure pixels instead of comparing with a baseline.
