@@ -195,6 +195,7 @@ void vtkPlanetAtmosphere::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MieScaleHeight: " << this->MieScaleHeight << "\n";
   os << indent << "MieAsymmetry: " << this->MieAsymmetry << "\n";
   os << indent << "ModelRadius: " << this->ModelRadius << "\n";
+  os << indent << "ModelRadiusFromData: " << (this->ModelRadiusFromData ? "On" : "Off") << "\n";
   os << indent << "ViewSamples: " << this->ViewSamples << "\n";
   os << indent << "Exposure: " << this->Exposure << "\n";
   os << indent << "ToneCurve: " << (this->ToneCurve == TONE_CLAMP ? "clamp" : "exponential")

@@ -135,6 +135,20 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Take ModelRadius from the planet's mesh (default off): each render, the
+   * vtkPlanetMapper drawing this atmosphere sets it to the mesh's radius (half
+   * its largest extent), so a 6371 km Earth from a model's grid, a unit
+   * sphere or ParaView's radius-0.5 Sphere each get their air, and the sky
+   * shell (vtkPlanetAtmosphereMapper) follows. Off, a mesh whose radius is
+   * more than 2 % from ModelRadius gets one warning.
+   */
+  vtkSetMacro(ModelRadiusFromData, bool);
+  vtkGetMacro(ModelRadiusFromData, bool);
+  vtkBooleanMacro(ModelRadiusFromData, bool);
+  ///@}
+
+  ///@{
   /// Segments along each view ray in the shaders (default 12; 1 to 64).
   vtkSetClampMacro(ViewSamples, int, 1, 64);
   vtkGetMacro(ViewSamples, int);
@@ -205,6 +219,7 @@ protected:
   double MieScaleHeight = 1200.0;
   double MieAsymmetry = 0.8;
   double ModelRadius = 1.0;
+  bool ModelRadiusFromData = false;
   int ViewSamples = 12;
   double Exposure = 1.0;
   int ToneCurve = TONE_CLAMP;

@@ -121,16 +121,22 @@ std::string FirstProblem(const std::vector<vtkPolyData*>& meshes, Check check)
   return first.empty() ? first : first + BlockCount(failing, meshes.size());
 }
 
-/// The warning when the planet's radius (half the largest extent of its
-/// bounds) is not the atmosphere's ModelRadius (or empty).
-std::string CheckAtmosphereRadius(vtkPlanetAtmosphere* atmosphere, const double bounds[6])
+/// The planet's radius (half the largest extent of its bounds) as the
+/// atmosphere's ModelRadius when it takes it from the data; else the warning
+/// when they differ (or empty).
+std::string MatchAtmosphereRadius(vtkPlanetAtmosphere* atmosphere, const double bounds[6])
 {
   const vtkBoundingBox box(bounds);
-  if (!atmosphere || !box.IsValid())
+  if (!atmosphere || !box.IsValid() || !(box.GetMaxLength() > 0.0))
   {
     return std::string();
   }
   const double radius = 0.5 * box.GetMaxLength();
+  if (atmosphere->GetModelRadiusFromData())
+  {
+    atmosphere->SetModelRadius(radius); // modified only when it changes
+    return std::string();
+  }
   const double expected = atmosphere->GetModelRadius();
   if (std::abs(radius / expected - 1.0) <= 0.02)
   {
@@ -140,7 +146,7 @@ std::string CheckAtmosphereRadius(vtkPlanetAtmosphere* atmosphere, const double 
   warning << "The mesh's radius (" << radius << ", half its largest extent) is not the "
           << "atmosphere's ModelRadius (" << expected << "): the air is drawn for a planet of "
           << "radius " << expected << ". Call SetModelRadius(" << radius
-          << ") on the vtkPlanetAtmosphere.";
+          << ") on the vtkPlanetAtmosphere, or SetModelRadiusFromData(true).";
   return warning.str();
 }
 
@@ -412,7 +418,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
       ": the vertex normal is used. Run vtkTangentSpaceFilter on the mesh first.";
     used[Layers::NORMAL_MAP] = false;
   }
-  const std::string radiusWarning = CheckAtmosphereRadius(settings->GetAtmosphere(), bounds);
+  const std::string radiusWarning = MatchAtmosphereRadius(settings->GetAtmosphere(), bounds);
   if (!radiusWarning.empty())
   {
     warning = radiusWarning;

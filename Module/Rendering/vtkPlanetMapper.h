@@ -281,7 +281,8 @@ public:
    * atmosphere's exposure and tone curve (see vtkPlanetAtmosphere). Draw the
    * sky around the limb with a vtkPlanetAtmosphereMapper on the same
    * atmosphere. Needs light. The mesh's radius (from its bounds) should be
-   * the atmosphere's ModelRadius: the mapper warns once when they differ by
+   * the atmosphere's ModelRadius (or the atmosphere takes it from the mesh:
+   * vtkPlanetAtmosphere::SetModelRadiusFromData): the mapper warns once when they differ by
    * more than 2 %. Changing the atmosphere's parameters changes uniforms
    * only.
    */

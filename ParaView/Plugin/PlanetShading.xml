@@ -244,9 +244,9 @@
         </EnumerationDomain>
         <Documentation>Aerial perspective: the surface seen through the air, and the sun reaching it through the air (vtkPlanetAtmosphere's presets). The sun is the first light that is on.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="AtmosphereModelRadius" command="SetAtmosphereModelRadius" number_of_elements="1" default_values="1">
-        <DoubleRangeDomain name="range" min="1e-30"/>
-        <Documentation>The mesh's radius in model units (the air is scaled to it).</Documentation>
+      <DoubleVectorProperty name="AtmosphereModelRadius" command="SetAtmosphereModelRadius" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>The planet's radius in model units (the air is scaled to it); 0, the default: the data's own radius (half its largest extent), so a radius-0.5 Sphere or a 6371 km model grid gets its air.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="AtmosphereExposure" command="SetAtmosphereExposure" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0"/>

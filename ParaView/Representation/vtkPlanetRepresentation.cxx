@@ -178,7 +178,12 @@ void vtkPlanetRepresentation::UpdateSky(bool rendering)
 
 void vtkPlanetRepresentation::SetAtmosphereModelRadius(double radius)
 {
-  this->Air->SetModelRadius(radius);
+  // 0 (the default): the data's radius, as the mapper measures it.
+  this->Air->SetModelRadiusFromData(radius <= 0.0);
+  if (radius > 0.0)
+  {
+    this->Air->SetModelRadius(radius);
+  }
   this->Modified();
 }
 

@@ -113,7 +113,8 @@ public:
   /**
    * The aerial perspective over the surface: none (default), the Earth's or
    * Mars's air (vtkPlanetAtmosphere's presets), with the mesh's radius in
-   * model units and the exposure.
+   * model units (0, the default: the data's own, measured each render) and
+   * the exposure.
    */
   void SetAtmosphere(int preset);
   void SetAtmosphereModelRadius(double radius);

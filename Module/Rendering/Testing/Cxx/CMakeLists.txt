@@ -11,6 +11,7 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests property_tests
   NO_VALID NO_OUTPUT
   TestCompositePlanetMapper.cxx
   TestPlanetAtmosphereProperties.cxx
+  TestPlanetAtmosphereRadius.cxx
   TestPlanetAtmosphereReference.cxx
   TestPlanetCloudShadows.cxx
   TestPlanetDataLayer.cxx
