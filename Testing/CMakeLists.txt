@@ -68,7 +68,7 @@ if (PLANETSHADING_WRAP_PYTHON)
     PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere
     PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     ENVIRONMENT "PYTHONPATH=${python_path}"
-    FAIL_REGULAR_EXPRESSION "FAILED: ;Traceback;WARN[|]")
+    FAIL_REGULAR_EXPRESSION "FAILED: ;Traceback;WARN[|];ERR[|]")
 
   # Install into a fresh prefix; a downstream project finds it with
   # find_package and runs; the installed Python package imports.

@@ -1,6 +1,7 @@
 set(classes
   vtkHeightMapToNormalMap
   vtkIcosphereSource
+  vtkPlanetFieldToImage
   vtkTangentSpaceFilter)
 
 # The tangent filter's private units: one concern each.

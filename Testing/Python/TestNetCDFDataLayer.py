@@ -244,6 +244,51 @@ for j, i in ((4, 10), (9, 20), (12, 3)):
     check(near(pixel, expected, 2), "curvilinear: at node (%d, %d), %.2f E %.2f N, %s, expected %s"
           % (j, i, lons[j][i], lats[j][i], pixel, tuple(expected)))
 
+# A model's cloud fraction as the cloud layer's density (vtkPlanetFieldToImage):
+# white clouds where the field is 1, the clear map where it is 0, and their
+# shadows (the mapper's, from the density) beside them.
+from planetshading import vtkPlanetFieldToImage  # noqa: E402
+clt_values = ["1" if 0 < la < 30 and 20 < lo < 80 else "0" for la in
+              [-85.0 + 10.0 * j for j in range(18)] for lo in [5.0 + 10.0 * i for i in range(36)]]
+clt_path = ncgen("clouds", """netcdf clouds {
+dimensions: lat = 18 ; lon = 36 ;
+variables:
+  double lat(lat) ; lat:units = "degrees_north" ;
+  double lon(lon) ; lon:units = "degrees_east" ;
+  float clt(lat, lon) ; clt:units = "1" ;
+data:
+  lat = %s ;
+  lon = %s ;
+  clt = %s ;
+}
+""" % (", ".join(str(-85.0 + 10.0 * j) for j in range(18)), ", ".join(str(5.0 + 10.0 * i) for i in range(36)),
+       ", ".join(clt_values)))
+clouds_reader = read(clt_path)
+density = vtkPlanetFieldToImage()
+density.SetInputConnection(clouds_reader.GetOutputPort())
+density.SetInputArrayToProcess(0, 0, 0, 1, "clt")  # cell data
+density.SetWidth(360)
+density.SetHeight(180)
+density.Update()
+white = vtkImageData()
+white.SetDimensions(4, 2, 1)
+white.AllocateScalars(3, 3)  # unsigned char, RGB
+white.GetPointData().GetScalars().Fill(255)
+cloud_view = View(reader, "sst")
+cloud_view.mapper.ScalarVisibilityOff()  # the day map and the clouds alone
+clear = cloud_view.centre(50.0, 15.0), cloud_view.centre(50.0, -40.0)
+for layer, image in ((vtkPlanetMapper.CLOUDS, white), (vtkPlanetMapper.CLOUD_MASK, density.GetOutput())):
+    t = vtkTexture()
+    t.SetInputData(image)
+    vtkPlanetMapper.SetLayerTexture(cloud_view.actor.GetProperty(), layer, t)
+cloud_view.mapper.SetCloudShadowStrength(0.75)
+cloudy = cloud_view.centre(50.0, 15.0), cloud_view.centre(50.0, -40.0)
+check(min(cloudy[0]) > 230 and max(clear[0]) < 200,
+      "model clouds: white where the cloud fraction is 1: %s (clear %s)" % (cloudy[0], clear[0]))
+check(cloudy[1] == clear[1], "model clouds: the clear map where it is 0: %s" % (cloudy[1],))
+check("cloud shadows" in cloud_view.mapper.GetLayerKey(),
+      "model clouds cast shadows: " + cloud_view.mapper.GetLayerKey())
+
 # A file cut inside its header: the reader's error, no output, no crash. (A
 # file cut inside its data is read by the NetCDF library as if the missing
 # values were zeros, as ncdump shows them: the classic format has no size or

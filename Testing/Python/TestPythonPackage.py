@@ -23,7 +23,7 @@ def rendering_loaded():
 import planetshading  # noqa: E402
 
 EXPECTED = {
-    "PlanetShadingFilters": ["vtkHeightMapToNormalMap", "vtkIcosphereSource",
+    "PlanetShadingFilters": ["vtkHeightMapToNormalMap", "vtkIcosphereSource", "vtkPlanetFieldToImage",
                              "vtkTangentSpaceFilter"],
     "PlanetShadingAstronomy": ["vtkPlanetAtmosphere", "vtkSunEphemeris"],
     "PlanetShadingRendering": ["vtkCompositePlanetMapper", "vtkPlanetAtmosphereMapper",

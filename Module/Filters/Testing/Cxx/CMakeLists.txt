@@ -5,6 +5,7 @@ vtk_add_test_cxx(PlanetShadingFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestFiltersWithoutOpenGL.cxx
   TestHeightMapToNormalMap.cxx
+  TestPlanetFieldToImage.cxx
   TestTangentFrameBlocks.cxx
   TestTangentOutputInPlace.cxx
   TestTangentSpaceMemory.cxx
