@@ -7,7 +7,10 @@ data layer. Looking straight down at known longitudes and latitudes (the sun
 behind the camera), the pixel under the view's centre shows the lookup
 table's colour of that cell's value, fill values show the day map, and the
 day map lies under the data (longitude 0 along +x: SetSphericalLongitudeAtX(0)).
-A file cut in its header gets the reader's error and no crash.
+A model's cloud fraction stands in for the cloud density (vtkPlanetFieldToImage).
+An MPAS-like mesh (12 cells, made here) read by vtkMPASReader shows each cell's
+value at its centre, at the mesh's own radius (6371 km). A file cut in its
+header gets the reader's error and no crash.
 
 Usage: TestNetCDFDataLayer.py TEMP_DIR   (PYTHONPATH at the planetshading package; an X display)
 """
@@ -18,7 +21,7 @@ import subprocess
 import sys
 
 from planetshading import vtkPlanetMapper
-from vtkmodules.vtkCommonCore import vtkCommand, vtkUnsignedCharArray
+from vtkmodules.vtkCommonCore import vtkCommand, vtkUnsignedCharArray  # noqa: F811
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkCommonCore import vtkLookupTable
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
@@ -131,6 +134,65 @@ def day_map():
     return texture
 
 
+def mpas_file():
+    """An MPAS mesh of 12 cells (the icosahedron's vertices as the cells'
+    centres, its 20 faces' centres as the MPAS vertices; 1-based indices) on
+    the Earth's sphere, a value per cell: 10 + the cell's index."""
+    t = (1 + 5 ** 0.5) / 2
+    V = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t), (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    F = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6), (7, 1, 8),
+         (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    R = 6371229.0
+    norm = lambda p: [c / math.sqrt(sum(x * x for x in p)) for c in p]
+    cells = [norm(v) for v in V]
+    verts = [norm([sum(V[i][k] for i in f) / 3 for k in range(3)]) for f in F]
+    def around(c):
+        fs = [j for j, f in enumerate(F) if c in f]
+        # order the faces counterclockwise seen from outside
+        n = cells[c]
+        e1 = norm([verts[fs[0]][k] - n[k] * sum(verts[fs[0]][m] * n[m] for m in range(3)) for k in range(3)])
+        e2 = [n[1] * e1[2] - n[2] * e1[1], n[2] * e1[0] - n[0] * e1[2], n[0] * e1[1] - n[1] * e1[0]]
+        ang = lambda j: math.atan2(sum(verts[j][k] * e2[k] for k in range(3)), sum(verts[j][k] * e1[k] for k in range(3)))
+        return sorted(fs, key=ang)
+    voc = [around(c) for c in range(12)]
+    cov = [list(f) for f in F]
+    lonlat = lambda p: (math.atan2(p[1], p[0]), math.asin(p[2]))
+    value = [10.0 + c for c in range(12)]
+    fmt = lambda xs: ", ".join("%.10g" % x for x in xs)
+    cdl = """netcdf mpas {
+    dimensions:
+      Time = UNLIMITED ; nCells = 12 ; nVertices = 20 ; maxEdges = 5 ; vertexDegree = 3 ; nVertLevels = 1 ;
+    variables:
+      double xCell(nCells) ; double yCell(nCells) ; double zCell(nCells) ;
+      double lonCell(nCells) ; double latCell(nCells) ;
+      double xVertex(nVertices) ; double yVertex(nVertices) ; double zVertex(nVertices) ;
+      double lonVertex(nVertices) ; double latVertex(nVertices) ;
+      int verticesOnCell(nCells, maxEdges) ; int nEdgesOnCell(nCells) ;
+      int cellsOnVertex(nVertices, vertexDegree) ;
+      double temperature(Time, nCells, nVertLevels) ;
+      double ts(Time, nCells) ;
+    // global attributes:
+      :on_a_sphere = "YES" ; :sphere_radius = %.1f ;
+    data:
+      xCell = %s ; yCell = %s ; zCell = %s ;
+      lonCell = %s ; latCell = %s ;
+      xVertex = %s ; yVertex = %s ; zVertex = %s ;
+      lonVertex = %s ; latVertex = %s ;
+      verticesOnCell = %s ;
+      nEdgesOnCell = %s ;
+      cellsOnVertex = %s ;
+      temperature = %s ;
+      ts = %s ;
+    }
+    """ % (R, fmt([R * c[0] for c in cells]), fmt([R * c[1] for c in cells]), fmt([R * c[2] for c in cells]),
+           fmt([lonlat(c)[0] for c in cells]), fmt([lonlat(c)[1] for c in cells]),
+           fmt([R * v[0] for v in verts]), fmt([R * v[1] for v in verts]), fmt([R * v[2] for v in verts]),
+           fmt([lonlat(v)[0] for v in verts]), fmt([lonlat(v)[1] for v in verts]),
+           ", ".join(str(j + 1) for row in voc for j in row), ", ".join("5" for _ in range(12)),
+           ", ".join(str(c + 1) for row in cov for c in row), fmt(value), fmt(value))
+    return ncgen("mpas", cdl), cells, value
+
+
 def lut():
     table = vtkLookupTable()
     table.SetNumberOfTableValues(64)
@@ -181,15 +243,15 @@ class View:
         self.window.SetSize(SIZE, SIZE)
         self.window.AddRenderer(self.renderer)
 
-    def centre(self, lon, lat):
+    def centre(self, lon, lat, distance=3.0):
         """The centre pixel looking straight down at (lon, lat), the sun behind the camera."""
         d = direction(lon, lat)
         camera = self.renderer.GetActiveCamera()
         camera.SetFocalPoint(0, 0, 0)
-        camera.SetPosition(*(3.0 * c for c in d))
+        camera.SetPosition(*(distance * c for c in d))
         camera.SetViewUp(0, 0, 1) if abs(lat) < 80 else camera.SetViewUp(1, 0, 0)
         camera.SetViewAngle(10)
-        self.sun.SetPosition(*(26.0 * c for c in d))
+        self.sun.SetPosition(*(26.0 / 3.0 * distance * c for c in d))
         self.sun.SetFocalPoint(0, 0, 0)
         self.renderer.ResetCameraClippingRange()
         self.window.Render()
@@ -288,6 +350,39 @@ check(min(cloudy[0]) > 230 and max(clear[0]) < 200,
 check(cloudy[1] == clear[1], "model clouds: the clear map where it is 0: %s" % (cloudy[1],))
 check("cloud shadows" in cloud_view.mapper.GetLayerKey(),
       "model clouds cast shadows: " + cloud_view.mapper.GetLayerKey())
+
+# An MPAS-like mesh through vtkMPASReader (its dual grid: the cells' values
+# at its points), drawn at its own radius: the colour map's colour of each
+# cell's value where the cell's centre is.
+from vtkmodules.vtkIONetCDF import vtkMPASReader  # noqa: E402
+mpas_path, mpas_cells, mpas_values = mpas_file()
+mpas = vtkMPASReader()
+mpas.SetFileName(mpas_path)
+mpas.UpdateInformation()
+mpas.SetPointArrayStatus("ts", 1)
+mpas.Update()
+check(mpas.GetOutput().GetNumberOfPoints() >= 12 and mpas.GetOutput().GetPointData().GetArray("ts") is not None,
+      "MPAS: %d points, %d cells, the cells' values as point data"
+      % (mpas.GetOutput().GetNumberOfPoints(), mpas.GetOutput().GetNumberOfCells()))
+mpas_view = View(mpas, "ts")
+mpas_view.mapper.SetScalarModeToUsePointFieldData()
+mpas_view.mapper.InterpolateScalarsBeforeMappingOn()
+steps = vtkLookupTable()
+steps.SetNumberOfTableValues(12)
+steps.SetHueRange(0.66, 0.0)
+steps.SetTableRange(9.5, 21.5)
+steps.Build()
+mpas_view.mapper.SetLookupTable(steps)
+mpas_view.mapper.SetScalarRange(9.5, 21.5)
+mpas_view.table = steps
+radius = 6371229.0
+for c in (0, 4, 9):
+    p = mpas_cells[c]
+    lon, lat = math.degrees(math.atan2(p[1], p[0])), math.degrees(math.asin(p[2]))
+    pixel = mpas_view.centre(lon, lat, distance=3.0 * radius)
+    expected = colour(steps, mpas_values[c])
+    check(near(pixel, expected, 2), "MPAS: cell %d (%.1f E %.1f N, value %g): %s, expected %s"
+          % (c, lon, lat, mpas_values[c], pixel, expected))
 
 # A file cut inside its header: the reader's error, no output, no crash. (A
 # file cut inside its data is read by the NetCDF library as if the missing
