@@ -33,11 +33,11 @@
  *
  * | view segments | GPU relative RMS | algorithm max | frame, 800x600 / 1920x1080, vs no air |
  * |---|---|---|---|
- * | 4 | 5.5 % | 55 % | 1.66 / 2.03 |
- * | 8 | 1.8 % | 14 % | 1.90 / 2.24 |
- * | 12 | 1.0 % | 6.4 % | 2.10 / 2.64 |
- * | 16 | 0.8 % | 3.6 % | 2.32 / 3.02 |
- * | 32 | 0.6 % | 1.0 % | 3.40 / 4.49 |
+ * | 4 | 5.5 % | 55 % | 1.69 / 1.98 |
+ * | 8 | 1.8 % | 14 % | 1.95 / 2.34 |
+ * | 12 | 1.0 % | 6.4 % | 2.23 / 2.69 |
+ * | 16 | 0.8 % | 3.6 % | 2.50 / 3.07 |
+ * | 32 | 0.6 % | 1.0 % | 3.59 / 4.57 |
  *
  * The default, 12: 8 segments meet the 3 % RMS target over these pixels,
  * most of them on the disc, but not on the day-side limb's rays alone (4.5 %

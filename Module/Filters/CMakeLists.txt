@@ -2,6 +2,8 @@ set(classes
   vtkHeightMapToNormalMap
   vtkIcosphereSource
   vtkPlanetFieldToImage
+  vtkPlanetGraticuleSource
+  vtkPlanetShorelineReader
   vtkTangentSpaceFilter)
 
 # The tangent filter's private units: one concern each.

@@ -6,6 +6,7 @@ vtk_add_test_cxx(PlanetShadingFiltersCxxTests tests
   TestFiltersWithoutOpenGL.cxx
   TestHeightMapToNormalMap.cxx
   TestPlanetFieldToImage.cxx
+  TestPlanetOverlaySources.cxx
   TestTangentFrameBlocks.cxx
   TestTangentOutputInPlace.cxx
   TestTangentSpaceMemory.cxx
