@@ -24,6 +24,7 @@ import planetshading  # noqa: E402
 
 EXPECTED = {
     "PlanetShadingFilters": ["vtkHeightMapToNormalMap", "vtkIcosphereSource", "vtkPlanetFieldToImage",
+                             "vtkPlanetGraticuleSource", "vtkPlanetShorelineReader",
                              "vtkTangentSpaceFilter"],
     "PlanetShadingAstronomy": ["vtkPlanetAtmosphere", "vtkSunEphemeris"],
     "PlanetShadingRendering": ["vtkCompositePlanetMapper", "vtkPlanetAtmosphereMapper",
