@@ -1,6 +1,6 @@
 # PlanetViewer: the program a user runs first (interactive, or batch to PNG).
 add_executable(PlanetViewer PlanetViewer.cxx
-  Viewer/ViewerData.cxx Viewer/ViewerKeys.cxx Viewer/ViewerOptions.cxx Viewer/ViewerScene.cxx Viewer/ViewerTextures.cxx)
+  Viewer/ViewerData.cxx Viewer/ViewerKeys.cxx Viewer/ViewerOptions.cxx Viewer/ViewerOverlays.cxx Viewer/ViewerScene.cxx Viewer/ViewerTextures.cxx)
 target_link_libraries(PlanetViewer PRIVATE
   PlanetShading::Rendering
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::IOImage

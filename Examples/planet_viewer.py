@@ -12,6 +12,7 @@
                      [--data FILE.nc --array NAME [--range LO,HI]
                       [--colormap cool-warm|rainbow|grey] [--opacity A]
                       [--data-layer below|above|multiply]]
+                     [--graticule DEG] [--coastlines c|l|i|h|f] [--borders]
 
 0 the Earth with all four layers, 1 the Moon normal-mapped, 2 Mars
 normal-mapped (relief derived from its albedo); the Earth and Mars with their
@@ -28,8 +29,8 @@ import os
 import sys
 
 from planetshading import (vtkHeightMapToNormalMap, vtkIcosphereSource, vtkPlanetAtmosphere,
-                           vtkPlanetAtmosphereMapper, vtkPlanetMapper, vtkSunEphemeris,
-                           vtkTangentSpaceFilter)
+                           vtkPlanetAtmosphereMapper, vtkPlanetGraticuleSource, vtkPlanetMapper,
+                           vtkPlanetShorelineReader, vtkSunEphemeris, vtkTangentSpaceFilter)
 from vtkmodules.vtkCommonCore import vtkCommand, vtkLookupTable
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
@@ -38,7 +39,9 @@ from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkTexturedSphereSource
 from vtkmodules.vtkIONetCDF import vtkNetCDFCFReader
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
-from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
+from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkMapper, vtkPolyDataMapper
+import subprocess
+import tempfile
 from vtkmodules.vtkImagingCore import (vtkImageAppendComponents, vtkImageExtractComponents,
                                        vtkImageResize)
 from vtkmodules.vtkIOImage import vtkImageReader2Factory, vtkPNGWriter
@@ -96,6 +99,9 @@ def parse(argv):
     p.add_argument("--colormap", choices=("cool-warm", "rainbow", "grey"), default="cool-warm")
     p.add_argument("--opacity", type=float, default=1.0, help="the data layer's opacity, 0 to 1")
     p.add_argument("--data-layer", choices=DATA_LAYERS, default="below")
+    p.add_argument("--graticule", type=float, default=0.0, help="degrees between graticule lines")
+    p.add_argument("--coastlines", choices=tuple("clihf"), help="GSHHG coastlines (GMT) at this resolution")
+    p.add_argument("--borders", action="store_true", help="national borders (GMT)")
     args = p.parse_args(argv)
     if args.offscreen and not args.output:
         p.error("--offscreen needs --output FILE.png")
@@ -117,6 +123,8 @@ def parse(argv):
         p.error("--data: no file '%s'" % args.data)
     if args.range and not args.range[0] < args.range[1]:
         p.error("--range expects LO,HI with LO < HI")
+    if args.graticule and not 1.0 <= args.graticule <= 90.0:
+        p.error("--graticule expects degrees between lines, from 1 to 90")
     if not 0.0 <= args.opacity <= 1.0:
         p.error("--opacity expects a value from 0 to 1")
     if args.utc:
@@ -230,6 +238,50 @@ def read_field(args):
     print("data: %s (%s, %d values, %g to %g)"
           % (args.array, "cells" if cells else "points", values.GetNumberOfTuples(), lo, hi))
     return frame, cells, (lo, hi), colour_map(args.colormap, lo, hi), reader
+
+
+def overlays(args):
+    """PlanetViewer's overlays (Viewer/ViewerOverlays): the graticule and GMT's
+    coastlines and borders, unlit lines just above the surface pulled towards
+    the camera in depth."""
+    sources = []
+    if args.graticule:
+        graticule = vtkPlanetGraticuleSource()
+        graticule.SetSpacing(args.graticule)
+        graticule.SetStep(0.5)
+        sources.append((graticule, (0.75, 0.75, 0.75), 1.0))
+    for res, flag, colour, wanted in ((args.coastlines, "-W", (1.0, 0.85, 0.35), args.coastlines),
+                                      (args.coastlines or "l", "-N1", (0.95, 0.95, 0.95), args.borders)):
+        if not wanted:
+            continue
+        folder = tempfile.mkdtemp()  # GMT writes gmt.history where it runs
+        path = os.path.join(folder, "lines.txt")
+        with open(path, "w") as out:
+            done = subprocess.run(["gmt", "coast", "-R-180/180/-90/90", "-D" + res, flag, "-M"],
+                                  stdout=out, stderr=subprocess.PIPE, cwd=folder, text=True)
+        if done.returncode != 0:
+            sys.exit("planet_viewer.py: cannot make the lines with GMT (gmt coast -D%s %s; install "
+                     "Debian's gmt and gmt-gshhg-*): %s" % (res, flag, done.stderr.strip()))
+        reader = vtkPlanetShorelineReader()
+        reader.SetFileName(path)
+        reader.Update()
+        sources.append((reader, colour, 1.5))
+    actors = []
+    for source, colour, width in sources:
+        mapper = vtkPolyDataMapper()
+        mapper.SetInputConnection(source.GetOutputPort())
+        mapper.ScalarVisibilityOff()
+        mapper.SetRelativeCoincidentTopologyLineOffsetParameters(-2, -4)
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        actor.GetProperty().SetColor(*colour)
+        actor.GetProperty().SetLineWidth(width)
+        actor.GetProperty().LightingOff()
+        actor.SetOrientation(0, 0, args.rotation)
+        actors.append((actor, source))
+    if actors:
+        vtkMapper.SetResolveCoincidentTopologyToPolygonOffset()
+    return actors
 
 
 def geo_direction(lon, lat, rotation):
@@ -346,6 +398,9 @@ def build(args):
         renderer.AddActor(sky)
     renderer.AddLight(sun)
     renderer.SetBackground(0, 0, 0)
+    lines = overlays(args)
+    for actor, _ in lines:
+        renderer.AddActor(actor)
     if field:
         bar = vtkScalarBarActor()  # as PlanetViewer's
         bar.SetLookupTable(field[3])
@@ -371,7 +426,7 @@ def build(args):
     window.SetSize(*args.size)
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
-    return window, mapper, (frames, sphere, layers, air, field)
+    return window, mapper, (frames, sphere, layers, air, field, lines)
 
 
 def write_png(window, path):

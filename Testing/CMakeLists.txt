@@ -42,6 +42,10 @@ if (PLANETSHADING_WRAP_PYTHON)
   add_test(NAME PlanetShading::NetCDFDataLayer
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestNetCDFDataLayer.py"
             "${CMAKE_BINARY_DIR}/Testing/Temporary/netcdf")
+  # GSHHG coastlines (gmt coast) on the water mask's land/water edge.
+  add_test(NAME PlanetShading::Coastlines
+    COMMAND "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestCoastlines.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures" "${CMAKE_BINARY_DIR}/Testing/Temporary/coastlines")
   # The C++ and the Python viewer draw the same pictures, value by value.
   add_test(NAME PlanetShading::ViewersAgree
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestViewersAgree.py"
@@ -64,6 +68,7 @@ if (PLANETSHADING_WRAP_PYTHON)
   set_tests_properties(PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     PASS_REGULAR_EXPRESSION "layers: day[^\n]*\\|atmosphere")
   set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonPackage PlanetShading::ViewersAgree PlanetShading::NetCDFDataLayer
+    PlanetShading::Coastlines
     PlanetShading::PythonEarth
     PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere
     PlanetShading::PythonViewerMarsAtmosphere PROPERTIES

@@ -78,6 +78,9 @@ void ViewerStyle::OnChar()
     case 'd':
       Target->ToggleData();
       break;
+    case 'l':
+      Target->ToggleOverlays();
+      break;
     case 'o':
       Target->Reset();
       break;
@@ -120,6 +123,10 @@ void Viewer::UpdateLegend()
   if (HasAtmosphere)
   {
     s << "\na  atmosphere" << (Mapper->GetAtmosphere() ? "  on" : "  off");
+  }
+  if (Overlays && !Overlays->Empty())
+  {
+    s << "\nl  lines: " << Overlays->Describe() << (Overlays->GetVisibility() ? "  on" : "  off");
   }
   if (Data)
   {

@@ -37,6 +37,7 @@ void Usage(std::ostream& os)
         "                    [--data FILE.nc --array NAME [--range LO,HI]\n"
         "                     [--colormap cool-warm|rainbow|grey] [--opacity A]\n"
         "                     [--data-layer below|above|multiply]]\n"
+        "                    [--graticule DEG] [--coastlines c|l|i|h|f] [--borders]\n"
         "  0 Earth with day, night lights, clouds and cloud mask (default)\n"
         "  1 Moon, normal-mapped    2 Mars, normal-mapped (relief derived from albedo)\n";
 }
@@ -249,6 +250,23 @@ void ApplyOption(Options& o, const std::string& a, const std::string& value)
       throw std::runtime_error("--data-layer expects below, above or multiply, got '" + mode + "'");
     }
   }
+  else if (a == "--graticule")
+  {
+    o.Graticule = Numbers(value, ',', "--graticule").at(0);
+    if (o.Graticule < 1 || o.Graticule > 90)
+    {
+      throw std::runtime_error("--graticule expects degrees between lines, from 1 to 90");
+    }
+  }
+  else if (a == "--coastlines")
+  {
+    o.Coastlines = value;
+    if (o.Coastlines.size() != 1 || std::string("clihf").find(o.Coastlines) == std::string::npos)
+    {
+      throw std::runtime_error("--coastlines expects a GSHHG resolution: c, l, i, h or f, got '" +
+                               o.Coastlines + "'");
+    }
+  }
   else if (a == "--mesh")
   {
     o.Mesh = value;
@@ -311,11 +329,12 @@ Options Parse(int argc, char* argv[])
   args.Initialize(argc, argv);
   args.StoreUnusedArguments(true);
   args.AddBooleanArgument("--offscreen", &o.Offscreen, "render without a window and exit");
+  args.AddBooleanArgument("--borders", &o.Borders, "national borders (GMT)");
   for (const char* option :
        { "--output", "--size", "--camera", "--look-at", "--view-angle", "--sun", "--utc",
          "--photometry", "--cloud-shadows", "--cloud-height", "--atmosphere", "--exposure",
          "--mesh", "--rotation", "--night-gain", "--textures", "--resolution", "--data", "--array",
-         "--range", "--colormap", "--opacity", "--data-layer" })
+         "--range", "--colormap", "--opacity", "--data-layer", "--graticule", "--coastlines" })
   {
     args.AddCallback(option, vtksys::CommandLineArguments::SPACE_ARGUMENT, OptionCallback, &o,
                      "see --help");

@@ -41,6 +41,11 @@ struct Options
   std::string Colormap = "cool-warm";
   double DataOpacity = 1.0;
   int DataLayer = 0; // vtkPlanetMapper::DATA_BELOW_CLOUDS
+  // Overlays: the graticule's spacing in degrees (0: none), GMT's coastlines
+  // at a resolution (c, l, i, h, f; empty: none), national borders.
+  double Graticule = 0.0;
+  std::string Coastlines;
+  bool Borders = false;
 };
 
 /// The short usage text.

@@ -49,6 +49,7 @@ Viewer::Viewer(const Options& o)
   {
     Mapper->ScalarVisibilityOff(); // the meshes' own arrays are no data layer
   }
+  Overlays.reset(new ViewerOverlays(o));
   Mapper->SetNightLightGain(o.NightGain);
   Mapper->SetCloudHeight(o.CloudHeight);
   Mapper->SetPlanetRadius(6371.0);
@@ -73,6 +74,7 @@ Viewer::Viewer(const Options& o)
   Sun->SetColor(1, 1, 1);
   Renderer->AddLight(Sun);
   Renderer->AddActor(Actor);
+  Overlays->AddTo(Renderer); // after the planet, as planet_viewer.py draws them
   Renderer->SetBackground(0, 0, 0);
   Legend->GetTextProperty()->SetFontSize(14);
   Legend->GetTextProperty()->SetColor(0.9, 0.9, 0.9);
@@ -117,6 +119,25 @@ void Viewer::ToggleAtmosphere()
   if (HasAtmosphere)
   {
     SetAtmosphere(Mapper->GetAtmosphere() == nullptr);
+    UpdateLegend();
+  }
+}
+
+//------------------------------------------------------------------------------
+void Viewer::OrientPlanet()
+{
+  Actor->SetOrientation(0, 0, Rotation);
+  if (Overlays)
+  {
+    Overlays->SetRotation(Rotation);
+  }
+}
+
+void Viewer::ToggleOverlays()
+{
+  if (!Overlays->Empty())
+  {
+    Overlays->SetVisibility(!Overlays->GetVisibility());
     UpdateLegend();
   }
 }
@@ -224,7 +245,7 @@ void Viewer::Reset()
     SunLon = 45.0 - 180.0 - Rotation;
     SunLat = std::asin(1.0 / std::sqrt(3.0)) * 180.0 / M_PI;
   }
-  Actor->SetOrientation(0, 0, Rotation);
+  OrientPlanet();
   double d[3];
   GeoDirection(Opt.CameraLon, Opt.CameraLat, Rotation, d);
   vtkCamera* cam = Renderer->GetActiveCamera();
@@ -247,7 +268,7 @@ void Viewer::PlaceSun()
   if (UseUtc)
   {
     // The sun of the instant: directional, following the planet's rotation.
-    Actor->SetOrientation(0, 0, Rotation);
+    OrientPlanet();
     Clock->ApplyToLight(Sun, Actor);
     SunLon = Clock->GetSubsolarLongitude();
     SunLat = Clock->GetSubsolarLatitude();
@@ -346,7 +367,7 @@ void Viewer::Rotate(double deg)
   {
     SunLon -= deg; // the sun stays where it is in the sky
   }
-  Actor->SetOrientation(0, 0, Rotation);
+  OrientPlanet();
   PlaceSun();
 }
 

@@ -6,6 +6,7 @@
 
 #include "ViewerData.h"
 #include "ViewerOptions.h"
+#include "ViewerOverlays.h"
 
 #include "vtkActor.h"
 #include "vtkCornerAnnotation.h"
@@ -48,6 +49,12 @@ public:
 
   /// With --data: the data layer and its scalar bar on or off.
   void ToggleData();
+
+  /// The overlays (graticule, coastlines, borders) on or off.
+  void ToggleOverlays();
+
+  /// The planet's actor, and its overlays, turned to Rotation.
+  void OrientPlanet();
 
   /// The uv sphere with frames, or a mesh without texture coordinates drawn
   /// with spherical ones (and the normal map on the sphere's own frame).
@@ -94,6 +101,7 @@ public:
   vtkNew<vtkRenderWindow> Window;
   vtkNew<vtkCornerAnnotation> Legend;
   std::unique_ptr<ViewerData> Data; // --data: the field and its scalar bar
+  std::unique_ptr<ViewerOverlays> Overlays; // --graticule, --coastlines, --borders
   vtkNew<vtkPlanetAtmosphere> Air;
   vtkNew<vtkPlanetAtmosphereMapper> SkyMapper;
   vtkNew<vtkActor> Sky;

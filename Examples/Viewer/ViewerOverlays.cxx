@@ -1,0 +1,143 @@
+#include "ViewerOverlays.h"
+
+#include "vtkPlanetGraticuleSource.h"
+#include "vtkPlanetShorelineReader.h"
+
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include <vtksys/SystemTools.hxx>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace planetviewer
+{
+//------------------------------------------------------------------------------
+ViewerOverlays::ViewerOverlays(const Options& o)
+{
+  std::vector<std::string> parts;
+  if (o.Graticule > 0)
+  {
+    vtkNew<vtkPlanetGraticuleSource> graticule;
+    graticule->SetSpacing(o.Graticule);
+    graticule->SetStep(0.5);
+    graticule->Update();
+    this->AddLines(graticule->GetOutput(), 0.75, 0.75, 0.75, 1.0);
+    parts.push_back("graticule " + std::to_string(static_cast<int>(o.Graticule)));
+  }
+  const auto gmtLines = [this, &parts](const std::string& res, const std::string& flag,
+                          const std::string& what, double r, double g, double b)
+  {
+    const std::string file = RunGMTCoast(res, flag);
+    vtkNew<vtkPlanetShorelineReader> lines;
+    lines->SetFileName(file.c_str());
+    lines->Update();
+    vtksys::SystemTools::RemoveFile(file);
+    this->AddLines(lines->GetOutput(), r, g, b, 1.5);
+    parts.push_back(what + " (" + res + ")");
+  };
+  if (!o.Coastlines.empty())
+  {
+    gmtLines(o.Coastlines, "-W", "coastlines", 1.0, 0.85, 0.35);
+  }
+  if (o.Borders)
+  {
+    gmtLines(o.Coastlines.empty() ? "l" : o.Coastlines, "-N1", "borders", 0.95, 0.95, 0.95);
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i)
+  {
+    this->Description += (i ? ", " : "") + parts[i];
+  }
+}
+
+//------------------------------------------------------------------------------
+std::string ViewerOverlays::RunGMTCoast(const std::string& res, const std::string& flag)
+{
+  const std::string temp = vtksys::SystemTools::GetEnv("TMPDIR") ? vtksys::SystemTools::GetEnv("TMPDIR") : "/tmp";
+  const std::string folder = temp + "/planetviewer-gmt-" + std::to_string(std::rand());
+  vtksys::SystemTools::MakeDirectory(folder);
+  const std::string file = folder + "/lines.txt";
+  // GMT writes a gmt.history where it runs: in the temporary folder.
+  const std::string command = "cd '" + folder + "' && gmt coast -R-180/180/-90/90 -D" + res + " " +
+    flag + " -M > lines.txt 2> gmt.err";
+  const int status = std::system(command.c_str());
+  std::ifstream in(file);
+  std::string first;
+  if (status != 0 || !std::getline(in, first))
+  {
+    std::ifstream err(folder + "/gmt.err");
+    std::stringstream why;
+    why << err.rdbuf();
+    vtksys::SystemTools::RemoveADirectory(folder);
+    throw std::runtime_error("cannot make the lines with GMT (`gmt coast -D" + res + " " + flag +
+      "`; install Debian's gmt and gmt-gshhg-" + (res == "h" ? "high" : res == "f" ? "full" : "low") +
+      "): " + (why.str().empty() ? std::string("no output") : why.str()));
+  }
+  const std::string kept = temp + "/planetviewer-lines-" + std::to_string(std::rand()) + ".txt";
+  vtksys::SystemTools::CopyAFile(file, kept);
+  vtksys::SystemTools::RemoveADirectory(folder);
+  return kept;
+}
+
+//------------------------------------------------------------------------------
+void ViewerOverlays::AddLines(vtkPolyData* lines, double r, double g, double b, double width)
+{
+  vtkNew<vtkPolyData> copy; // the source (a file read once) is gone after this
+  copy->ShallowCopy(lines);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(copy);
+  mapper->ScalarVisibilityOff();
+  // Pulled towards the camera in depth (TestPlanetOverlays): raised just
+  // above the surface alone, lines fight it where they are steep in depth.
+  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2, -4);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(r, g, b);
+  actor->GetProperty()->SetLineWidth(width);
+  actor->GetProperty()->LightingOff();
+  actor->PickableOff();
+  this->Actors.push_back(actor);
+}
+
+//------------------------------------------------------------------------------
+void ViewerOverlays::AddTo(vtkRenderer* renderer)
+{
+  if (!this->Actors.empty())
+  {
+    // VTK's coincident-topology offsets (ParaView's default), which the
+    // lines' pull towards the camera needs; it moves no pixel of the planet.
+    vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+  }
+  for (auto& actor : this->Actors)
+  {
+    renderer->AddActor(actor);
+  }
+}
+
+void ViewerOverlays::SetRotation(double degrees)
+{
+  for (auto& actor : this->Actors)
+  {
+    actor->SetOrientation(0, 0, degrees);
+  }
+}
+
+void ViewerOverlays::SetVisibility(bool visible)
+{
+  this->Visible = visible;
+  for (auto& actor : this->Actors)
+  {
+    actor->SetVisibility(visible);
+  }
+}
+
+std::string ViewerOverlays::Describe() const
+{
+  return this->Description;
+}
+} // namespace planetviewer

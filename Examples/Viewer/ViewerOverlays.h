@@ -1,0 +1,57 @@
+// PlanetViewer's overlays: the graticule (--graticule DEG) and GMT's GSHHG
+// coastlines and national borders (--coastlines RES, --borders), unlit lines
+// just above the surface that turn with the planet.
+#ifndef ViewerOverlays_h
+#define ViewerOverlays_h
+
+#include "ViewerOptions.h"
+
+#include "vtkActor.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+class vtkRenderer;
+
+namespace planetviewer
+{
+class ViewerOverlays
+{
+public:
+  /// Builds the asked overlays; throws naming what failed (GMT missing, say).
+  explicit ViewerOverlays(const Options& o);
+
+  /// Adds the overlays' actors to `renderer`.
+  void AddTo(vtkRenderer* renderer);
+
+  /// Turns them with the planet (its actor's orientation about z, degrees).
+  void SetRotation(double degrees);
+
+  /// Shows or hides them all; whether there are any.
+  void SetVisibility(bool visible);
+  bool GetVisibility() const { return this->Visible; }
+  bool Empty() const { return this->Actors.empty(); }
+
+  /// "graticule 30, coastlines (l)".
+  std::string Describe() const;
+
+  /**
+   * GMT's lines of the Debian GMT data packages as a multi-segment text file
+   * (`gmt coast -M` with `flag`, e.g. "-W" for shorelines, "-N1" for borders)
+   * at resolution `res` (c, l, i, h, f), written in a temporary folder (GMT
+   * writes its history file where it runs); returns the file's text.
+   */
+  static std::string RunGMTCoast(const std::string& res, const std::string& flag);
+
+private:
+  void AddLines(vtkPolyData* lines, double r, double g, double b, double width);
+
+  std::vector<vtkSmartPointer<vtkActor>> Actors;
+  std::string Description;
+  bool Visible = true;
+};
+} // namespace planetviewer
+
+#endif
