@@ -6,6 +6,7 @@
 #define PlanetLoadedLibraries_h
 
 #include <fstream>
+#include <iostream>
 #include <set>
 #include <string>
 #include <vector>
@@ -49,6 +50,33 @@ inline std::vector<std::string> OpenGLLibraryNames()
 {
   return { "libGL.", "libGLX", "libOpenGL", "libEGL", "libGLdispatch", "vtkRenderingOpenGL2",
     "PlanetShadingRendering" };
+}
+
+/**
+ * The failures, each printed, of a process that must run without OpenGL:
+ * an OpenGL library or rendering module mapped, the mapped files not
+ * listable, or `own` (a library the process does load) not seen among them.
+ */
+inline int CountOpenGLLoaded(const std::string& who, const std::string& own)
+{
+  if (!LoadedLibrariesReadable())
+  {
+    std::cerr << "FAILED: /proc/self/maps is not readable: cannot list the loaded libraries\n";
+    return 1;
+  }
+  int failures = 0;
+  for (const std::string& library : LoadedLibrariesNamed(OpenGLLibraryNames()))
+  {
+    std::cerr << "FAILED: " << who << " loaded " << library << "\n";
+    ++failures;
+  }
+  // The check itself sees a library that is loaded.
+  if (LoadedLibrariesNamed({ own }).empty())
+  {
+    std::cerr << "FAILED: " << own << " is not in the list of loaded libraries\n";
+    ++failures;
+  }
+  return failures;
 }
 }
 

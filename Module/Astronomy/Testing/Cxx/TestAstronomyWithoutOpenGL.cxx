@@ -28,21 +28,6 @@ int TestAstronomyWithoutOpenGL(int, char*[])
     std::cerr << "FAILED: subsolar latitude " << sun->GetSubsolarLatitude() << "\n";
     ++failures;
   }
-  if (!planettest::LoadedLibrariesReadable())
-  {
-    std::cerr << "FAILED: /proc/self/maps is not readable: cannot list the loaded libraries\n";
-    return 1;
-  }
-  for (const std::string& library :
-    planettest::LoadedLibrariesNamed(planettest::OpenGLLibraryNames()))
-  {
-    std::cerr << "FAILED: the astronomy module loaded " << library << "\n";
-    ++failures;
-  }
-  if (planettest::LoadedLibrariesNamed({ "PlanetShadingAstronomy" }).empty())
-  {
-    std::cerr << "FAILED: the module's own library is not in the list of loaded libraries\n";
-    ++failures;
-  }
+  failures += planettest::CountOpenGLLoaded("the astronomy module", "PlanetShadingAstronomy");
   return failures == 0 ? 0 : 1;
 }

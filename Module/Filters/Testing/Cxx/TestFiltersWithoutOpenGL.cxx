@@ -39,23 +39,7 @@ int TestFiltersWithoutOpenGL(int, char*[])
     std::cerr << "FAILED: the filters' pipeline gave no output\n";
     ++failures;
   }
-  if (!planettest::LoadedLibrariesReadable())
-  {
-    std::cerr << "FAILED: /proc/self/maps is not readable: cannot list the loaded libraries\n";
-    return 1;
-  }
-  for (const std::string& library :
-    planettest::LoadedLibrariesNamed(planettest::OpenGLLibraryNames()))
-  {
-    std::cerr << "FAILED: the filters loaded " << library << "\n";
-    ++failures;
-  }
-  // The check itself sees a library that is loaded.
-  if (planettest::LoadedLibrariesNamed({ "PlanetShadingFilters" }).empty())
-  {
-    std::cerr << "FAILED: the filters' own library is not in the list of loaded libraries\n";
-    ++failures;
-  }
+  failures += planettest::CountOpenGLLoaded("the filters", "PlanetShadingFilters");
   std::cout << "filters without OpenGL: " << tangents->GetNumberOfTuples() << " tangents, "
             << ico->GetOutput()->GetNumberOfPoints() << " icosphere points\n";
   return failures == 0 ? 0 : 1;
