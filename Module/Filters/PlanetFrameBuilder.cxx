@@ -1,4 +1,12 @@
 // The frame builder's sums, normals and tangents (PlanetFrameBuilder.h).
+//
+// Why one file of about 1,300 lines: the scalar path and the four-lane AVX2
+// path of each step sit side by side, and the vector path's helpers must be
+// inlined into the functions compiled for AVX2 (PLANET_INLINE), which needs
+// them in the same translation unit; the file's alignment flags
+// (CMakeLists.txt) apply to both paths, and TestTangentFrameBlocks compares
+// them to the bit. Split by step, the pairs would be apart and the inlining
+// impossible.
 #include "PlanetFrameBuilder.h"
 
 #include "vtkSMPTools.h"
