@@ -63,6 +63,12 @@ data="$PWD/ParaView/Testing/planet_paraview_data.py"
 "${xvfb[@]}" mpiexec -np 2 "$bin/pvbatch3.11" "$data" --plugin "$plugin" --image "$out/data2.png" \
   --work "$out/data"
 
+echo "== Planet Sphere: 1 rank and mpiexec -np 3, the same coordinates and frames"
+sphere="$PWD/ParaView/Testing/planet_paraview_sphere.py"
+"${xvfb[@]}" "$bin/pvbatch3.11" "$sphere" --plugin "$plugin" --table "$out/sphere1.txt"
+"${xvfb[@]}" mpiexec -np 3 "$bin/pvbatch3.11" "$sphere" --plugin "$plugin" --table "$out/sphere3.txt"
+/usr/bin/python3 "$sphere" --compare "$out/sphere1.txt" "$out/sphere3.txt" 3
+
 echo "== the GUI (paraview --script)"
 rm -f "$out/gui.png"
 PLANETSHADING_PLUGIN="$plugin" PLANETSHADING_IMAGE="$out/gui.png" PLANETSHADING_TABLE="$out/gui.txt" \

@@ -4,6 +4,7 @@ set(classes
   vtkPlanetFieldToImage
   vtkPlanetGraticuleSource
   vtkPlanetShorelineReader
+  vtkPlanetSphereSource
   vtkTangentSpaceFilter)
 
 # The tangent filter's private units: one concern each.

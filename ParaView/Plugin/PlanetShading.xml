@@ -1,4 +1,75 @@
 <ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="PlanetSphere" class="vtkPlanetSphereSource" label="Planet Sphere">
+      <Documentation short_help="A uv sphere with the planet layers' texture coordinates, in pieces.">
+        A sphere of 2N x N quads with point normals and texture coordinates
+        "TextureCoordinates" (u from 0 at +x towards +y, v = 0.5 + latitude /
+        180: the bundled maps' layout), about Center with Radius. Unlike a
+        Sphere with Texture Map to Sphere, it is distributed-safe: each rank
+        makes its latitude bands, with ghost cells when a filter downstream
+        (Tangent Space) asks for them, so every rank gets one process's
+        coordinates and frames. Show it as Planet with Texture Coordinates set
+        to TextureCoordinates.
+      </Documentation>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1" default_values="128">
+        <IntRangeDomain name="range" min="2" max="16384"/>
+        <Documentation>Latitude bands N: 2N x N quads.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1e-30"/>
+        <Documentation>The sphere's radius.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Center" command="SetCenter" number_of_elements="3" default_values="0 0 0">
+        <Documentation>The sphere's centre.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+    <SourceProxy name="PlanetGraticule" class="vtkPlanetGraticuleSource" label="Planet Graticule">
+      <Documentation short_help="Meridians and parallels on a sphere.">
+        Meridians every Spacing degrees and parallels every Spacing degrees as
+        polylines on a sphere of Radius (just above a unit planet by default),
+        longitude LongitudeAtX along +x (-180 for a sphere whose u starts at
+        +x, 0 for grids in geographic coordinates). Each line has a cell array
+        Longitude or Latitude.
+      </Documentation>
+      <DoubleVectorProperty name="Spacing" command="SetSpacing" number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="0.1" max="180"/>
+        <Documentation>Degrees between lines.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Step" command="SetStep" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="30"/>
+        <Documentation>Degrees between a line's points.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="1.0005">
+        <DoubleRangeDomain name="range" min="1e-30"/>
+        <Documentation>The sphere's radius (a little above the planet's).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LongitudeAtX" command="SetLongitudeAtX" number_of_elements="1" default_values="-180">
+        <Documentation>The longitude along +x, degrees.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+    <SourceProxy name="PlanetCoastlines" class="vtkPlanetShorelineReader" label="Planet Coastlines">
+      <Documentation short_help="Coastlines, borders or rivers from a GMT multi-segment file.">
+        Lines of longitude and latitude from a GMT multi-segment text file, as
+        `gmt coast -M -W -Dl` writes the GSHHG shorelines from Debian's
+        gmt-gshhg packages (`-N1` national borders, `-I1` rivers), as polylines
+        on a sphere of Radius, LongitudeAtX along +x.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <FileListDomain name="files"/>
+        <Documentation>The GMT multi-segment text file.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1" default_values="1.0005">
+        <DoubleRangeDomain name="range" min="1e-30"/>
+        <Documentation>The sphere's radius (a little above the planet's).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LongitudeAtX" command="SetLongitudeAtX" number_of_elements="1" default_values="-180">
+        <Documentation>The longitude along +x, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="gmt" file_description="GMT multi-segment lines"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
   <ProxyGroup name="filters">
     <SourceProxy name="TangentSpace" class="vtkTangentSpaceFilter" label="Tangent Space">
       <Documentation long_help="Per-point tangent frames (Tangents, Binormals, Normals) from the texture coordinates, for normal mapping."

@@ -2,8 +2,10 @@
 which passes no arguments: they come from the environment,
 PLANETSHADING_PLUGIN, PLANETSHADING_IMAGE, PLANETSHADING_TABLE, and
 PLANETSHADING_TESTING_DIR, this folder: the GUI runs the script without __file__). The image is
-written only when "Planet" is among the GUI's representation types, so a GUI
-without it fails the check that reads the image."""
+written only when "Planet" is among the GUI's representation types and the
+plugin's sources (Planet Graticule: 12 meridians and 5 parallels at 30
+degrees; Planet Coastlines) are there, so a GUI without them fails the check
+that reads the image."""
 import os
 import sys
 
@@ -15,5 +17,11 @@ display = run.run(os.environ["PLANETSHADING_PLUGIN"], image + ".tmp.png",
                   os.environ["PLANETSHADING_TABLE"])
 types = display.GetProperty("Representation").Available
 print("GUI representation types:", types)
-if "Planet" in types:
+# The plugin's sources, as the GUI's Sources menu has them.
+from paraview import simple  # noqa: E402
+graticule = simple.PlanetGraticule(Spacing=30)
+graticule.UpdatePipeline()
+lines = graticule.GetDataInformation().GetNumberOfCells()
+print("GUI: Planet Graticule with", lines, "lines; Planet Coastlines:", hasattr(simple, "PlanetCoastlines"))
+if "Planet" in types and lines == 17 and hasattr(simple, "PlanetCoastlines"):
     os.replace(image + ".tmp.png", image)

@@ -24,7 +24,7 @@ import planetshading  # noqa: E402
 
 EXPECTED = {
     "PlanetShadingFilters": ["vtkHeightMapToNormalMap", "vtkIcosphereSource", "vtkPlanetFieldToImage",
-                             "vtkPlanetGraticuleSource", "vtkPlanetShorelineReader",
+                             "vtkPlanetGraticuleSource", "vtkPlanetShorelineReader", "vtkPlanetSphereSource",
                              "vtkTangentSpaceFilter"],
     "PlanetShadingAstronomy": ["vtkPlanetAtmosphere", "vtkSunEphemeris"],
     "PlanetShadingRendering": ["vtkCompositePlanetMapper", "vtkPlanetAtmosphereMapper",

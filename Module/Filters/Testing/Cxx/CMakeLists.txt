@@ -7,6 +7,7 @@ vtk_add_test_cxx(PlanetShadingFiltersCxxTests tests
   TestHeightMapToNormalMap.cxx
   TestPlanetFieldToImage.cxx
   TestPlanetOverlaySources.cxx
+  TestPlanetSphereSource.cxx
   TestTangentFrameBlocks.cxx
   TestTangentOutputInPlace.cxx
   TestTangentSpaceMemory.cxx
