@@ -1,6 +1,6 @@
 //@section FSSunThroughAir
-  // Atmosphere: the sun (light 0) reaches the ground through the air.
-  planetLightColor0 *= planetAtmSunTransmittance(normalize(planetPositionMC));
+  // Atmosphere: the sun (light @N@) reaches the ground through the air.
+  planetLightColor@N@ *= planetAtmSunTransmittance(normalize(planetPositionMC));
 //@section FSComposite
   // Atmosphere: the surface seen through the air, plus the light it scatters.
   {

@@ -73,19 +73,19 @@ float planetShadowDensity(sampler2D clouds, vec2 uv)
   planetLightColor@N@ *= 1.0 - planetCloudShadowStrength * clamp(planetShadowDensity(
     planetClouds, planetTexCoord + planetShadowOffset@N@), 0.0, 1.0);
 //@section FSPerLightShadowFromNight
-  // Cloud shadow on light 0 from the night texture's alpha (the mapper packs
-  // the density there), in the city lights' own read: where light 0 is above
+  // Cloud shadow on light @N@ from the night texture's alpha (the mapper packs
+  // the density there), in the city lights' own read: where light @N@ is above
   // the geometric horizon the surface needs the shadow and no city lights
   // (they are off on the lit side); elsewhere the city lights and no shadow
-  // (light 0 adds nothing there, without a normal map). So one read serves
+  // (light @N@ adds nothing there, without a normal map). So one read serves
   // both: at the shadow caster on the lit side, at the point itself beyond.
   // (The jump between the two makes the read's mip level coarser where a
   // 2x2 pixel block straddles the terminator, whose pixels get almost no
   // light: docs/surface-realism.md.)
   vec4 planetNightTexel = texture(planetNight, planetTexCoord +
-    (dot(planetNg, planetLightVC0) > 0.0 ? planetShadowOffset0 : vec2(0.0)));
-  vec3 planetUnshadowed0 = planetLightColor0;
-  planetLightColor0 *= 1.0 - planetCloudShadowStrength * planetNightTexel.a;
+    (dot(planetNg, planetLightVC@N@) > 0.0 ? planetShadowOffset@N@ : vec2(0.0)));
+  vec3 planetUnshadowed@N@ = planetLightColor@N@;
+  planetLightColor@N@ *= 1.0 - planetCloudShadowStrength * planetNightTexel.a;
 //@section FSPerLightShadowFromNightAlpha
   // Cloud shadow on light @N@, from the night texture's alpha.
   vec3 planetUnshadowed@N@ = planetLightColor@N@;

@@ -126,12 +126,12 @@ double vtkPlanetAtmosphere::MiePhase(double cosAngle, double g)
 
 //------------------------------------------------------------------------------
 bool vtkPlanetAtmosphere::GetSun(vtkRenderer* renderer, vtkActor* actor, double directionMC[3],
-                                 double colour[3])
+                                 double colour[3], vtkLight* chosen)
 {
   vtkLightCollection* lights = renderer ? renderer->GetLights() : nullptr;
-  vtkLight* sun = nullptr;
+  vtkLight* sun = chosen && chosen->GetSwitch() ? chosen : nullptr;
   vtkCollectionSimpleIterator it;
-  if (lights)
+  if (lights && !sun)
   {
     lights->InitTraversal(it);
     for (vtkLight* light = lights->GetNextLight(it); light; light = lights->GetNextLight(it))

@@ -84,6 +84,7 @@
 #include "vtkObject.h"
 
 class vtkActor;
+class vtkLight;
 class vtkRenderer;
 
 class PLANETSHADINGASTRONOMY_EXPORT vtkPlanetAtmosphere : public vtkObject
@@ -198,13 +199,13 @@ public:
   ///@}
 
   /**
-   * The sun for `actor` in `renderer`: the first switched-on light's
-   * direction in the actor's model coordinates (unit, towards the light; a
-   * positional light is seen from the model's origin) and its colour times
-   * intensity. False when no light is on.
+   * The sun for `actor` in `renderer`: `sun` when it is given and on, else
+   * the first switched-on light; its direction in the actor's model
+   * coordinates (unit, towards the light; a positional light is seen from the
+   * model's origin) and its colour times intensity. False when no light is on.
    */
   static bool GetSun(vtkRenderer* renderer, vtkActor* actor, double directionMC[3],
-                     double colour[3]);
+                     double colour[3], vtkLight* sun = nullptr);
 
 protected:
   vtkPlanetAtmosphere();

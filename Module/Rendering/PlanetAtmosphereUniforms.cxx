@@ -46,7 +46,7 @@ void CameraInModel(vtkRenderer* renderer, vtkActor* actor, double modelRadius, d
 
 //------------------------------------------------------------------------------
 void SetAtmosphereUniforms(vtkShaderProgram* program, vtkPlanetAtmosphere* atmosphere,
-                           vtkRenderer* renderer, vtkActor* actor)
+                           vtkRenderer* renderer, vtkActor* actor, vtkLight* sunLight)
 {
   if (!atmosphere || !program->IsUniformUsed("planetAtmTop"))
   {
@@ -67,7 +67,7 @@ void SetAtmosphereUniforms(vtkShaderProgram* program, vtkPlanetAtmosphere* atmos
   program->SetUniformi("planetAtmToneCurve", atmosphere->GetToneCurve());
 
   double sun[3] = { 0, 0, 1 }, colour[3] = { 0, 0, 0 };
-  vtkPlanetAtmosphere::GetSun(renderer, actor, sun, colour);
+  vtkPlanetAtmosphere::GetSun(renderer, actor, sun, colour, sunLight);
   Upload3(program, "planetAtmSunMC", sun);
   Upload3(program, "planetAtmSunColor", colour);
   double camera[3], direction[3];

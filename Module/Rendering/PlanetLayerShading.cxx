@@ -13,6 +13,8 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -671,10 +673,50 @@ void LayerShading::FilterTextures(std::vector<std::pair<vtkTexture*, std::string
 }
 
 //------------------------------------------------------------------------------
-void LayerShading::SetLights(int lightComplexity, int lightCount)
+namespace
+{
+// The index of `sun` among the lights VTK uploads to the shaders: the
+// renderer's switched-on lights, in the collection's order. -1 when it is not
+// one of them.
+int UploadedLightIndex(vtkRenderer* renderer, vtkLight* sun)
+{
+  vtkLightCollection* lights = renderer ? renderer->GetLights() : nullptr;
+  if (!sun || !lights || !sun->GetSwitch())
+  {
+    return -1;
+  }
+  int index = 0;
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  for (vtkLight* light = lights->GetNextLight(it); light; light = lights->GetNextLight(it))
+  {
+    if (light == sun)
+    {
+      return index;
+    }
+    index += light->GetSwitch() ? 1 : 0;
+  }
+  return -1;
+}
+} // namespace
+
+void LayerShading::SetLights(int lightComplexity, int lightCount, vtkPlanetMapper* settings,
+                             vtkRenderer* renderer, vtkObject* reporter)
 {
   this->Composer->SetLightComplexity(lightComplexity);
   this->Composer->SetNumberOfLights(lightCount);
+  vtkLight* sun = settings->GetSunLight();
+  const int index = UploadedLightIndex(renderer, sun);
+  const bool missing = sun && (index < 0 || index >= lightCount);
+  if (missing && this->ReportedSunLight != sun)
+  {
+    vtkWarningWithObjectMacro(reporter,
+                              "The sun light (" << sun << ") is not a switched-on light of the "
+                                                << "renderer: the planet is lit by all "
+                                                << lightCount << " lights.");
+  }
+  this->ReportedSunLight = missing ? sun : nullptr;
+  this->Composer->SetOnlyLight(missing ? -1 : index);
 }
 
 bool LayerShading::NeedsRebuild(const void* primitive, bool vtkRebuild)
@@ -847,7 +889,7 @@ void LayerShading::SetUniforms(vtkShaderProgram* program, vtkPlanetMapper* setti
                                             settings->GetPlanetRadius()));
   }
   SetModelFrameUniforms(program, ren, act);
-  SetAtmosphereUniforms(program, settings->GetAtmosphere(), ren, act);
+  SetAtmosphereUniforms(program, settings->GetAtmosphere(), ren, act, settings->GetSunLight());
   if (program->IsUniformUsed("planetNormalStrength"))
   {
     program->SetUniformf("planetNormalStrength",

@@ -82,8 +82,15 @@ public:
   /// VTK's textures of the actor less the layers without an image, with the packs swapped in.
   void FilterTextures(std::vector<std::pair<vtkTexture*, std::string>>& textures) const;
 
-  /// Records the primitive's lights (from VTK's PrimitiveInfo) for the shader key.
-  void SetLights(int lightComplexity, int lightCount);
+  /**
+   * Records the primitive's lights (from VTK's PrimitiveInfo) for the shader
+   * key, and the settings' sun light: its index among the lights VTK
+   * uploads (the renderer's switched-on lights, in order), or all lights
+   * when there is none. A sun light that is not on in `renderer` warns once
+   * through `reporter` and the planet takes all lights.
+   */
+  void SetLights(int lightComplexity, int lightCount, vtkPlanetMapper* settings,
+                 vtkRenderer* renderer, vtkObject* reporter);
 
   /// Whether the shader of `primitive` must be rebuilt (VTK's answer, or a new layer key).
   bool NeedsRebuild(const void* primitive, bool vtkRebuild);
@@ -159,6 +166,7 @@ private:
   int DayNightUnit = -1;             // its texture unit while bound
   vtkNew<vtkPlanetShaderComposer> Composer;
   bool LayerUsed[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
+  const void* ReportedSunLight = nullptr; // a sun light not on in the renderer, warned once
   std::string LastWarning;
   std::map<const void*, std::string> BuiltKeys;
   // Hash of a program's sources -> whether it compiles; cleared when full.

@@ -110,7 +110,8 @@ protected:
   {
     const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
     const primitiveInfo& info = this->PrimitiveInfo[&cellBO];
-    this->Shading.SetLights(info.LastLightComplexity, info.LastLightCount);
+    this->Shading.SetLights(info.LastLightComplexity, info.LastLightCount, this->GetSettings(), ren,
+                            this->Parent);
     return this->Shading.NeedsRebuild(&cellBO, rebuild);
   }
 
@@ -118,7 +119,8 @@ protected:
                            vtkActor* act) override
   {
     const primitiveInfo& info = this->PrimitiveInfo[this->LastBoundBO];
-    this->Shading.SetLights(info.LastLightComplexity, info.LastLightCount);
+    this->Shading.SetLights(info.LastLightComplexity, info.LastLightCount, this->GetSettings(), ren,
+                            this->Parent);
     this->Shading.ReplaceShaderValues(
       shaders, this->Shading.GetFragmentImplementation(),
       [&](std::map<vtkShader::Type, vtkShader*>& s)

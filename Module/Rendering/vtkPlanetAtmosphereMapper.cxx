@@ -12,6 +12,7 @@
 #include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkLight.h"
 #include "vtkPlanetAtmosphere.h"
 #include "vtkPlanetShaderComposer.h"
 #include "vtkPoints.h"
@@ -92,6 +93,20 @@ void vtkPlanetAtmosphereMapper::SetAtmosphere(vtkPlanetAtmosphere* atmosphere)
 vtkPlanetAtmosphere* vtkPlanetAtmosphereMapper::GetAtmosphere() const
 {
   return this->Atmosphere;
+}
+
+void vtkPlanetAtmosphereMapper::SetSunLight(vtkLight* light)
+{
+  if (this->SunLight != light)
+  {
+    this->SunLight = light;
+    this->Modified();
+  }
+}
+
+vtkLight* vtkPlanetAtmosphereMapper::GetSunLight() const
+{
+  return this->SunLight;
 }
 
 //------------------------------------------------------------------------------
@@ -183,7 +198,7 @@ void vtkPlanetAtmosphereMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellB
                                                           vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
-  planetshading::SetAtmosphereUniforms(cellBO.Program, this->Atmosphere, ren, act);
+  planetshading::SetAtmosphereUniforms(cellBO.Program, this->Atmosphere, ren, act, this->SunLight);
   planetshading::SetVertexModelUniforms(cellBO.Program, this->VBOs);
   cellBO.Program->SetUniformi("planetSkyPremultiplied", this->Premultiplied ? 1 : 0);
 }
@@ -198,4 +213,5 @@ void vtkPlanetAtmosphereMapper::PrintSelf(ostream& os, vtkIndent indent)
     this->Atmosphere->PrintSelf(os, indent.GetNextIndent());
   }
   os << indent << "ShellRadius: " << this->ShellRadius << "\n";
+  os << indent << "SunLight: " << this->SunLight.GetPointer() << "\n";
 }

@@ -33,8 +33,8 @@
  *
  * Use: one actor with this mapper, placed and scaled like the planet's actor
  * (the planet is the sphere of the atmosphere's ModelRadius about the model
- * origin); the actor is always translucent. The sun is the renderer's first
- * switched-on light.
+ * origin); the actor is always translucent. The sun is SunLight, or the
+ * renderer's first switched-on light.
  *
  * @sa vtkPlanetAtmosphere vtkPlanetMapper
  */
@@ -47,6 +47,7 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+class vtkLight;
 class vtkPlanetAtmosphere;
 class vtkPoints;
 class vtkPolyData;
@@ -62,6 +63,15 @@ public:
   /// The atmosphere to draw (nothing is drawn without one).
   void SetAtmosphere(vtkPlanetAtmosphere* atmosphere);
   vtkPlanetAtmosphere* GetAtmosphere() const;
+  ///@}
+
+  ///@{
+  /**
+   * The sun (default none: the renderer's first switched-on light), as the
+   * planet's vtkPlanetMapper::SetSunLight: give both the same light.
+   */
+  void SetSunLight(vtkLight* light);
+  vtkLight* GetSunLight() const;
   ///@}
 
   ///@{
@@ -87,6 +97,7 @@ protected:
   static bool PassPremultiplies(vtkActor* act);
 
   vtkSmartPointer<vtkPlanetAtmosphere> Atmosphere;
+  vtkSmartPointer<vtkLight> SunLight;
   vtkNew<vtkPolyData> Shell;
   vtkSmartPointer<vtkPoints> UnitShell; // on the unit sphere
   double UnitShellInnerRadius = 1.0;    // nearest approach of its faces to the centre

@@ -9,6 +9,7 @@
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkLight.h"
 #include "vtkPlanetAtmosphere.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
@@ -231,6 +232,21 @@ vtkPlanetAtmosphere* vtkPlanetMapper::GetAtmosphere() const
   return this->Atmosphere;
 }
 
+// The sun's index is in the layer key: the shader is rebuilt when it changes.
+void vtkPlanetMapper::SetSunLight(vtkLight* light)
+{
+  if (this->SunLight != light)
+  {
+    this->SunLight = light;
+    this->Modified();
+  }
+}
+
+vtkLight* vtkPlanetMapper::GetSunLight() const
+{
+  return this->SunLight;
+}
+
 // The model is shader code: the layer key changes, the shader is rebuilt.
 void vtkPlanetMapper::SetPhotometry(int model)
 {
@@ -370,7 +386,7 @@ bool vtkPlanetMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRender
   // The superclass also records this primitive's light complexity and count.
   const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
   const primitiveInfo& info = this->PrimitiveInfo[&cellBO];
-  this->Shading->SetLights(info.LastLightComplexity, info.LastLightCount);
+  this->Shading->SetLights(info.LastLightComplexity, info.LastLightCount, this, ren, this);
   return this->Shading->NeedsRebuild(&cellBO, rebuild);
 }
 
@@ -379,7 +395,7 @@ void vtkPlanetMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> 
                                           vtkRenderer* ren, vtkActor* act)
 {
   const primitiveInfo& info = this->PrimitiveInfo[this->LastBoundBO];
-  this->Shading->SetLights(info.LastLightComplexity, info.LastLightCount);
+  this->Shading->SetLights(info.LastLightComplexity, info.LastLightCount, this, ren, this);
   this->Shading->ReplaceShaderValues(
     shaders, this->GetLayerFragmentCode(),
     [&](std::map<vtkShader::Type, vtkShader*>& s)
@@ -443,6 +459,7 @@ void vtkPlanetMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent
      << "DataTransparentOutsideRange: " << (this->DataTransparentOutsideRange ? "On" : "Off")
      << "\n";
+  os << indent << "SunLight: " << this->SunLight.GetPointer() << "\n";
   os << indent << "Atmosphere: " << (this->Atmosphere ? "" : "(none)") << "\n";
   if (this->Atmosphere)
   {

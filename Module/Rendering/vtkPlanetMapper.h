@@ -93,6 +93,7 @@
 #include <utility> // for std::pair
 #include <vector>  // for std::vector
 
+class vtkLight;
 class vtkPlanetAtmosphere;
 class vtkProperty;
 class vtkTexture;
@@ -275,7 +276,7 @@ public:
   ///@{
   /**
    * The atmosphere seen over the surface (aerial perspective; default none:
-   * no code, no uniforms, today's images). The sun, light 0, reaches the
+   * no code, no uniforms, today's images). The sun (SunLight, or light 0) reaches the
    * ground through the air, and the surface is seen through it: colour times
    * the view ray's transmittance plus the light the air scatters, then the
    * atmosphere's exposure and tone curve (see vtkPlanetAtmosphere). Draw the
@@ -288,6 +289,20 @@ public:
    */
   void SetAtmosphere(vtkPlanetAtmosphere* atmosphere);
   vtkPlanetAtmosphere* GetAtmosphere() const;
+  ///@}
+
+  ///@{
+  /**
+   * The sun: one of the renderer's lights that alone lights the planet
+   * (default none: all the renderer's lights do, light 0 being the sun for
+   * the atmosphere, the city lights' terminator and the cloud shadows). A
+   * scene with a light kit (ParaView's) or a headlight keeps them for other
+   * actors, and the planet still has a night side. The light must be in the
+   * renderer and on; otherwise one warning, and all lights. Setting it
+   * rebuilds the shader (the other lights leave its code).
+   */
+  void SetSunLight(vtkLight* light);
+  vtkLight* GetSunLight() const;
   ///@}
 
   ///@{
@@ -458,6 +473,7 @@ protected:
   char* TangentArrayName = nullptr;
   char* BinormalArrayName = nullptr;
   vtkSmartPointer<vtkPlanetAtmosphere> Atmosphere;
+  vtkSmartPointer<vtkLight> SunLight;
   bool PackLayers = true;
   int DataLayerMode = DATA_BELOW_CLOUDS;
   double DataOpacity = 1.0;

@@ -73,7 +73,7 @@ std::string vtkPlanetShaderComposer::PerLight(const char* snippet, const char* s
   std::string code;
   for (int i = 0; i < this->LightsInCode(); ++i)
   {
-    code += Section(snippet, section, i);
+    code += this->Lights(i) ? Section(snippet, section, i) : std::string();
   }
   return code;
 }
@@ -97,7 +97,7 @@ const char* vtkPlanetShaderComposer::ShadowSection(int light) const
 {
   if (this->ShadowsInNightRead())
   {
-    return light == 0 ? "FSPerLightShadowFromNight" : "FSPerLightShadowFromNightAlpha";
+    return light == this->Sun() ? "FSPerLightShadowFromNight" : "FSPerLightShadowFromNightAlpha";
   }
   return this->ShadowDensityMap ? "FSPerLightShadowFromMap"
     : this->CloudMaskLayer      ? "FSPerLightShadowFromMask"
@@ -266,10 +266,14 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
   }
   for (int i = 0; i < this->LightsInCode(); ++i)
   {
-    code += Section(this->LightSnippet(), "FSPerLight", i) + Section(shading, "FSPerLight", i);
-    if (i == 0 && this->UsesAtmosphere())
+    if (!this->Lights(i))
     {
-      code += Section(planet_aerial_perspective, "FSSunThroughAir"); // light 0 is the sun
+      continue;
+    }
+    code += Section(this->LightSnippet(), "FSPerLight", i) + Section(shading, "FSPerLight", i);
+    if (i == this->Sun() && this->UsesAtmosphere())
+    {
+      code += Section(planet_aerial_perspective, "FSSunThroughAir", i); // the sun
     }
     if (this->UsesCloudShadows())
     {
@@ -392,6 +396,10 @@ std::string vtkPlanetShaderComposer::GetKey() const
     key << "colour only";
   }
   key << "|lights " << this->LightComplexity << "x" << this->LightsInCode();
+  if (this->OnlyLight >= 0 && this->LightsInCode() > 0)
+  {
+    key << "|sun light " << this->OnlyLight;
+  }
   if (this->UsesPhotometry())
   {
     key << (this->Photometry == LUNAR_LAMBERT ? "|lunar-lambert" : "|lommel-seeliger");

@@ -222,6 +222,16 @@ public:
 
   ///@{
   /**
+   * Light the planet by one of VTK's lights alone, the sun (its index among
+   * the lights VTK uploads, the renderer's switched-on lights in order), or
+   * by all of them with light 0 the sun (-1, the default).
+   */
+  vtkSetClampMacro(OnlyLight, int, -1, 63);
+  vtkGetMacro(OnlyLight, int);
+  ///@}
+
+  ///@{
+  /**
    * VTK's lighting complexity (0 none, 1 headlight, 2 directional, 3
    * positional) and number of lights, as vtkOpenGLRenderer reports them.
    */
@@ -278,12 +288,17 @@ protected:
   bool DayNightInOneRead = false;
   int DataLayer = NO_DATA_LAYER;
   bool ShiftedLongitude = false;
+  int OnlyLight = -1;
 
 private:
   vtkPlanetShaderComposer(const vtkPlanetShaderComposer&) = delete;
   void operator=(const vtkPlanetShaderComposer&) = delete;
 
   int LightsInCode() const { return this->LightComplexity == 0 ? 0 : this->NumberOfLights; }
+  /// Whether light `i` lights the planet (all, or the sun alone).
+  bool Lights(int i) const { return this->OnlyLight < 0 || i == this->OnlyLight; }
+  /// The sun's index: light 0, or the one light.
+  int Sun() const { return this->OnlyLight < 0 ? 0 : this->OnlyLight; }
   // Relief needs light: without lighting VTK passes no normals to the shaders.
   bool UsesNormalMap() const { return this->NormalMapLayer && this->LightsInCode() > 0; }
   // The mesh's tangent attributes: a normal map on mesh texture coordinates.

@@ -23,7 +23,8 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests property_tests
   TestPlanetOverlays.cxx
   TestPlanetPhotometry.cxx
   TestPlanetSharedTexture.cxx
-  TestPlanetSphericalUV.cxx)
+  TestPlanetSphericalUV.cxx
+  TestPlanetSunLight.cxx)
 
 # Image regression tests: each compares against ../Data/Baseline/<name>.png
 # and fails when the baseline is missing.

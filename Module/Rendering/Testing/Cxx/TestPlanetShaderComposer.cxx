@@ -400,6 +400,32 @@ int TestPlanetShaderComposer(int, char*[])
       "data layer off again: the same code as before");
   }
 
+  // One sun among the lights: only its code (shading, the city lights'
+  // terminator, its cloud shadow, the air), its own key; -1 all lights again.
+  {
+    vtkNew<vtkPlanetShaderComposer> c;
+    c->DayLayerOn();
+    c->NightLayerOn();
+    c->CloudLayerOn();
+    c->CloudShadowsOn();
+    c->AtmosphereOn();
+    c->SetLightComplexity(2);
+    c->SetNumberOfLights(3);
+    const std::string allKey = c->GetKey();
+    const std::string allCode = c->GetFragmentImplementation();
+    c->SetOnlyLight(1);
+    const std::string fs = c->GetFragmentImplementation();
+    Expect(Has(fs, "planetLightColor1 *= planetAtmSunTransmittance") &&
+             Has(fs, "dot(planetNg, planetLightVC1)") && !Has(fs, "planetLightColor0") &&
+             !Has(fs, "planetLightColor2") && !Has(fs, "planetLightVC0") &&
+             Count(fs, "planetBlinnPhong(planetN") == 1,
+           "sun light 1 of 3: only light 1's code, the air on it");
+    Expect(c->GetKey() != allKey && Has(c->GetKey(), "|sun light 1"), "sun light 1: a key of its own");
+    c->SetOnlyLight(-1);
+    Expect(c->GetFragmentImplementation() == allCode && c->GetKey() == allKey,
+           "all lights again: the same code and key");
+  }
+
   // Section(): extraction and light index substitution.
   const char* snippet = "//@section A\nx@N@ = 1;\n//@section B\ny = 2;\n";
   Expect(vtkPlanetShaderComposer::Section(snippet, "A", 3) == "x3 = 1;\n", "Section A, light 3");
