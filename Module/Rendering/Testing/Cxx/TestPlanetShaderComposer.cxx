@@ -193,11 +193,12 @@ int TestPlanetShaderComposer(int, char*[])
     const std::string fs = c->GetFragmentDeclarations() + c->GetFragmentImplementation();
     const std::string vs = c->GetVertexDeclarations() + c->GetVertexImplementation();
     Expect(Count(fs, "planetTexCoord + planetShadowOffset") == 2 &&
-             Count(fs, "in vec2 planetShadowOffset") == 2 &&
-             Count(fs, "= planetUnshadowed") == 2 && Has(fs, "texture(mask, uv).r") &&
-             !Has(fs, "atan(") && Count(vs, "planetShadowOffset1 = planetCloudShadowOffset") == 1 &&
-             Count(vs, "vec3 planetLightVC0 =") == 1 && Count(vs, "out vec2 planetShadowOffset") == 2 &&
-             !Has(vs, "planetPositionMC") && plainVS.empty(),
+             Count(fs, "in vec2 planetShadowOffset") == 2 && Count(fs, "= planetUnshadowed") == 2 &&
+             Has(fs, "texture(mask, uv).r") && !Has(fs, "atan(") &&
+             Count(vs, "planetShadowOffset1 = planetCloudShadowOffset") == 1 &&
+             Count(vs, "vec3 planetLightVC0 =") == 1 &&
+             Count(vs, "out vec2 planetShadowOffset") == 2 && !Has(vs, "planetPositionMC") &&
+             plainVS.empty(),
            "cloud shadows: per light, offsets from the vertex shader, from the mask");
     Expect(Has(c->GetKey(), "|cloud shadows"), "cloud shadows: a key of their own");
     c->ShadowDensityMapOn(); // the mapper's one-channel density texture
@@ -381,9 +382,10 @@ int TestPlanetShaderComposer(int, char*[])
     c->SetDataLayer(vtkPlanetShaderComposer::DATA_BELOW_CLOUDS);
     std::string impl = c->GetFragmentImplementation();
     Expect(Has(c->GetFragmentDeclarations(), "uniform float planetDataOpacity;") &&
-        Has(c->GetFragmentDeclarations(), "vec3 planetSRGBToLinear("),
-      "data layer: its opacity and the sRGB decoding declared");
-    Expect(impl.find("vec3 planetDataColor") < impl.find("diffuseColor * planetDiffuseLight") &&
+             Has(c->GetFragmentDeclarations(), "vec3 planetSRGBToLinear("),
+           "data layer: its opacity and the sRGB decoding declared");
+    Expect(
+      impl.find("vec3 planetDataColor") < impl.find("diffuseColor * planetDiffuseLight") &&
         impl.find("planetAlbedo = mix(planetAlbedo, planetDataColor") <
           impl.find("vec3 planetColor = planetAlbedo") &&
         impl.find("vec3 planetColor = planetAlbedo") < impl.find("planetCloudDensity"),
@@ -392,12 +394,12 @@ int TestPlanetShaderComposer(int, char*[])
     c->SetDataLayer(vtkPlanetShaderComposer::DATA_ABOVE_CLOUDS);
     impl = c->GetFragmentImplementation();
     Expect(!Has(impl, "planetAlbedo = mix(planetAlbedo, planetDataColor") &&
-        impl.find("planetColor = mix(planetColor,\n    planetDataColor") >
-          impl.find("mix(planetColor, planetCloudColor"),
-      "data above the clouds: blended after the clouds");
+             impl.find("planetColor = mix(planetColor,\n    planetDataColor") >
+               impl.find("mix(planetColor, planetCloudColor"),
+           "data above the clouds: blended after the clouds");
     c->SetDataLayer(vtkPlanetShaderComposer::NO_DATA_LAYER);
     Expect(c->GetFragmentDeclarations() + c->GetFragmentImplementation() == plain,
-      "data layer off again: the same code as before");
+           "data layer off again: the same code as before");
   }
 
   // One sun among the lights: only its code (shading, the city lights'
@@ -420,7 +422,8 @@ int TestPlanetShaderComposer(int, char*[])
              !Has(fs, "planetLightColor2") && !Has(fs, "planetLightVC0") &&
              Count(fs, "planetBlinnPhong(planetN") == 1,
            "sun light 1 of 3: only light 1's code, the air on it");
-    Expect(c->GetKey() != allKey && Has(c->GetKey(), "|sun light 1"), "sun light 1: a key of its own");
+    Expect(c->GetKey() != allKey && Has(c->GetKey(), "|sun light 1"),
+           "sun light 1: a key of its own");
     c->SetOnlyLight(-1);
     Expect(c->GetFragmentImplementation() == allCode && c->GetKey() == allKey,
            "all lights again: the same code and key");

@@ -102,8 +102,10 @@ void CheckEarth(int argc, char* argv[], bool withAtmosphere)
   vtkIdType over = 0;
   const int worst = planet_test::MaxDifference(sunOnly, sunAlone, 0, &over);
   Expect(worst == 0,
-         what + "with a light kit and SunLight the image equals the sun alone's (largest "
-           "difference " + std::to_string(worst) + ", " + std::to_string(over) + " values)");
+         what +
+           "with a light kit and SunLight the image equals the sun alone's (largest "
+           "difference " +
+           std::to_string(worst) + ", " + std::to_string(over) + " values)");
   Expect(scene.Mapper->GetLayerKey().find("|sun light 5") != std::string::npos,
          what + "the sun is the 6th light VTK uploads: " + scene.Mapper->GetLayerKey());
   const double nightAlone = MeanOnSide(sunAlone, scene.Renderer, sunPosition, 1);
@@ -141,7 +143,8 @@ void CheckSunNotInRenderer(int argc, char* argv[])
   scene.Sun->SwitchOff();
   scene.Mapper->SetSunLight(scene.Sun);
   scene.Capture();
-  Expect(warnings.Count == 2, "a sun light switched off: warned (" + std::to_string(warnings.Count) + ")");
+  Expect(warnings.Count == 2,
+         "a sun light switched off: warned (" + std::to_string(warnings.Count) + ")");
 }
 } // namespace
 
