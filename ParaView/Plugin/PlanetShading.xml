@@ -331,6 +331,30 @@
           left out with a warning (the aerial perspective is still drawn).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Sun" command="SetSun" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Off (the view's lights)"/>
+          <Entry value="1" text="Direction"/>
+          <Entry value="2" text="UTC"/>
+        </EnumerationDomain>
+        <Documentation>
+          The sun: one directional light in the view that alone lights the
+          planet, so its night side and city lights show (the view's light kit
+          lights it all round otherwise). From above SunLongitude, SunLatitude,
+          or where the sun stands at SunUTC; it turns with the representation.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SunLongitude" command="SetSunLongitude" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-180" max="180"/>
+        <Documentation>With Sun "Direction": the longitude (east, degrees) where the sun is overhead.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SunLatitude" command="SetSunLatitude" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-90" max="90"/>
+        <Documentation>With Sun "Direction": the latitude (degrees) where the sun is overhead.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="SunUTC" command="SetSunUTC" number_of_elements="1" default_values="2024-03-20T12:00:00Z">
+        <Documentation>With Sun "UTC": the instant, ISO 8601 (e.g. 2024-06-21T06:00:00Z); the Earth's sun (vtkSunEphemeris).</Documentation>
+      </StringVectorProperty>
     </RepresentationProxy>
     <Extension name="GeometryRepresentation">
       <Documentation>Adds "Planet" to the representation types.</Documentation>
@@ -368,6 +392,10 @@
             <Property name="AtmosphereModelRadius"/>
             <Property name="AtmosphereExposure"/>
             <Property name="SkyShell"/>
+            <Property name="Sun"/>
+            <Property name="SunLongitude"/>
+            <Property name="SunLatitude"/>
+            <Property name="SunUTC"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Planet"/>
             </Hints>
@@ -411,6 +439,10 @@
             <Property name="AtmosphereModelRadius"/>
             <Property name="AtmosphereExposure"/>
             <Property name="SkyShell"/>
+            <Property name="Sun"/>
+            <Property name="SunLongitude"/>
+            <Property name="SunLatitude"/>
+            <Property name="SunUTC"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Planet"/>
             </Hints>
@@ -454,6 +486,10 @@
             <Property name="AtmosphereModelRadius"/>
             <Property name="AtmosphereExposure"/>
             <Property name="SkyShell"/>
+            <Property name="Sun"/>
+            <Property name="SunLongitude"/>
+            <Property name="SunLatitude"/>
+            <Property name="SunUTC"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Representation" value="Planet"/>
             </Hints>

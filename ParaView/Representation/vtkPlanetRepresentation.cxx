@@ -8,6 +8,7 @@
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkInformation.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
@@ -17,7 +18,11 @@
 #include "vtkPlanetMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkSunEphemeris.h"
 #include "vtkTexture.h"
+
+#include <algorithm>
+#include <cmath>
 
 vtkStandardNewMacro(vtkPlanetRepresentation);
 
@@ -70,6 +75,9 @@ vtkPlanetRepresentation::vtkPlanetRepresentation()
   this->SkyActor->SetMapper(this->SkyMapper);
   this->SkyActor->PickableOff();
   this->SkyActor->VisibilityOff();
+  this->SunLight->SetLightTypeToSceneLight();
+  this->SunLight->PositionalOff();
+  this->SunLight->SwitchOff();
 }
 
 vtkPlanetRepresentation::~vtkPlanetRepresentation() = default;
@@ -117,6 +125,7 @@ bool vtkPlanetRepresentation::AddToView(vtkView* view)
   if (auto* rview = vtkPVRenderView::SafeDownCast(view))
   {
     rview->GetRenderer()->AddActor(this->SkyActor);
+    rview->AddLight(this->SunLight);
   }
   return this->Superclass::AddToView(view);
 }
@@ -126,6 +135,7 @@ bool vtkPlanetRepresentation::RemoveFromView(vtkView* view)
   if (auto* rview = vtkPVRenderView::SafeDownCast(view))
   {
     rview->GetRenderer()->RemoveActor(this->SkyActor);
+    rview->RemoveLight(this->SunLight);
   }
   return this->Superclass::RemoveFromView(view);
 }
@@ -134,6 +144,7 @@ void vtkPlanetRepresentation::SetVisibility(bool visible)
 {
   this->Superclass::SetVisibility(visible);
   this->UpdateSky(false);
+  this->UpdateSun();
 }
 
 int vtkPlanetRepresentation::ProcessViewRequest(vtkInformationRequestKey* request,
@@ -144,6 +155,7 @@ int vtkPlanetRepresentation::ProcessViewRequest(vtkInformationRequestKey* reques
     // Where the surface is (ParaView's Position, Scale, Orientation, Transform).
     this->SkyActor->SetUserMatrix(this->Actor->GetMatrix());
     this->UpdateSky(true);
+    this->UpdateSun();
   }
   const int result = this->Superclass::ProcessViewRequest(request, inInfo, outInfo);
   if (result && request == vtkPVView::REQUEST_UPDATE())
@@ -194,12 +206,79 @@ void vtkPlanetRepresentation::SetAtmosphereExposure(double exposure)
 }
 
 //------------------------------------------------------------------------------
+void vtkPlanetRepresentation::SetSun(int mode)
+{
+  this->Sun = std::min<int>(SUN_UTC, std::max<int>(SUN_OFF, mode));
+  this->UpdateSun();
+  this->Modified();
+}
+
+void vtkPlanetRepresentation::SetSunLongitude(double degrees)
+{
+  this->SunAbove[0] = degrees;
+  this->UpdateSun();
+  this->Modified();
+}
+
+void vtkPlanetRepresentation::SetSunLatitude(double degrees)
+{
+  this->SunAbove[1] = std::min(90.0, std::max(-90.0, degrees));
+  this->UpdateSun();
+  this->Modified();
+}
+
+void vtkPlanetRepresentation::SetSunUTC(const char* iso8601)
+{
+  const std::string instant = iso8601 ? iso8601 : "";
+  vtkNew<vtkSunEphemeris> ephemeris;
+  if (!ephemeris->SetUTC(instant))
+  {
+    vtkErrorMacro("SunUTC \"" << instant
+                              << "\" is not an ISO 8601 UTC instant (such as "
+                                 "2024-03-20T12:00:00Z): the sun stays where it was, "
+                              << (this->SunUTC.empty() ? "above (0, 0)" : this->SunUTC.c_str())
+                              << ".");
+    return;
+  }
+  this->SunUTC = instant;
+  this->SunSubsolar[0] = ephemeris->GetSubsolarLongitude();
+  this->SunSubsolar[1] = ephemeris->GetSubsolarLatitude();
+  this->UpdateSun();
+  this->Modified();
+}
+
+void vtkPlanetRepresentation::UpdateSun()
+{
+  // Above a geographic point in the planet's frame: longitude L lies at
+  // L - SphericalLongitudeAtX from +x about +z (vtkSunEphemeris's convention).
+  const double* above = this->Sun == SUN_UTC ? this->SunSubsolar : this->SunAbove;
+  const double lon =
+    vtkMath::RadiansFromDegrees(above[0] - this->GetPlanetMapper()->GetSphericalLongitudeAtX());
+  const double lat = vtkMath::RadiansFromDegrees(above[1]);
+  double towards[4] = { std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
+                        std::sin(lat), 0.0 };
+  // The planet's frame turned with the actor (ParaView's Orientation, Transform).
+  double turned[4];
+  this->Actor->GetMatrix()->MultiplyPoint(towards, turned);
+  this->SunLight->SetFocalPoint(0, 0, 0);
+  this->SunLight->SetPosition(turned);
+  const bool on = this->Sun != SUN_OFF && this->GetVisibility();
+  this->SunLight->SetSwitch(on);
+  this->GetPlanetMapper()->SetSunLight(on ? this->SunLight.Get() : nullptr);
+  this->SkyMapper->SetSunLight(on ? this->SunLight.Get() : nullptr);
+}
+
+//------------------------------------------------------------------------------
 void vtkPlanetRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   const char* presets[] = { "none", "Earth", "Mars" };
   os << indent << "Atmosphere: " << presets[this->AtmospherePreset] << "\n";
   os << indent << "SkyShell: " << (this->SkyShell ? "On" : "Off") << "\n";
+  const char* suns[] = { "off", "direction", "UTC" };
+  os << indent << "Sun: " << suns[this->Sun] << " (above " << this->SunAbove[0] << ", "
+     << this->SunAbove[1] << "; UTC \"" << this->SunUTC << "\", above " << this->SunSubsolar[0]
+     << ", " << this->SunSubsolar[1] << ")\n";
   os << indent << "PlanetMapper (settings):\n";
   this->GetPlanetMapper()->PrintSelf(os, indent.GetNextIndent());
 }

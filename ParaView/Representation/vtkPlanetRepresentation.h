@@ -20,6 +20,16 @@
  * piece of the data, which IceT's compositing of several ranks would not
  * blend over the other ranks' pixels; with more ranks it is left out with
  * one warning, and the aerial perspective is still drawn.
+ *
+ * The sun (Sun, default off: ParaView's lights, its light kit, light the
+ * planet and there is no night side) places one directional scene light in
+ * the view, shining from a geographic direction (SunLongitude,
+ * SunLatitude) or from where the sun stands at a UTC instant (SunUTC,
+ * vtkSunEphemeris), in the planet's frame (north +z, the longitude of +x
+ * SphericalLongitudeAtX) turned with the representation's actor. That light
+ * alone lights the planet and its sky (vtkPlanetMapper::SetSunLight), so
+ * the night side and its city lights show; it lights the view's other
+ * objects too, and is off while the representation is hidden.
  */
 
 #ifndef vtkPlanetRepresentation_h
@@ -28,8 +38,11 @@
 #include "PlanetParaViewModule.h" // for export macro
 #include "vtkGeometryRepresentationWithFaces.h"
 #include "vtkActor.h"                   // for vtkNew<vtkActor>
+#include "vtkLight.h"                   // for vtkNew<vtkLight>
 #include "vtkNew.h"                     // for vtkNew
 #include "vtkPlanetAtmosphereMapper.h" // for vtkNew<vtkPlanetAtmosphereMapper>
+
+#include <string> // for std::string
 
 #include "vtkPlanetMapper.h"           // for the forwarding setters
 
@@ -121,6 +134,29 @@ public:
   void SetAtmosphereExposure(double exposure);
   ///@}
 
+  /// Where the sun is for SetSun.
+  enum SunModes
+  {
+    SUN_OFF = 0,       ///< ParaView's lights
+    SUN_DIRECTION = 1, ///< above SunLongitude, SunLatitude
+    SUN_UTC = 2        ///< where it stands at SunUTC
+  };
+
+  ///@{
+  /**
+   * The sun: off (default), a direction or a UTC instant (ISO 8601, e.g.
+   * "2024-03-20T12:00:00Z"); longitude east and latitude in degrees. An
+   * instant that does not parse is an error, naming it, and the sun keeps
+   * its last direction.
+   */
+  void SetSun(int mode);
+  void SetSunLongitude(double degrees);
+  void SetSunLatitude(double degrees);
+  void SetSunUTC(const char* iso8601);
+  /// The light the view gets (off when Sun is off or the representation hidden).
+  vtkLight* GetSunLight() { return this->SunLight; }
+  ///@}
+
   ///@{
   /// The glow around the limb with an atmosphere (default on; one process only).
   void SetSkyShell(int on);
@@ -157,6 +193,14 @@ protected:
   vtkNew<vtkActor> SkyActor;
   vtkNew<vtkPlanetAtmosphereMapper> SkyMapper;
   bool ReportedSkyLeftOut = false;
+
+  /// Points the sun light as the Sun properties say, with the actor's turn.
+  void UpdateSun();
+  int Sun = SUN_OFF;
+  double SunAbove[2] = { 0.0, 0.0 };    // SunLongitude, SunLatitude
+  double SunSubsolar[2] = { 0.0, 0.0 }; // the subsolar point of SunUTC
+  std::string SunUTC;                   // the last instant that parsed
+  vtkNew<vtkLight> SunLight;
 
 private:
   vtkPlanetRepresentation(const vtkPlanetRepresentation&) = delete;

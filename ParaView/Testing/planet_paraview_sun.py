@@ -3,7 +3,11 @@ instant against the almanac, its direction against the subsolar point, and
 the Earth lit from it: seen from the sun's side the disc's centre is day,
 from the other side night. Then the Planet representation's sky shell: the
 day limb seen close up glows blue just outside the planet with SkyShell on,
-and is black there with it off.
+and is black there with it off. A radius-0.5 sphere (ParaView's Sphere's)
+with the atmosphere: no warning, and radius 1's image from twice as far. And
+the representation's own sun (Sun "UTC") with ParaView's light kit on: the
+same images as the hand-made sun without the kit, where the kit alone lights
+the night side.
 
     pvbatch planet_paraview_sun.py --plugin P [--image-dir D]
 """
@@ -69,7 +73,7 @@ def centre_brightness(path, half=20):
 
 def check_lighting(plugin, image_dir):
     planet.load_plugin(plugin, remote=False)
-    _, frames = planet.build_earth(resolution=64, ghost_cells=False)
+    sphere, frames = planet.build_earth(resolution=64, ghost_cells=False)
     view = simple.GetActiveViewOrCreate("RenderView")
     display = planet.show_planet(frames, view)
     display.CloudShadowStrength = 0.0
@@ -77,17 +81,63 @@ def check_lighting(plugin, image_dir):
     utc = "2026-12-14T12:00:00Z"
     planet.set_sun_from_utc(sun, utc)
     d = [p / 20.0 for p in sun.Position]
+    brightness = both_sides(view, d, image_dir, "sun")
+    expect(brightness["sun side"] > 40.0 and brightness["night side"] < 0.25 * brightness["sun side"],
+           "lit from the UTC instant's sun: day under it, night opposite")
+    check_representation_sun(view, display, sun, d, utc, image_dir)
+    return sphere
+
+
+def both_sides(view, d, image_dir, name):
+    """Screenshots from the sun's side and from the opposite one; their disc
+    centres' brightness."""
     brightness = {}
     for side, sign in (("sun side", 1.0), ("night side", -1.0)):
         view.CameraPosition = [4.0 * sign * c for c in d]
         view.CameraFocalPoint = [0.0, 0.0, 0.0]
         view.CameraViewUp = [0.0, 0.0, 1.0]
-        path = os.path.join(image_dir, "sun-%s.png" % side.split()[0])
+        path = os.path.join(image_dir, "%s-%s.png" % (name, side.split()[0]))
         simple.SaveScreenshot(path, view, ImageResolution=[300, 300])
         brightness[side] = centre_brightness(path)
-        print("%s: the disc's centre %.1f levels (%s)" % (side, brightness[side], path))
-    expect(brightness["sun side"] > 40.0 and brightness["night side"] < 0.25 * brightness["sun side"],
-           "lit from the UTC instant's sun: day under it, night opposite")
+        print("%s (%s): the disc's centre %.1f levels (%s)" % (side, name, brightness[side], path))
+    return brightness
+
+
+def check_representation_sun(view, display, light, d, utc, image_dir):
+    """The Planet representation's Sun property with ParaView's light kit:
+    without it the kit lights the night side; with Sun "UTC" the planet is
+    drawn as under the hand-made sun alone."""
+    simple.RemoveLight(light)
+    view.UseLight = 1  # ParaView's light kit, as a new view has it
+    kit = both_sides(view, d, image_dir, "kit")
+    expect(kit["night side"] > 40.0, "the light kit alone lights the night side (no night)")
+    display.SunUTC = utc
+    display.Sun = 2  # UTC
+    own = both_sides(view, d, image_dir, "repsun")
+    for side in ("sun", "night"):
+        a = read_rgb(os.path.join(image_dir, "sun-%s.png" % side))
+        b = read_rgb(os.path.join(image_dir, "repsun-%s.png" % side))
+        diff = abs(a - b)
+        print("%s side: the representation's sun against the hand-made one: largest difference "
+              "%d levels, %d values differ" % (side, diff.max(), (diff > 0).sum()))
+        expect(diff.max() <= 2 and (diff > 0).mean() < 0.001,
+               "Sun UTC with the light kit on: the %s side as under the hand-made sun alone" % side)
+    ephemeris = planet.sun_ephemeris(utc)
+    display.SunLongitude = ephemeris.GetProperty("SubsolarLongitude")[0]
+    display.SunLatitude = ephemeris.GetProperty("SubsolarLatitude")[0]
+    display.Sun = 1  # a direction: above the instant's subsolar point
+    both_sides(view, d, image_dir, "dirsun")
+    for side in ("sun", "night"):
+        diff = abs(read_rgb(os.path.join(image_dir, "repsun-%s.png" % side)) -
+                   read_rgb(os.path.join(image_dir, "dirsun-%s.png" % side)))
+        expect(diff.max() <= 1, "Sun Direction above the subsolar point: the %s side as Sun UTC's "
+               "(largest difference %d)" % (side, diff.max()))
+    display.Sun = 2
+    display.SunUTC = "not an instant"  # an error, and the sun stays
+    again = both_sides(view, d, image_dir, "badutc")
+    expect(abs(again["night side"] - own["night side"]) < 0.5,
+           "an instant that does not parse leaves the sun where it was")
+    # The sky shell's check goes on under this sun, with the kit on.
 
 
 def central_rows(path):
@@ -140,6 +190,47 @@ def check_sky_shell(image_dir):
           "without %.1f %.1f %.1f" % ((limb,) + tuple(on) + tuple(off)))
     expect(bool(lit) and on[2] > 20.0 and on[2] > on[0] and off.max() < 2.0,
            "SkyShell: blue glow above the day limb (blue > red), black without it")
+    display.SkyShell = 1
+    return camera, tangent, outward
+
+
+def check_half_radius(sphere, camera, tangent, outward, image_dir):
+    """ParaView's Sphere has radius 0.5: with AtmosphereModelRadius 0 (the
+    data's radius) the atmosphere follows it, with no warning, and the limb
+    seen from half as far is the radius-1 planet's image, its sky included;
+    a model radius that disagrees with the data warns."""
+    from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+    view = simple.GetActiveView()
+    display = simple.GetDisplayProperties(simple.GetActiveSource(), view)
+    messages = vtkStringOutputWindow()
+    previous = vtkOutputWindow.GetInstance()
+    vtkOutputWindow.SetInstance(messages)
+    sphere.Radius = 0.5
+    display.AtmosphereModelRadius = 1.0
+    simple.Render(view)
+    mismatch = messages.GetOutput()
+    before = len(mismatch)
+    display.AtmosphereModelRadius = 0.0  # the data's
+    view.CameraPosition = [0.5 * c for c in camera]
+    view.CameraFocalPoint = [0.5 * c for c in tangent]
+    view.CameraViewUp = outward
+    view.CameraViewAngle = 1.5
+    path = os.path.join(image_dir, "sky-half.png")
+    simple.SaveScreenshot(path, view, ImageResolution=[300, 300])
+    after = messages.GetOutput()[before:]
+    vtkOutputWindow.SetInstance(previous)
+    expect("radius" in mismatch, "a model radius of 1 on a sphere of 0.5 warns (%r)" % mismatch[-160:])
+    expect("Warn" not in after and "ERR" not in after and "rror" not in after,
+           "a radius-0.5 sphere with the data's radius: no warning (%r)" % after[-160:])
+    a = read_rgb(os.path.join(image_dir, "sky-on.png"))
+    b = read_rgb(path)
+    diff = abs(a - b)
+    rows = central_rows(path)
+    lit = [r for r in range(len(rows)) if rows[r].sum() > 15.0]
+    print("radius 0.5 against radius 1, camera at half the distance: largest difference %d "
+          "levels; the planet lit up to row %s" % (diff.max(), max(lit) if lit else None))
+    expect(diff.max() <= 1 and bool(lit),
+           "radius 0.5: the limb and its sky as radius 1's from twice as far (within 1 level)")
 
 
 def main():
@@ -147,8 +238,9 @@ def main():
     parser.add_argument("--plugin", required=True)
     parser.add_argument("--image-dir", default=".")
     args = parser.parse_args()
-    check_lighting(args.plugin, args.image_dir)
-    check_sky_shell(args.image_dir)
+    sphere = check_lighting(args.plugin, args.image_dir)
+    camera, tangent, outward = check_sky_shell(args.image_dir)
+    check_half_radius(sphere, camera, tangent, outward, args.image_dir)
     check_almanac()
     if failures:
         sys.exit("%d check(s) failed" % len(failures))
