@@ -6,7 +6,8 @@
 # over localhost, and in ParaView's GUI, and checks them
 # (ParaView/Testing/planet_paraview_check.py); the SunEphemeris proxy
 # (ParaView/Testing/planet_paraview_sun.py); the normal-mapped Moon rendered on
-# a client and on a server (planet_paraview_moon.py); a NetCDF field coloured
+# a client and on a server, from pvpython and from the GUI (planet_paraview_moon.py,
+# planet_paraview_moon_gui.py); a NetCDF field coloured
 # with the Planet look on 1 and 2 ranks (planet_paraview_data.py).
 # Prints the stage's time. PLANETSHADING_PV_OUT keeps the outputs somewhere.
 set -euo pipefail
@@ -69,6 +70,22 @@ sphere="$PWD/ParaView/Testing/planet_paraview_sphere.py"
 "${xvfb[@]}" mpiexec -np 3 "$bin/pvbatch3.11" "$sphere" --plugin "$plugin" --table "$out/sphere3.txt"
 /usr/bin/python3 "$sphere" --compare "$out/sphere1.txt" "$out/sphere3.txt" 3
 
+echo "== the Moon in the GUI connected to a 3-rank pvserver, rendering on the client and on the server"
+for mode in client:20 server:0; do
+  port=$((20000 + RANDOM % 20000))
+  rm -f "$out/moon-gui-${mode%%:*}.png"
+  PLANETSHADING_PLUGIN="$plugin" PLANETSHADING_IMAGE="$out/moon-gui-${mode%%:*}.png" \
+    PLANETSHADING_THRESHOLD="${mode#*:}" PLANETSHADING_TESTING_DIR="$PWD/ParaView/Testing" \
+    QT_QPA_PLATFORM=xcb XDG_RUNTIME_DIR="$(mktemp -d)" \
+    "${xvfb[@]}" bash -c "mpiexec -np 3 '$bin/pvserver' --server-port=$port --force-offscreen-rendering &
+      server=\$!
+      for i in \$(seq 60); do (exec 3<>/dev/tcp/localhost/$port) 2>/dev/null && break; sleep 0.5; done
+      '$bin/paraview' --server-url=cs://localhost:$port \
+        --script='$PWD/ParaView/Testing/planet_paraview_moon_gui.py' --exit
+      kill \$server 2>/dev/null; wait \$server 2>/dev/null
+      true"
+done
+
 echo "== the GUI (paraview --script)"
 rm -f "$out/gui.png"
 PLANETSHADING_PLUGIN="$plugin" PLANETSHADING_IMAGE="$out/gui.png" PLANETSHADING_TABLE="$out/gui.txt" \
@@ -83,5 +100,6 @@ echo "== checks"
   "client-server-2" "$out/client-server.png" "$out/client-server.txt" 2 \
   "gui" "$out/gui.png" "$out/gui.txt" 1 \
   --moon "$out/moon-batch.png" "$out/moon-client.png" "$out/moon-server.png" \
+  "$out/moon-gui-client.png" "$out/moon-gui-server.png" \
   --data "$out/data1.png" "$out/data2.png"
 echo "ParaView stage: $(( $(date +%s) - start )) s"

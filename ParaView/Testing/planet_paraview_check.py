@@ -80,16 +80,18 @@ def main(argv):
         at = runs.index("--data")
         data, runs = runs[at + 1:at + 3], runs[:at]
     moon = []
-    if "--moon" in runs:  # the normal-mapped Moon: pvbatch, then client- and server-side rendering
-        at = runs.index("--moon")
-        moon, runs = runs[at + 1:at + 4], runs[:at]
+    if "--moon" in runs:  # the normal-mapped Moon: pvbatch, then client- and server-side
+        at = runs.index("--moon")  # rendering from pvpython, then from the GUI
+        moon, runs = runs[at + 1:at + 6], runs[:at]
     if data:
         written = all(os.path.exists(png) for png in data)
         check(written, "data: both runs wrote their images")
         if written:
             check(values_match(data[1], data[0]),
                   "data: 2 ranks' image equals 1 rank's value by value (0.1 % over 8 levels)")
-    for name, png in zip(("client-side rendering", "server-side rendering"), moon[1:]):
+    for name, png in zip(("client-side rendering", "server-side rendering",
+                          "the GUI, client-side rendering", "the GUI, server-side rendering"),
+                         moon[1:]):
         written = os.path.exists(png)
         check(written, f"moon, {name}: the run wrote its image")
         if written:

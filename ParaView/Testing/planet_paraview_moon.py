@@ -7,6 +7,9 @@ fails when the geometry the mapper draws there lacks its tangent frames
 attribute's array: vtkPlanetRepresentation sends it as a plain array).
 
     pvbatch|pvpython planet_paraview_moon.py --plugin P --image out.png [--server H:P --threshold MB]
+
+The GUI connected to a pvserver runs it through planet_paraview_moon_gui.py
+(--connected: the session is already the server's).
 """
 import argparse
 import os
@@ -21,13 +24,15 @@ parser = argparse.ArgumentParser()
 parser.add_argument("--plugin", required=True)
 parser.add_argument("--image", required=True)
 parser.add_argument("--server")
+parser.add_argument("--connected", action="store_true", help="already connected to a pvserver (the GUI)")
 parser.add_argument("--threshold", type=float, default=20.0,
                     help="RemoteRenderThreshold in MB: above the data's size renders on the client")
 args = parser.parse_args()
 if args.server:
     host, port = args.server.rsplit(":", 1)
     simple.Connect(host, int(port))
-planet.load_plugin(args.plugin, remote=bool(args.server))
+remote = bool(args.server) or args.connected
+planet.load_plugin(args.plugin, remote=remote)
 _, frames = planet.build_earth(resolution=64)
 view = simple.GetActiveViewOrCreate("RenderView")
 view.RemoteRenderThreshold = args.threshold
@@ -55,7 +60,7 @@ while not iterator.IsDoneWithTraversal():
         with_frames += block.GetPointData().GetArray("Tangents") is not None
     iterator.GoToNextItem()
 print("moon:", args.image, "blocks drawn here:", blocks, "with tangent frames:", with_frames)
-server_renders = bool(args.server) and args.threshold == 0  # the client draws nothing then
+server_renders = remote and args.threshold == 0  # the client draws nothing then
 if (blocks == 0 and not server_renders) or with_frames != blocks:
     print("FAILED: the geometry drawn here lacks its tangent frames (%d of %d blocks have them)"
           % (with_frames, blocks))
