@@ -17,7 +17,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersSources FiltersGeneral FiltersGeometry FiltersModeling FiltersParallel FiltersTexture
   ImagingCore IOImage IONetCDF IOXML
-  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation RenderingLabel InteractionStyle
   CommonSystem
   TestingCore TestingRendering)
 find_package(glm REQUIRED)

@@ -4,7 +4,7 @@ add_executable(PlanetViewer PlanetViewer.cxx
 target_link_libraries(PlanetViewer PRIVATE
   PlanetShading::Rendering
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::IOImage
-  VTK::IONetCDF VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::CommonSystem VTK::ImagingCore)
+  VTK::IONetCDF VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingLabel VTK::RenderingOpenGL2 VTK::CommonSystem VTK::ImagingCore)
 # The bundled textures: the source tree when run from the build tree; an
 # installed viewer finds <prefix>/share/PlanetShading/textures.
 set_source_files_properties(Viewer/ViewerOptions.cxx PROPERTIES COMPILE_DEFINITIONS

@@ -37,7 +37,7 @@ void Usage(std::ostream& os)
         "                    [--data FILE.nc --array NAME [--range LO,HI]\n"
         "                     [--colormap cool-warm|rainbow|grey] [--opacity A]\n"
         "                     [--data-layer below|above|multiply]]\n"
-        "                    [--graticule DEG] [--coastlines c|l|i|h|f] [--borders]\n"
+        "                    [--graticule DEG [--labels]] [--coastlines c|l|i|h|f] [--borders]\n"
         "  0 Earth with day, night lights, clouds and cloud mask (default)\n"
         "  1 Moon, normal-mapped    2 Mars, normal-mapped (relief derived from albedo)\n";
 }
@@ -330,6 +330,7 @@ Options Parse(int argc, char* argv[])
   args.StoreUnusedArguments(true);
   args.AddBooleanArgument("--offscreen", &o.Offscreen, "render without a window and exit");
   args.AddBooleanArgument("--borders", &o.Borders, "national borders (GMT)");
+  args.AddBooleanArgument("--labels", &o.GraticuleLabels, "the graticule's labels");
   for (const char* option :
        { "--output", "--size", "--camera", "--look-at", "--view-angle", "--sun", "--utc",
          "--photometry", "--cloud-shadows", "--cloud-height", "--atmosphere", "--exposure",
@@ -365,6 +366,10 @@ Options Parse(int argc, char* argv[])
     bodySeen = true;
   }
   args.DeleteRemainingArguments(count, &unused);
+  if (o.GraticuleLabels && o.Graticule <= 0)
+  {
+    throw std::runtime_error("--labels needs --graticule DEG");
+  }
   if (o.Offscreen && o.Output.empty())
   {
     throw std::runtime_error("--offscreen needs --output FILE.png");

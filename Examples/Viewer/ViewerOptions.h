@@ -44,6 +44,7 @@ struct Options
   // Overlays: the graticule's spacing in degrees (0: none), GMT's coastlines
   // at a resolution (c, l, i, h, f; empty: none), national borders.
   double Graticule = 0.0;
+  bool GraticuleLabels = false; // --labels: the graticule's degrees
   std::string Coastlines;
   bool Borders = false;
 };

@@ -3,11 +3,14 @@
 #include "vtkPlanetGraticuleSource.h"
 #include "vtkPlanetShorelineReader.h"
 
+#include "vtkLabeledDataMapper.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkTextProperty.h"
+#include "vtkTransformPolyDataFilter.h"
 #include <vtksys/SystemTools.hxx>
 
 #include <cstdlib>
@@ -28,7 +31,12 @@ ViewerOverlays::ViewerOverlays(const Options& o)
     graticule->SetStep(0.5);
     graticule->Update();
     this->AddLines(graticule->GetOutput(), 0.75, 0.75, 0.75, 1.0);
-    parts.push_back("graticule " + std::to_string(static_cast<int>(o.Graticule)));
+    parts.push_back("graticule " + std::to_string(static_cast<int>(o.Graticule)) +
+                    (o.GraticuleLabels ? " with labels" : ""));
+    if (o.GraticuleLabels)
+    {
+      this->AddLabels(graticule->GetLabelOutput());
+    }
   }
   const auto gmtLines = [this, &parts](const std::string& res, const std::string& flag,
                           const std::string& what, double r, double g, double b)
@@ -105,6 +113,33 @@ void ViewerOverlays::AddLines(vtkPolyData* lines, double r, double g, double b, 
 }
 
 //------------------------------------------------------------------------------
+void ViewerOverlays::AddLabels(vtkPolyData* labels)
+{
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(labels);
+  this->LabelTurn = vtkSmartPointer<vtkTransform>::New();
+  vtkNew<vtkTransformPolyDataFilter> turn;
+  turn->SetInputData(copy);
+  turn->SetTransform(this->LabelTurn);
+  // Only the labels in front of the planet: a depth-buffer test at their points.
+  this->Visible2D = vtkSmartPointer<vtkSelectVisiblePoints>::New();
+  this->Visible2D->SetInputConnection(turn->GetOutputPort());
+  vtkNew<vtkLabeledDataMapper> mapper;
+  mapper->SetInputConnection(this->Visible2D->GetOutputPort());
+  mapper->SetLabelModeToLabelFieldData();
+  mapper->SetFieldDataName("Label");
+  vtkTextProperty* text = mapper->GetLabelTextProperty();
+  text->SetFontSize(13);
+  text->SetColor(0.85, 0.85, 0.85);
+  text->SetJustificationToCentered();
+  text->SetVerticalJustificationToBottom();
+  text->ShadowOn();
+  this->Labels = vtkSmartPointer<vtkActor2D>::New();
+  this->Labels->SetMapper(mapper);
+  this->Labels->PickableOff();
+}
+
+//------------------------------------------------------------------------------
 void ViewerOverlays::AddTo(vtkRenderer* renderer)
 {
   if (!this->Actors.empty())
@@ -117,6 +152,11 @@ void ViewerOverlays::AddTo(vtkRenderer* renderer)
   {
     renderer->AddActor(actor);
   }
+  if (this->Labels)
+  {
+    this->Visible2D->SetRenderer(renderer);
+    renderer->AddActor2D(this->Labels);
+  }
 }
 
 void ViewerOverlays::SetRotation(double degrees)
@@ -124,6 +164,11 @@ void ViewerOverlays::SetRotation(double degrees)
   for (auto& actor : this->Actors)
   {
     actor->SetOrientation(0, 0, degrees);
+  }
+  if (this->LabelTurn)
+  {
+    this->LabelTurn->Identity();
+    this->LabelTurn->RotateZ(degrees);
   }
 }
 
@@ -133,6 +178,10 @@ void ViewerOverlays::SetVisibility(bool visible)
   for (auto& actor : this->Actors)
   {
     actor->SetVisibility(visible);
+  }
+  if (this->Labels)
+  {
+    this->Labels->SetVisibility(visible);
   }
 }
 

@@ -1,4 +1,4 @@
-// PlanetViewer's overlays: the graticule (--graticule DEG) and GMT's GSHHG
+// PlanetViewer's overlays: the graticule (--graticule DEG, --labels) and GMT's GSHHG
 // coastlines and national borders (--coastlines RES, --borders), unlit lines
 // just above the surface that turn with the planet.
 #ifndef ViewerOverlays_h
@@ -7,7 +7,10 @@
 #include "ViewerOptions.h"
 
 #include "vtkActor.h"
+#include "vtkActor2D.h"
+#include "vtkSelectVisiblePoints.h"
 #include "vtkSmartPointer.h"
+#include "vtkTransform.h"
 
 #include <string>
 #include <vector>
@@ -47,8 +50,13 @@ public:
 
 private:
   void AddLines(vtkPolyData* lines, double r, double g, double b, double width);
+  /// The graticule's labels, turned with the planet, those behind it hidden.
+  void AddLabels(vtkPolyData* labels);
 
   std::vector<vtkSmartPointer<vtkActor>> Actors;
+  vtkSmartPointer<vtkActor2D> Labels;             // none without --labels
+  vtkSmartPointer<vtkSelectVisiblePoints> Visible2D; // the labels in front
+  vtkSmartPointer<vtkTransform> LabelTurn;           // the planet's rotation
   std::string Description;
   bool Visible = true;
 };

@@ -8,16 +8,78 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <string>
 
 vtkStandardNewMacro(vtkPlanetGraticuleSource);
 
 namespace
 {
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
+
+/// The point at (lon, lat) degrees on the sphere.
+void AtGeographic(double lon, double lat, double radius, double longitudeAtX, double p[3])
+{
+  const double a = (lon - longitudeAtX) * kDegree, b = lat * kDegree;
+  p[0] = radius * std::cos(b) * std::cos(a);
+  p[1] = radius * std::cos(b) * std::sin(a);
+  p[2] = radius * std::sin(b);
+}
+
+/// "30°E", "30°W", "0°", "180°"; for a latitude "N" or "S" instead.
+std::string DegreeLabel(double value, bool latitude)
+{
+  char number[32];
+  std::snprintf(number, sizeof(number), "%g", std::abs(value));
+  std::string label = std::string(number) + "\xC2\xB0"; // the degree sign, UTF-8
+  const bool signless = std::abs(value) < 1e-9 || (!latitude && std::abs(value) > 180.0 - 1e-9);
+  if (!signless)
+  {
+    label += latitude ? (value > 0 ? "N" : "S") : (value > 0 ? "E" : "W");
+  }
+  return label;
+}
+
+/// The labels' points, vertices and arrays.
+struct Labels
+{
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkCellArray> Vertices;
+  vtkNew<vtkStringArray> Text;
+  vtkNew<vtkDoubleArray> Longitudes, Latitudes;
+
+  Labels()
+  {
+    Points->SetDataTypeToDouble();
+    Text->SetName("Label");
+    Longitudes->SetName("Longitude");
+    Latitudes->SetName("Latitude");
+  }
+
+  void Add(const double p[3], const std::string& text, double lon, double lat)
+  {
+    Vertices->InsertNextCell(1);
+    Vertices->InsertCellPoint(Points->InsertNextPoint(p));
+    Text->InsertNextValue(text);
+    Longitudes->InsertNextValue(lon);
+    Latitudes->InsertNextValue(lat);
+  }
+
+  void Into(vtkPolyData* output)
+  {
+    output->SetPoints(Points);
+    output->SetVerts(Vertices);
+    output->GetPointData()->AddArray(Text);
+    output->GetPointData()->AddArray(Longitudes);
+    output->GetPointData()->AddArray(Latitudes);
+  }
+};
 
 /// Appends the polyline through (lon, lat) for t from 0 to `count`, in degrees.
 template <typename Position>
@@ -29,10 +91,9 @@ void AddLine(vtkPoints* points, vtkCellArray* lines, vtkIdType count, double rad
   {
     double lon = 0.0, lat = 0.0;
     at(k, lon, lat);
-    const double a = (lon - longitudeAtX) * kDegree, b = lat * kDegree;
-    lines->InsertCellPoint(points->InsertNextPoint(radius * std::cos(b) * std::cos(a),
-                                                   radius * std::cos(b) * std::sin(a),
-                                                   radius * std::sin(b)));
+    double p[3];
+    AtGeographic(lon, lat, radius, longitudeAtX, p);
+    lines->InsertCellPoint(points->InsertNextPoint(p));
   }
 }
 } // namespace
@@ -41,6 +102,12 @@ void AddLine(vtkPoints* points, vtkCellArray* lines, vtkIdType count, double rad
 vtkPlanetGraticuleSource::vtkPlanetGraticuleSource()
 {
   this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkPolyData* vtkPlanetGraticuleSource::GetLabelOutput()
+{
+  return this->GetOutput(1);
 }
 
 //------------------------------------------------------------------------------
@@ -55,6 +122,9 @@ int vtkPlanetGraticuleSource::RequestData(vtkInformation*, vtkInformationVector*
   longitudes->SetName("Longitude");
   latitudes->SetName("Latitude");
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  Labels labels;
+  double at[3];
+  bool meridianAtLabelLongitude = false;
   const auto meridianSteps = static_cast<vtkIdType>(std::ceil(180.0 / this->Step));
   const auto parallelSteps = static_cast<vtkIdType>(std::ceil(360.0 / this->Step));
   // Meridians from -180 up to (not with) 180, which is the same line.
@@ -68,6 +138,10 @@ int vtkPlanetGraticuleSource::RequestData(vtkInformation*, vtkInformationVector*
             });
     longitudes->InsertNextValue(lon);
     latitudes->InsertNextValue(nan);
+    AtGeographic(lon, this->LabelLatitude, this->Radius, this->LongitudeAtX, at);
+    labels.Add(at, DegreeLabel(lon, false), lon, nan);
+    meridianAtLabelLongitude = meridianAtLabelLongitude ||
+      std::abs(std::remainder(lon - this->LabelLongitude, 360.0)) < 1e-9;
   }
   // Parallels from the equator both ways, short of the poles.
   const auto bands = static_cast<int>(std::floor((90.0 - 1e-9) / this->Spacing));
@@ -82,11 +156,17 @@ int vtkPlanetGraticuleSource::RequestData(vtkInformation*, vtkInformationVector*
             });
     longitudes->InsertNextValue(nan);
     latitudes->InsertNextValue(lat);
+    if (!(meridianAtLabelLongitude && std::abs(lat - this->LabelLatitude) < 1e-9))
+    {
+      AtGeographic(this->LabelLongitude, lat, this->Radius, this->LongitudeAtX, at);
+      labels.Add(at, DegreeLabel(lat, true), nan, lat);
+    }
   }
   output->SetPoints(points);
   output->SetLines(lines);
   output->GetCellData()->AddArray(longitudes);
   output->GetCellData()->AddArray(latitudes);
+  labels.Into(vtkPolyData::GetData(outputVector, 1));
   return 1;
 }
 
@@ -98,4 +178,6 @@ void vtkPlanetGraticuleSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Step: " << this->Step << "\n";
   os << indent << "Radius: " << this->Radius << "\n";
   os << indent << "LongitudeAtX: " << this->LongitudeAtX << "\n";
+  os << indent << "LabelLatitude: " << this->LabelLatitude << "\n";
+  os << indent << "LabelLongitude: " << this->LabelLongitude << "\n";
 }

@@ -15,6 +15,15 @@
  * vtkMapper::SetResolveCoincidentTopologyToPolygonOffset with a line offset),
  * it stays on top at every zoom.
  *
+ * Output port 1 holds the labels: a point (and vertex) per line, with a
+ * string array "Label" ("30°E", "60°S", "0°", in UTF-8) and the same
+ * "Longitude" and "Latitude" arrays; meridians are labelled where they cross
+ * LabelLatitude (default 0, the equator), parallels where they cross
+ * LabelLongitude (default 0); the equator's label is the meridian's when the
+ * two meet. Draw them with vtkLabeledDataMapper (through
+ * vtkSelectVisiblePoints to hide those behind the planet) or ParaView's point
+ * labels.
+ *
  * @sa vtkPlanetShorelineReader
  */
 #ifndef vtkPlanetGraticuleSource_h
@@ -45,6 +54,17 @@ public:
   ///@}
 
   ///@{
+  /// Where the labels are: the latitude of the meridians', the longitude of the parallels' (degrees).
+  vtkSetClampMacro(LabelLatitude, double, -90.0, 90.0);
+  vtkGetMacro(LabelLatitude, double);
+  vtkSetMacro(LabelLongitude, double);
+  vtkGetMacro(LabelLongitude, double);
+  ///@}
+
+  /// The labels (output port 1).
+  vtkPolyData* GetLabelOutput();
+
+  ///@{
   /// The longitude along +x, degrees (default -180).
   vtkSetMacro(LongitudeAtX, double);
   vtkGetMacro(LongitudeAtX, double);
@@ -61,6 +81,8 @@ protected:
   double Step = 1.0;
   double Radius = 1.0005;
   double LongitudeAtX = -180.0;
+  double LabelLatitude = 0.0;
+  double LabelLongitude = 0.0;
 
 private:
   vtkPlanetGraticuleSource(const vtkPlanetGraticuleSource&) = delete;

@@ -4,6 +4,8 @@
 // '>' separators, comments; a bad line skipped and reported with its number;
 // a missing or empty file an error naming it).
 #include "vtkPlanetGraticuleSource.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
 #include "vtkPlanetShorelineReader.h"
 
 #include "vtkCellArray.h"
@@ -37,6 +39,51 @@ void LonLat(const double p[3], double atX, double& lon, double& lat)
   lon = std::atan2(p[1], p[0]) * 180.0 / M_PI + atX;
   lon = std::remainder(lon, 360.0);
   lat = std::asin(p[2] / std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2])) * 180.0 / M_PI;
+}
+
+// Each label on its line where it crosses the label latitude or longitude,
+// its text from its value, the equator labelled once.
+void GraticuleLabels(vtkPlanetGraticuleSource* grid)
+{
+  grid->SetLabelLatitude(10.0);
+  grid->SetLabelLongitude(0.0);
+  grid->Update();
+  vtkPolyData* labels = grid->GetLabelOutput();
+  auto* text = vtkStringArray::SafeDownCast(labels->GetPointData()->GetAbstractArray("Label"));
+  vtkDataArray* lons = labels->GetPointData()->GetArray("Longitude");
+  vtkDataArray* lats = labels->GetPointData()->GetArray("Latitude");
+  Expect(text && lons && lats && labels->GetNumberOfPoints() == 17 &&
+           labels->GetNumberOfVerts() == 17,
+         "17 labels with text, longitude and latitude (" +
+           std::to_string(labels->GetNumberOfPoints()) + ")");
+  if (!text || !lons || !lats)
+  {
+    return;
+  }
+  double worst = 0.0;
+  std::string all;
+  for (vtkIdType i = 0; i < labels->GetNumberOfPoints(); ++i)
+  {
+    double p[3], lon = 0, lat = 0;
+    labels->GetPoint(i, p);
+    LonLat(p, 0.0, lon, lat);
+    const bool meridian = !std::isnan(lons->GetTuple1(i));
+    worst = std::max(worst, meridian
+      ? std::abs(std::remainder(lon - lons->GetTuple1(i), 360.0)) + std::abs(lat - 10.0)
+      : std::abs(lon) + std::abs(lat - lats->GetTuple1(i)));
+    all += text->GetValue(i) + " ";
+  }
+  std::cout << "  labels: " << all << "\n";
+  Expect(worst < 1e-9, "each label on its line at the label latitude or longitude");
+  const std::string deg = "\xC2\xB0"; // the degree sign, UTF-8
+  auto has = [&](const std::string& label) { return all.find(label + " ") != std::string::npos; };
+  Expect(!has("-180" + deg) && has("180" + deg) && has("30" + deg + "W") &&
+           has("150" + deg + "E") && has("60" + deg + "S") && has("30" + deg + "N"),
+         "the texts: 180°, 30°W, 150°E, 60°S, 30°N");
+  grid->SetLabelLatitude(0.0);
+  grid->Update();
+  Expect(grid->GetLabelOutput()->GetNumberOfPoints() == 16,
+         "labels at the equator and 0°: the equator's is the meridian's (16 labels)");
 }
 
 void Graticule()
@@ -79,6 +126,7 @@ void Graticule()
   grid->GetOutput()->GetPoint(grid->GetOutput()->GetLines()->GetData()->GetValue(1), p); // a meridian's first point
   LonLat(p, 0.0, lon, lat);
   Expect(std::abs(lat + 90.0) < 1e-9, "a meridian starts at the south pole");
+  GraticuleLabels(grid);
 }
 
 void Shorelines()
