@@ -12,7 +12,7 @@
                      [--data FILE.nc --array NAME [--range LO,HI]
                       [--colormap cool-warm|rainbow|grey] [--opacity A]
                       [--data-layer below|above|multiply]]
-                     [--graticule DEG] [--coastlines c|l|i|h|f] [--borders]
+                     [--graticule DEG [--labels]] [--coastlines c|l|i|h|f] [--borders]
 
 0 the Earth with all four layers, 1 the Moon normal-mapped, 2 Mars
 normal-mapped (relief derived from its albedo); the Earth and Mars with their
@@ -31,15 +31,18 @@ import sys
 from planetshading import (vtkHeightMapToNormalMap, vtkIcosphereSource, vtkPlanetAtmosphere,
                            vtkPlanetAtmosphereMapper, vtkPlanetGraticuleSource, vtkPlanetMapper,
                            vtkPlanetShorelineReader, vtkSunEphemeris, vtkTangentSpaceFilter)
-from vtkmodules.vtkCommonCore import vtkCommand, vtkLookupTable
+from vtkmodules.vtkCommonCore import vtkCommand, vtkLookupTable, vtkPoints
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
-from vtkmodules.vtkFiltersGeneral import vtkTransformFilter
+from vtkmodules.vtkFiltersGeneral import vtkTransformFilter, vtkTransformPolyDataFilter
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkTexturedSphereSource
 from vtkmodules.vtkIONetCDF import vtkNetCDFCFReader
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
-from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkMapper, vtkPolyDataMapper
+from vtkmodules.vtkRenderingCore import (vtkActor2D, vtkColorTransferFunction, vtkMapper,
+                                         vtkPolyDataMapper)
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPointData, vtkPolyData
+from vtkmodules.vtkRenderingLabel import vtkLabeledDataMapper
 import subprocess
 import tempfile
 from vtkmodules.vtkImagingCore import (vtkImageAppendComponents, vtkImageExtractComponents,
@@ -100,6 +103,7 @@ def parse(argv):
     p.add_argument("--opacity", type=float, default=1.0, help="the data layer's opacity, 0 to 1")
     p.add_argument("--data-layer", choices=DATA_LAYERS, default="below")
     p.add_argument("--graticule", type=float, default=0.0, help="degrees between graticule lines")
+    p.add_argument("--labels", action="store_true", help="the graticule's labels")
     p.add_argument("--coastlines", choices=tuple("clihf"), help="GSHHG coastlines (GMT) at this resolution")
     p.add_argument("--borders", action="store_true", help="national borders (GMT)")
     args = p.parse_args(argv)
@@ -125,6 +129,8 @@ def parse(argv):
         p.error("--range expects LO,HI with LO < HI")
     if args.graticule and not 1.0 <= args.graticule <= 90.0:
         p.error("--graticule expects degrees between lines, from 1 to 90")
+    if args.labels and not args.graticule:
+        p.error("--labels needs --graticule DEG")
     if not 0.0 <= args.opacity <= 1.0:
         p.error("--opacity expects a value from 0 to 1")
     if args.utc:
@@ -240,16 +246,63 @@ def read_field(args):
     return frame, cells, (lo, hi), colour_map(args.colormap, lo, hi), reader
 
 
-def overlays(args):
-    """PlanetViewer's overlays (Viewer/ViewerOverlays): the graticule and GMT's
-    coastlines and borders, unlit lines just above the surface pulled towards
-    the camera in depth."""
+def graticule_labels(graticule, rotation, renderer):
+    """The graticule's labels as PlanetViewer draws them: turned with the
+    planet, only those on the camera's side of it (p . (c - p) > 0, chosen
+    again before each render)."""
+    turn = vtkTransform()
+    turn.RotateZ(rotation)
+    turned = vtkTransformPolyDataFilter()
+    turned.SetInputConnection(graticule.GetOutputPort(1))
+    turned.SetTransform(turn)
+    front = vtkPolyData()
+
+    def select(renderer, _event):
+        turned.Update()
+        every = turned.GetOutput()
+        c = renderer.GetActiveCamera().GetPosition()
+        points, vertices, data = vtkPoints(), vtkCellArray(), vtkPointData()
+        data.CopyAllocate(every.GetPointData())
+        for i in range(every.GetNumberOfPoints()):
+            p = every.GetPoint(i)
+            if sum(a * (b - a) for a, b in zip(p, c)) > 0.0:
+                kept = points.InsertNextPoint(p)
+                vertices.InsertNextCell(1, [kept])
+                data.CopyData(every.GetPointData(), i, kept)
+        front.SetPoints(points)
+        front.SetVerts(vertices)
+        front.GetPointData().ShallowCopy(data)
+
+    renderer.AddObserver(vtkCommand.StartEvent, select)
+    mapper = vtkLabeledDataMapper()
+    mapper.SetInputData(front)
+    mapper.SetLabelModeToLabelFieldData()
+    mapper.SetFieldDataName("Label")
+    text = mapper.GetLabelTextProperty()
+    text.SetFontSize(13)
+    text.SetColor(0.85, 0.85, 0.85)
+    text.SetJustificationToCentered()
+    text.SetVerticalJustificationToBottom()
+    text.ShadowOn()
+    labels = vtkActor2D()
+    labels.SetMapper(mapper)
+    labels.PickableOff()
+    return labels, (turned, front, select)
+
+
+def overlays(args, renderer):
+    """PlanetViewer's overlays (Viewer/ViewerOverlays): the graticule (and its
+    labels) and GMT's coastlines and borders, unlit lines just above the
+    surface pulled towards the camera in depth; added to `renderer`."""
     sources = []
+    labels = None
     if args.graticule:
         graticule = vtkPlanetGraticuleSource()
         graticule.SetSpacing(args.graticule)
         graticule.SetStep(0.5)
         sources.append((graticule, (0.75, 0.75, 0.75), 1.0))
+        if args.labels:
+            labels = graticule_labels(graticule, args.rotation, renderer)
     for res, flag, colour, wanted in ((args.coastlines, "-W", (1.0, 0.85, 0.35), args.coastlines),
                                       (args.coastlines or "l", "-N1", (0.95, 0.95, 0.95), args.borders)):
         if not wanted:
@@ -279,8 +332,12 @@ def overlays(args):
         actor.GetProperty().LightingOff()
         actor.SetOrientation(0, 0, args.rotation)
         actors.append((actor, source))
+        renderer.AddActor(actor)
     if actors:
         vtkMapper.SetResolveCoincidentTopologyToPolygonOffset()
+    if labels:
+        renderer.AddActor2D(labels[0])
+        actors.append(labels)
     return actors
 
 
@@ -398,9 +455,7 @@ def build(args):
         renderer.AddActor(sky)
     renderer.AddLight(sun)
     renderer.SetBackground(0, 0, 0)
-    lines = overlays(args)
-    for actor, _ in lines:
-        renderer.AddActor(actor)
+    lines = overlays(args, renderer)
     if field:
         bar = vtkScalarBarActor()  # as PlanetViewer's
         bar.SetLookupTable(field[3])

@@ -33,8 +33,8 @@ render earth-data 0 --camera -150,15 --sun -120,10 --data build/data/sample-sst.
   --range -2,30 --data-layer above --opacity 0.9
 render earth-data-below 0 --camera -150,15 --sun -120,10 --data build/data/sample-sst.nc --array sst \
   --range -2,30 --data-layer below --opacity 0.7
-# Coastlines, national borders (GSHHG through GMT) and a 30-degree graticule.
-render earth-lines 0 --camera -30,20 --graticule 30 --coastlines l --borders
+# Coastlines, national borders (GSHHG through GMT) and a 30-degree graticule with its labels.
+render earth-lines 0 --camera -30,20 --graticule 30 --labels --coastlines l --borders
 # The full Moon with Lunar-Lambert photometry (bright to the limb) and with Lambert's.
 render moon-full 1 --camera 0,0,6 --sun 0,0
 render moon-full-lambert 1 --camera 0,0,6 --sun 0,0 --photometry lambert

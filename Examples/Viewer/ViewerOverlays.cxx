@@ -3,8 +3,13 @@
 #include "vtkPlanetGraticuleSource.h"
 #include "vtkPlanetShorelineReader.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkLabeledDataMapper.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -118,14 +123,12 @@ void ViewerOverlays::AddLabels(vtkPolyData* labels)
   vtkNew<vtkPolyData> copy;
   copy->ShallowCopy(labels);
   this->LabelTurn = vtkSmartPointer<vtkTransform>::New();
-  vtkNew<vtkTransformPolyDataFilter> turn;
-  turn->SetInputData(copy);
-  turn->SetTransform(this->LabelTurn);
-  // Only the labels in front of the planet: a depth-buffer test at their points.
-  this->Visible2D = vtkSmartPointer<vtkSelectVisiblePoints>::New();
-  this->Visible2D->SetInputConnection(turn->GetOutputPort());
+  this->TurnedLabels = vtkSmartPointer<vtkTransformPolyDataFilter>::New();
+  this->TurnedLabels->SetInputData(copy);
+  this->TurnedLabels->SetTransform(this->LabelTurn);
+  this->FrontLabels = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkLabeledDataMapper> mapper;
-  mapper->SetInputConnection(this->Visible2D->GetOutputPort());
+  mapper->SetInputData(this->FrontLabels);
   mapper->SetLabelModeToLabelFieldData();
   mapper->SetFieldDataName("Label");
   vtkTextProperty* text = mapper->GetLabelTextProperty();
@@ -137,6 +140,36 @@ void ViewerOverlays::AddLabels(vtkPolyData* labels)
   this->Labels = vtkSmartPointer<vtkActor2D>::New();
   this->Labels->SetMapper(mapper);
   this->Labels->PickableOff();
+}
+
+// The labels on the camera's side of the sphere (a point p faces a camera at
+// c when p . (c - p) > 0): exact for the planet, where a depth-buffer test
+// (vtkSelectVisiblePoints) depends on its tolerance near the limb and on the
+// lines' pull in depth at the labels' own points.
+void ViewerOverlays::SelectFrontLabels(vtkRenderer* renderer)
+{
+  this->TurnedLabels->Update();
+  vtkPolyData* all = this->TurnedLabels->GetOutput();
+  double c[3];
+  renderer->GetActiveCamera()->GetPosition(c);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> vertices;
+  vtkNew<vtkPointData> data;
+  data->CopyAllocate(all->GetPointData());
+  for (vtkIdType i = 0; i < all->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    all->GetPoint(i, p);
+    if (p[0] * (c[0] - p[0]) + p[1] * (c[1] - p[1]) + p[2] * (c[2] - p[2]) > 0.0)
+    {
+      const vtkIdType kept = points->InsertNextPoint(p);
+      vertices->InsertNextCell(1, &kept);
+      data->CopyData(all->GetPointData(), i, kept);
+    }
+  }
+  this->FrontLabels->SetPoints(points);
+  this->FrontLabels->SetVerts(vertices);
+  this->FrontLabels->GetPointData()->ShallowCopy(data);
 }
 
 //------------------------------------------------------------------------------
@@ -154,8 +187,16 @@ void ViewerOverlays::AddTo(vtkRenderer* renderer)
   }
   if (this->Labels)
   {
-    this->Visible2D->SetRenderer(renderer);
     renderer->AddActor2D(this->Labels);
+    // Chosen again before each render, as the camera and the planet move.
+    vtkNew<vtkCallbackCommand> select;
+    select->SetClientData(this);
+    select->SetCallback([](vtkObject* caller, unsigned long, void* self, void*)
+                        {
+                          static_cast<ViewerOverlays*>(self)->SelectFrontLabels(
+                            static_cast<vtkRenderer*>(caller));
+                        });
+    renderer->AddObserver(vtkCommand::StartEvent, select);
   }
 }
 

@@ -8,9 +8,9 @@
 
 #include "vtkActor.h"
 #include "vtkActor2D.h"
-#include "vtkSelectVisiblePoints.h"
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
 #include <string>
 #include <vector>
@@ -52,11 +52,14 @@ private:
   void AddLines(vtkPolyData* lines, double r, double g, double b, double width);
   /// The graticule's labels, turned with the planet, those behind it hidden.
   void AddLabels(vtkPolyData* labels);
+  /// The labels on the camera's side of the planet (before each render).
+  void SelectFrontLabels(vtkRenderer* renderer);
 
   std::vector<vtkSmartPointer<vtkActor>> Actors;
-  vtkSmartPointer<vtkActor2D> Labels;             // none without --labels
-  vtkSmartPointer<vtkSelectVisiblePoints> Visible2D; // the labels in front
-  vtkSmartPointer<vtkTransform> LabelTurn;           // the planet's rotation
+  vtkSmartPointer<vtkActor2D> Labels; // none without --labels
+  vtkSmartPointer<vtkTransform> LabelTurn; // the planet's rotation
+  vtkSmartPointer<vtkTransformPolyDataFilter> TurnedLabels;
+  vtkSmartPointer<vtkPolyData> FrontLabels; // those the camera sees
   std::string Description;
   bool Visible = true;
 };

@@ -146,6 +146,7 @@ cases.append((["--data", not_netcdf, "--array", "sst", "--offscreen", "--output"
 cases.append((["--opacity", "2", "--offscreen", "--output", bad_out], "--opacity expects"))
 cases.append((["--coastlines", "x", "--offscreen", "--output", bad_out], "--coastlines expects a GSHHG resolution"))
 cases.append((["--graticule", "0", "--offscreen", "--output", bad_out], "--graticule expects"))
+cases.append((["--labels", "--offscreen", "--output", bad_out], "--labels needs --graticule"))
 cases.append((["--data-layer", "sideways", "--offscreen", "--output", bad_out], "--data-layer expects"))
 cdl = os.path.join(temp, "tiny.cdl")
 with open(cdl, "w") as f:

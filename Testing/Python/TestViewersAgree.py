@@ -49,6 +49,7 @@ def sample_field():
 FIELD = sample_field()
 CASES += [
     ("earth-lines", ["0", "--graticule", "30", "--coastlines", "c", "--borders", "--camera", "10,30"]),
+    ("earth-labels", ["0", "--graticule", "30", "--labels", "--rotation", "40", "--camera", "25,20"]),
     ("earth-data", ["0", "--data", FIELD, "--array", "sst", "--camera", "120,20"]),
     ("earth-data-above", ["0", "--data", FIELD, "--array", "sst", "--data-layer", "above",
                           "--colormap", "rainbow", "--opacity", "0.7", "--range", "5,30"]),
