@@ -29,8 +29,11 @@
         polylines on a sphere of Radius (just above a unit planet by default),
         longitude LongitudeAtX along +x (-180 for a sphere whose u starts at
         +x, 0 for grids in geographic coordinates). Each line has a cell array
-        Longitude or Latitude.
+        Longitude or Latitude. The second output, Labels, has a point per line
+        with the string array Label (e.g. 30°E): show it with Point Labels.
       </Documentation>
+      <OutputPort name="Lines" index="0"/>
+      <OutputPort name="Labels" index="1"/>
       <DoubleVectorProperty name="Spacing" command="SetSpacing" number_of_elements="1" default_values="30">
         <DoubleRangeDomain name="range" min="0.1" max="180"/>
         <Documentation>Degrees between lines.</Documentation>
@@ -45,6 +48,13 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="LongitudeAtX" command="SetLongitudeAtX" number_of_elements="1" default_values="-180">
         <Documentation>The longitude along +x, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LabelLatitude" command="SetLabelLatitude" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-90" max="90"/>
+        <Documentation>The latitude at which the meridians are labelled.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="LabelLongitude" command="SetLabelLongitude" number_of_elements="1" default_values="0">
+        <Documentation>The longitude at which the parallels are labelled.</Documentation>
       </DoubleVectorProperty>
     </SourceProxy>
     <SourceProxy name="PlanetCoastlines" class="vtkPlanetShorelineReader" label="Planet Coastlines">

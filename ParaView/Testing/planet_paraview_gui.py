@@ -4,7 +4,7 @@ PLANETSHADING_PLUGIN, PLANETSHADING_IMAGE, PLANETSHADING_TABLE, and
 PLANETSHADING_TESTING_DIR, this folder: the GUI runs the script without __file__). The image is
 written only when "Planet" is among the GUI's representation types and the
 plugin's sources (Planet Graticule: 12 meridians and 5 parallels at 30
-degrees; Planet Coastlines) are there, so a GUI without them fails the check
+degrees, 16 labels on its second output; Planet Coastlines) are there, so a GUI without them fails the check
 that reads the image."""
 import os
 import sys
@@ -22,6 +22,8 @@ from paraview import simple  # noqa: E402
 graticule = simple.PlanetGraticule(Spacing=30)
 graticule.UpdatePipeline()
 lines = graticule.GetDataInformation().GetNumberOfCells()
-print("GUI: Planet Graticule with", lines, "lines; Planet Coastlines:", hasattr(simple, "PlanetCoastlines"))
-if "Planet" in types and lines == 17 and hasattr(simple, "PlanetCoastlines"):
+labels = graticule.GetDataInformation(1).GetNumberOfPoints()  # the Labels output
+print("GUI: Planet Graticule with", lines, "lines and", labels, "labels; Planet Coastlines:",
+      hasattr(simple, "PlanetCoastlines"))
+if "Planet" in types and lines == 17 and labels == 16 and hasattr(simple, "PlanetCoastlines"):
     os.replace(image + ".tmp.png", image)
