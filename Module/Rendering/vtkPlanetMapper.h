@@ -276,7 +276,7 @@ public:
   ///@{
   /**
    * The atmosphere seen over the surface (aerial perspective; default none:
-   * no code, no uniforms, today's images). The sun (SunLight, or light 0) reaches the
+   * no code, no uniforms, the images unchanged). The sun (SunLight, or light 0) reaches the
    * ground through the air, and the surface is seen through it: colour times
    * the view ray's transmittance plus the light the air scatters, then the
    * atmosphere's exposure and tone curve (see vtkPlanetAtmosphere). Draw the

@@ -9,7 +9,7 @@ attribute's array: vtkPlanetRepresentation sends it as a plain array).
     pvbatch|pvpython planet_paraview_moon.py --plugin P --image out.png [--server H:P --threshold MB]
 
 The GUI connected to a pvserver runs it through planet_paraview_moon_gui.py
-(--connected: the session is already the server's).
+(--connected: the client is already connected to the server).
 """
 import argparse
 import os
