@@ -707,7 +707,8 @@ void LayerShading::SetLights(int lightComplexity, int lightCount, vtkPlanetMappe
   this->Composer->SetNumberOfLights(lightCount);
   vtkLight* sun = settings->GetSunLight();
   const int index = UploadedLightIndex(renderer, sun);
-  const bool missing = sun && (index < 0 || index >= lightCount);
+  // Unlit (lighting off, or no light on): no light is in the code to choose.
+  const bool missing = sun && lightComplexity > 0 && (index < 0 || index >= lightCount);
   if (missing && this->ReportedSunLight != sun)
   {
     vtkWarningWithObjectMacro(reporter,

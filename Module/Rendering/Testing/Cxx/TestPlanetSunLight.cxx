@@ -2,7 +2,8 @@
 // lighting) and a sun, the Earth with the sun as its one light is drawn as
 // with the sun alone in the renderer, value for value, city lights and air
 // included; the kit alone lights the night side. A sun light that is not in
-// the renderer warns once and leaves all the lights on the planet.
+// the renderer warns once and leaves all the lights on the planet; an unlit
+// actor has no light to choose and no warning.
 #include "PlanetAtmosphereScene.h"
 
 #include "vtkCallbackCommand.h"
@@ -140,8 +141,13 @@ void CheckSunNotInRenderer(int argc, char* argv[])
            std::to_string(warnings.Count) + ")");
   Expect(planet_test::MaxDifference(strayImage, plain, 0) == 0,
          "a sun light not in the renderer: the planet keeps all the lights");
-  scene.Sun->SwitchOff();
   scene.Mapper->SetSunLight(scene.Sun);
+  scene.Actor->GetProperty()->LightingOff();
+  scene.Capture();
+  Expect(warnings.Count == 1, "an unlit actor with a sun light: no warning (" +
+                                std::to_string(warnings.Count) + " in all)");
+  scene.Actor->GetProperty()->LightingOn();
+  scene.Sun->SwitchOff();
   scene.Capture();
   Expect(warnings.Count == 2,
          "a sun light switched off: warned (" + std::to_string(warnings.Count) + ")");
