@@ -21,6 +21,8 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonSystem
   TestingCore TestingRendering)
 find_package(glm REQUIRED)
+# Rasters of any size for the tiled layers (module PlanetShading::IO).
+find_package(GDAL CONFIG REQUIRED)
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(PLANETSHADING_WRAP_PYTHON "Build the Python package 'planetshading'" ON)
@@ -50,16 +52,18 @@ if (PLANETSHADING_WRAP_PYTHON)
   vtk_module_python_default_destination(PLANETSHADING_PYTHON_DESTINATION)
 endif ()
 
-# Three modules, one folder each under Module/: Filters (data processing),
-# Astronomy (the sun and the atmosphere's physics, no OpenGL) and Rendering
-# (the mappers). Their C++ tests are in each module's Testing/ folder.
+# Four modules, one folder each under Module/: Filters (data processing),
+# Astronomy (the sun and the atmosphere's physics, no OpenGL), IO (maps read
+# as tiles with GDAL) and Rendering (the mappers). Their C++ tests are in each module's Testing/ folder.
 set(planetshading_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Module/Filters/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Module/Astronomy/vtk.module"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Module/IO/vtk.module"
   "${CMAKE_CURRENT_SOURCE_DIR}/Module/Rendering/vtk.module")
 vtk_module_scan(
   MODULE_FILES      ${planetshading_module_files}
-  REQUEST_MODULES   PlanetShading::Filters PlanetShading::Astronomy PlanetShading::Rendering
+  REQUEST_MODULES   PlanetShading::Filters PlanetShading::Astronomy PlanetShading::IO
+                    PlanetShading::Rendering
   PROVIDES_MODULES  planetshading_modules
   ENABLE_TESTS      "${BUILD_TESTING}")
 

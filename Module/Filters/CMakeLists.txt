@@ -5,6 +5,7 @@ set(classes
   vtkPlanetGraticuleSource
   vtkPlanetShorelineReader
   vtkPlanetSphereSource
+  vtkPlanetTileProvider
   vtkTangentSpaceFilter)
 
 # The tangent filter's private units: one concern each.

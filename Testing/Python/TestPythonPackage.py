@@ -1,4 +1,4 @@
-"""The Python package `planetshading`: every class of the three modules under
+"""The Python package `planetshading`: every class of the four modules under
 the package's name, and the filters and astronomy usable without loading a
 rendering module (nor OpenGL).
 
@@ -25,18 +25,25 @@ import planetshading  # noqa: E402
 EXPECTED = {
     "PlanetShadingFilters": ["vtkHeightMapToNormalMap", "vtkIcosphereSource", "vtkPlanetFieldToImage",
                              "vtkPlanetGraticuleSource", "vtkPlanetShorelineReader", "vtkPlanetSphereSource",
-                             "vtkTangentSpaceFilter"],
+                             "vtkPlanetTileProvider", "vtkTangentSpaceFilter"],
+    "PlanetShadingIO": ["vtkPlanetTileSource"],
     "PlanetShadingAstronomy": ["vtkPlanetAtmosphere", "vtkSunEphemeris"],
     "PlanetShadingRendering": ["vtkCompositePlanetMapper", "vtkPlanetAtmosphereMapper",
                                "vtkPlanetMapper", "vtkPlanetShaderComposer"],
 }
+ABSTRACT = {"vtkPlanetTileProvider"}
 every = sorted(c for classes in EXPECTED.values() for c in classes)
 if planetshading.__all__ != every:
     fail("the package lists %s, expected %s" % (planetshading.__all__, every))
 
 # The filters and the astronomy alone.
 from planetshading import vtkTangentSpaceFilter, vtkIcosphereSource  # noqa: E402
-from planetshading import vtkSunEphemeris  # noqa: E402
+from planetshading import vtkSunEphemeris, vtkPlanetTileSource  # noqa: E402
+tiles = vtkPlanetTileSource()
+tiles.GlobalWarningDisplayOff()
+tiles.SetFileName("/nonexistent/map.tif")
+if tiles.Initialize() or "/nonexistent/map.tif" not in tiles.GetInitializeError():
+    fail("a missing map: %r" % tiles.GetInitializeError())
 ico = vtkIcosphereSource()
 frames = vtkTangentSpaceFilter()
 frames.GlobalWarningDisplayOff()
@@ -46,7 +53,7 @@ sun = vtkSunEphemeris()
 if not sun.SetUTC("2024-06-20T20:51:00Z") or abs(sun.GetSubsolarLatitude() - 23.44) > 0.1:
     fail("subsolar latitude %g" % sun.GetSubsolarLatitude())
 if rendering_loaded():
-    fail("the filters and astronomy loaded %s" % rendering_loaded())
+    fail("the filters, astronomy and IO loaded %s" % rendering_loaded())
 
 # Then every class, each from the module that holds it, by the same name.
 for module, classes in EXPECTED.items():
@@ -54,6 +61,8 @@ for module, classes in EXPECTED.items():
         cls = getattr(planetshading, name)
         if cls.__module__ != "planetshading." + module or cls.__name__ != name:
             fail("%s is %s.%s" % (name, cls.__module__, cls.__name__))
+        if name in ABSTRACT:
+            continue
         cls()
 if "planetshading.PlanetShadingRendering" not in sys.modules:
     fail("the rendering module was not imported on demand")
@@ -62,4 +71,4 @@ try:
     fail("an unknown name did not raise AttributeError")
 except AttributeError:
     pass
-print("python package: %d classes, filters and astronomy without rendering" % len(every))
+print("python package: %d classes, filters, astronomy and IO without rendering" % len(every))
