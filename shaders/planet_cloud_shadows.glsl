@@ -93,3 +93,18 @@ float planetShadowDensity(sampler2D clouds, vec2 uv)
     texture(planetNight, planetTexCoord + planetShadowOffset@N@).a;
 //@section FSPerLightRestore
   planetLightColor@N@ = planetUnshadowed@N@;
+//@section FSDensityTiledMask
+// the density from a tiled mask (planet_tiles.glsl), which FSDec declares
+float planetShadowDensity(vec2 uv) { return @T@Texture(uv).r; }
+//@section FSDensityTiledAlpha
+float planetShadowDensity(vec2 uv) { return @T@Texture(uv).a; }
+//@section FSDensityTiledLuminance
+float planetShadowDensity(vec2 uv)
+{
+  return dot(planetLinearToSRGB(@T@Texture(uv).rgb), vec3(0.2126, 0.7152, 0.0722));
+}
+//@section FSPerLightShadowFromTiles
+  // Cloud shadow on light @N@, for the surface only (restored for the clouds).
+  vec3 planetUnshadowed@N@ = planetLightColor@N@;
+  planetLightColor@N@ *= 1.0 - planetCloudShadowStrength * clamp(planetShadowDensity(
+    planetTexCoord + planetShadowOffset@N@), 0.0, 1.0);

@@ -11,13 +11,24 @@ vtkPlanetTileProvider::~vtkPlanetTileProvider() = default;
 //------------------------------------------------------------------------------
 bool vtkPlanetTileProvider::Initialize()
 {
+  std::string error;
+  const bool ok = this->Initialize(error);
+  if (!ok)
+  {
+    vtkErrorMacro(<< error);
+  }
+  return ok;
+}
+
+bool vtkPlanetTileProvider::Initialize(std::string& error)
+{
   if (this->IsInitialized())
   {
     return true;
   }
   this->SetMap(0, 0, 0, -180.0);
   this->InitializeError.clear();
-  std::string error;
+  error.clear();
   this->Initialized = this->OpenMap(error);
   if (this->Initialized && (this->Width < 1 || this->Height < 1))
   {
@@ -28,7 +39,6 @@ bool vtkPlanetTileProvider::Initialize()
   {
     this->SetMap(0, 0, 0, -180.0);
     this->InitializeError = error;
-    vtkErrorMacro(<< error);
   }
   this->InitializeTime = this->GetMTime();
   return this->Initialized;

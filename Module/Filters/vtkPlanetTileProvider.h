@@ -49,6 +49,9 @@ public:
    */
   bool Initialize();
 
+  /// As Initialize, reporting nothing: what is wrong is in `error` (for callers that report it).
+  bool Initialize(std::string& error);
+
   /// Whether the last Initialize succeeded and no setting changed since.
   bool IsInitialized();
 

@@ -25,7 +25,8 @@ set(shader_files
   planet_photometry
   planet_shading_geometric
   planet_sky
-  planet_texcoords)
+  planet_texcoords
+  planet_tiles)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS shader_files)
@@ -49,6 +50,7 @@ endif ()
 vtk_module_add_module(PlanetShading::Rendering ${planetshading_force_static}
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereUniforms.cxx PlanetDataColors.cxx PlanetDensityMap.cxx
-                  PlanetLayerArray.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx
+                  PlanetLayerArray.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetTileCache.cxx
   PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereUniforms.h PlanetDataColors.h PlanetDensityMap.h
-                  PlanetLayerArray.h PlanetLayerPack.h PlanetLayerShading.h PlanetVertexModel.h)
+                  PlanetLayerArray.h PlanetLayerPack.h PlanetLayerShading.h PlanetTileCache.h
+                  PlanetVertexModel.h)

@@ -5,6 +5,7 @@
 #include "PlanetDensityMap.h"
 #include "PlanetLayerArray.h"
 #include "PlanetLayerPack.h"
+#include "PlanetTileCache.h"
 
 #include "vtkActor.h"
 #include "vtkBoundingBox.h"
@@ -21,6 +22,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkPlanetAtmosphere.h"
+#include "vtkPlanetTileProvider.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
@@ -384,6 +386,25 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
     }
   }
 
+  // Tiles win over the property's texture of the same layer.
+  int tiledMask = 0;
+  for (int layer = 0; layer < kLayers; ++layer)
+  {
+    this->Tiles[layer] = settings->ReadyTiles[layer] ? settings->TileCaches[layer].get() : nullptr;
+    if (this->Tiles[layer])
+    {
+      textures[layer] = nullptr;
+      this->LayerUsed[layer] = true;
+      tiledMask |= 1 << layer;
+    }
+  }
+  // Components of a layer's image: a tiled layer's map, else its texture's.
+  auto components = [&](int layer)
+  {
+    return this->Tiles[layer] ? settings->LayerTiles[layer]->GetNumberOfComponents()
+                              : textures[layer]->GetInput()->GetNumberOfScalarComponents();
+  };
+
   const bool spherical = settings->GetSphericalTextureCoordinates();
   bool* used = this->LayerUsed;
   std::string why;
@@ -404,11 +425,11 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
   bool waterInDayAlpha = false;
   if (settings->GetGlintFromDayAlpha() && used[Layers::DAY] && !used[Layers::SPECULAR_MASK])
   {
-    const int components = textures[Layers::DAY]->GetInput()->GetNumberOfScalarComponents();
-    waterInDayAlpha = components == 4;
+    const int dayComponents = components(Layers::DAY);
+    waterInDayAlpha = dayComponents == 4;
     if (!waterInDayAlpha)
     {
-      warning = "GlintFromDayAlpha is on, but the day image has " + std::to_string(components) +
+      warning = "GlintFromDayAlpha is on, but the day image has " + std::to_string(dayComponents) +
         " components, no alpha: no ocean glint.";
     }
   }
@@ -440,19 +461,18 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
     waterInDayAlpha = true; // the water mask now rides in the day texture's alpha
   }
   int cloudDensity = vtkPlanetShaderComposer::DENSITY_FROM_LUMINANCE;
-  if (used[Layers::CLOUDS] && !used[Layers::CLOUD_MASK])
+  if (used[Layers::CLOUDS] && !used[Layers::CLOUD_MASK] &&
+      (this->Tiles[Layers::CLOUDS] || textures[Layers::CLOUDS]->GetInput()) &&
+      components(Layers::CLOUDS) == 4)
   {
-    vtkImageData* image = textures[Layers::CLOUDS]->GetInput();
-    if (image && image->GetNumberOfScalarComponents() == 4)
-    {
-      cloudDensity = vtkPlanetShaderComposer::DENSITY_FROM_ALPHA;
-    }
+    cloudDensity = vtkPlanetShaderComposer::DENSITY_FROM_ALPHA;
   }
   // OpenGL's sRGB formats are 8-bit only: other colour images reach the
   // shader undecoded, and the shader decodes them.
   auto undecoded = [&](int layer)
   {
-    vtkImageData* image = used[layer] ? textures[layer]->GetInput() : nullptr;
+    // (tiles are 8-bit: the GPU decodes them)
+    vtkImageData* image = used[layer] && textures[layer] ? textures[layer]->GetInput() : nullptr;
     vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
     return scalars && scalars->GetDataType() != VTK_UNSIGNED_CHAR;
   };
@@ -479,6 +499,7 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
   c->SetAtmosphere(settings->GetAtmosphere() != nullptr);
   c->SetDayNightInOneRead(this->DayNightArray);
   const int mode = settings->GetDataLayerMode();
+  c->SetTiledLayers(tiledMask);
   c->SetDataLayer(mode == vtkPlanetMapper::DATA_MULTIPLIES_DAY || !DrawsScalarColours(colouring, meshes)
       ? vtkPlanetShaderComposer::NO_DATA_LAYER
       : mode == vtkPlanetMapper::DATA_ABOVE_CLOUDS ? vtkPlanetShaderComposer::DATA_ABOVE_CLOUDS
@@ -519,11 +540,13 @@ void LayerShading::UpdatePacks(bool pack, vtkTexture* textures[])
 {
   std::string why;
   const bool* used = this->LayerUsed;
-  const bool day = pack && used[Layers::DAY] && used[Layers::SPECULAR_MASK];
+  const bool day = pack && used[Layers::DAY] && used[Layers::SPECULAR_MASK] &&
+    !this->AnyTiled({ Layers::DAY, Layers::SPECULAR_MASK });
   this->PackedDay = day
     ? this->Packed->Day.Update(textures[Layers::DAY], textures[Layers::SPECULAR_MASK], why)
     : nullptr;
-  const bool clouds = pack && used[Layers::CLOUDS] && used[Layers::CLOUD_MASK];
+  const bool clouds = pack && used[Layers::CLOUDS] && used[Layers::CLOUD_MASK] &&
+    !this->AnyTiled({ Layers::CLOUDS, Layers::CLOUD_MASK });
   this->PackedClouds = clouds
     ? this->Packed->Clouds.Update(textures[Layers::CLOUDS], textures[Layers::CLOUD_MASK], why)
     : nullptr;
@@ -536,9 +559,9 @@ void LayerShading::UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textur
   this->ShadowMap = nullptr;
   this->PackedNight = nullptr;
   if (!settings->GetPackLayers() || settings->GetCloudShadowStrength() <= 0.0 ||
-      !used[Layers::CLOUDS])
+      !used[Layers::CLOUDS] || this->AnyTiled({ Layers::CLOUDS, Layers::CLOUD_MASK }))
   {
-    return;
+    return; // (a tiled density is read from its tiles)
   }
   // The density the shader would read: the mask, else the clouds' alpha, else their luminance.
   vtkTexture* source = used[Layers::CLOUD_MASK] ? textures[Layers::CLOUD_MASK] : textures[Layers::CLOUDS];
@@ -548,6 +571,7 @@ void LayerShading::UpdateShadowMap(vtkPlanetMapper* settings, vtkTexture* textur
                                                             : DensityMap::LUMINANCE;
   this->ShadowMap = this->Packed->Shadow.Update(source, where);
   if (this->ShadowMap && used[Layers::NIGHT] && !used[Layers::NORMAL_MAP] &&
+      !this->Tiles[Layers::NIGHT] &&
       SameSampling(textures[Layers::NIGHT], this->ShadowMap))
   {
     std::string why;
@@ -566,12 +590,18 @@ void LayerShading::UpdateDayNight(vtkPlanetMapper* settings, vtkProperty* prop,
     prop->GetAmbient() > 0.0 && (ambient[0] > 0.0 || ambient[1] > 0.0 || ambient[2] > 0.0);
   this->DayNightArray = settings->GetPackLayers() && used[Layers::DAY] && used[Layers::NIGHT] &&
     !used[Layers::NORMAL_MAP] && !this->PackedNight && !lightsNightSide &&
+    !this->AnyTiled({ Layers::DAY, Layers::NIGHT }) &&
     this->Packed->DayNight.Update(this->PackedDay ? this->PackedDay : textures[Layers::DAY],
                                   textures[Layers::NIGHT]);
   if (!this->DayNightArray)
   {
     this->Packed->DayNight.Release(); // no copy of the layers left on the GPU
   }
+}
+
+bool LayerShading::AnyTiled(std::initializer_list<int> layers) const
+{
+  return std::any_of(layers.begin(), layers.end(), [this](int layer) { return this->Tiles[layer]; });
 }
 
 //------------------------------------------------------------------------------
@@ -592,6 +622,13 @@ std::string LayerShading::UsedLayerNames() const
 //------------------------------------------------------------------------------
 void LayerShading::RenderPacks(vtkRenderer* renderer)
 {
+  for (int layer = 0; layer < kLayers; ++layer)
+  {
+    if (this->Tiles[layer])
+    {
+      this->Tiles[layer]->Activate(layer); // image unit: the layer's number
+    }
+  }
   this->DayNightUnit = this->DayNightArray
     ? this->Packed->DayNight.Render(
         static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow()))
@@ -608,6 +645,13 @@ void LayerShading::RenderPacks(vtkRenderer* renderer)
 
 void LayerShading::PostRenderPacks(vtkRenderer* renderer)
 {
+  for (TileCache* tiles : this->Tiles)
+  {
+    if (tiles)
+    {
+      tiles->Deactivate();
+    }
+  }
   if (this->DayNightArray)
   {
     this->Packed->DayNight.PostRender();
@@ -630,6 +674,21 @@ void LayerShading::FilterTextures(std::vector<std::pair<vtkTexture*, std::string
   textures.erase(std::remove_if(textures.begin(), textures.end(),
                                 [](const std::pair<vtkTexture*, std::string>& t)
                                 { return IsLayerName(t.second) && !HasImage(t.first); }),
+                 textures.end());
+  // A tiled layer's texture is not bound: the tiles are read instead.
+  textures.erase(std::remove_if(textures.begin(), textures.end(),
+                                [this](const std::pair<vtkTexture*, std::string>& t)
+                                {
+                                  for (int layer = 0; layer < kLayers; ++layer)
+                                  {
+                                    if (this->Tiles[layer] &&
+                                        t.second == vtkPlanetMapper::GetTextureName(layer))
+                                    {
+                                      return true;
+                                    }
+                                  }
+                                  return false;
+                                }),
                  textures.end());
   // Packed masks: the pack takes the colour layer's place, the mask (if a layer) leaves.
   auto swap = [&textures](vtkTexture* pack, int colour, int mask)
@@ -759,6 +818,15 @@ void LayerShading::ReplaceShaderValues(
   // texture blending of VTK's (we sample the layers ourselves).
   bool ok = Insert(fs, "//VTK::Light::Dec", c->GetFragmentDeclarations(), true, layers, reporter) &&
     Insert(fs, "//VTK::TCoord::Impl", "", false, layers, reporter);
+  const std::string extensions = c->GetFragmentExtensions();
+  if (ok && !extensions.empty())
+  {
+    // Right after the #version line that VTK puts at this tag.
+    std::string source = fs->GetSource();
+    ok = vtkShaderProgram::Substitute(source, "//VTK::System::Dec",
+                                      "//VTK::System::Dec\n" + extensions, false);
+    fs->SetSource(source);
+  }
   const std::string vsDec = c->GetVertexDeclarations();
   if (ok && !vsDec.empty())
   {
@@ -888,6 +956,13 @@ void LayerShading::SetUniforms(vtkShaderProgram* program, vtkPlanetMapper* setti
     program->SetUniformf("planetCloudShadowHeight",
                          static_cast<float>(settings->GetCloudHeight() /
                                             settings->GetPlanetRadius()));
+  }
+  for (int layer = 0; layer < kLayers; ++layer)
+  {
+    if (this->Tiles[layer])
+    {
+      this->Tiles[layer]->SetUniforms(program, vtkPlanetShaderComposer::GetTiledPrefix(layer));
+    }
   }
   SetModelFrameUniforms(program, ren, act);
   SetAtmosphereUniforms(program, settings->GetAtmosphere(), ren, act, settings->GetSunLight());

@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <set>
@@ -134,6 +135,7 @@ private:
                                         const std::vector<vtkPolyData*>& meshes,
                                         bool& withHandedness);
   void UpdatePacks(bool pack, vtkTexture* textures[]);
+  bool AnyTiled(std::initializer_list<int> layers) const;
   /**
    * The density for the cloud shadows' read, when packing and shadows are on:
    * in the night texture's alpha when the night image can take it without
@@ -166,6 +168,8 @@ private:
   int DayNightUnit = -1;             // its texture unit while bound
   vtkNew<vtkPlanetShaderComposer> Composer;
   bool LayerUsed[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
+  // This render's tiled layers' caches (the settings mapper's), or null.
+  TileCache* Tiles[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
   const void* ReportedSunLight = nullptr; // a sun light not on in the renderer, warned once
   std::string LastWarning;
   std::map<const void*, std::string> BuiltKeys;

@@ -213,6 +213,7 @@ void vtkCompositePlanetMapper::SetPlanetMapper(vtkPlanetMapper* settings)
 void vtkCompositePlanetMapper::Render(vtkRenderer* ren, vtkActor* act)
 {
   this->Internals->ReportedThisRender.clear();
+  this->PlanetMapper->PrepareTiles(ren); // once for all blocks
   this->Superclass::Render(ren, act);
 }
 

@@ -2,6 +2,7 @@
 
 #include "PlanetLayerPack.h" // CopySampling
 #include "PlanetLayerShading.h"
+#include "PlanetTileCache.h"
 #include "PlanetVertexModel.h"
 
 #include "vtkActor.h"
@@ -10,7 +11,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkLight.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPlanetAtmosphere.h"
+#include "vtkPlanetTileProvider.h"
+#include "vtkRenderer.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkTexture.h"
@@ -289,8 +293,132 @@ void vtkPlanetMapper::UpdateTangentAttributes(int mapped)
 }
 
 //------------------------------------------------------------------------------
+void vtkPlanetMapper::SetLayerTiles(int layer, vtkPlanetTileProvider* tiles)
+{
+  if (layer < 0 || layer >= NUMBER_OF_LAYERS || this->LayerTiles[layer] == tiles)
+  {
+    return;
+  }
+  this->LayerTiles[layer] = tiles;
+  if (!tiles)
+  {
+    this->TileCaches[layer].reset(); // its loaders stop, its textures go
+  }
+  this->Modified();
+}
+
+vtkPlanetTileProvider* vtkPlanetMapper::GetLayerTiles(int layer) const
+{
+  return layer >= 0 && layer < NUMBER_OF_LAYERS ? this->LayerTiles[layer].Get() : nullptr;
+}
+
+void vtkPlanetMapper::PrepareTiles(vtkRenderer* ren)
+{
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  for (int layer = 0; layer < NUMBER_OF_LAYERS; ++layer)
+  {
+    this->ReadyTiles[layer] = false;
+    if (!this->LayerTiles[layer])
+    {
+      continue;
+    }
+    if (!this->TileCaches[layer])
+    {
+      this->TileCaches[layer].reset(new planetshading::TileCache);
+    }
+    const std::size_t mebibyte = 1 << 20;
+    this->TileCaches[layer]->Configure(this->LayerTiles[layer], planetshading::IsColourLayer(layer),
+                                       this->TileCacheSize * mebibyte,
+                                       this->TileMemorySize * mebibyte,
+                                       this->TileUploadsPerRender, this->TileLoaderThreads);
+    this->ReadyTiles[layer] = this->TileCaches[layer]->BeginRender(window, this);
+  }
+}
+
+namespace
+{
+planetshading::TileStatistics Statistics(
+  const std::unique_ptr<planetshading::TileCache>* caches, int layer)
+{
+  return layer >= 0 && layer < vtkPlanetMapper::NUMBER_OF_LAYERS && caches[layer]
+    ? caches[layer]->GetStatistics()
+    : planetshading::TileStatistics();
+}
+} // namespace
+
+int vtkPlanetMapper::GetNumberOfResidentTiles(int layer) const
+{
+  return Statistics(this->TileCaches, layer).Resident;
+}
+
+int vtkPlanetMapper::GetNumberOfPendingTiles(int layer) const
+{
+  return Statistics(this->TileCaches, layer).Pending;
+}
+
+int vtkPlanetMapper::GetNumberOfFailedTiles(int layer) const
+{
+  return Statistics(this->TileCaches, layer).Failed;
+}
+
+int vtkPlanetMapper::GetNumberOfTileSlots(int layer) const
+{
+  return Statistics(this->TileCaches, layer).Slots;
+}
+
+long long vtkPlanetMapper::GetNumberOfTilesRead(int layer) const
+{
+  return Statistics(this->TileCaches, layer).Read;
+}
+
+long long vtkPlanetMapper::GetTileCacheBytes(int layer) const
+{
+  return static_cast<long long>(Statistics(this->TileCaches, layer).GPUBytes);
+}
+
+long long vtkPlanetMapper::GetTileMemoryBytes(int layer) const
+{
+  return static_cast<long long>(Statistics(this->TileCaches, layer).CPUBytes);
+}
+
+long long vtkPlanetMapper::GetPeakTileMemoryBytes(int layer) const
+{
+  return static_cast<long long>(Statistics(this->TileCaches, layer).PeakCPUBytes);
+}
+
+bool vtkPlanetMapper::GetTilesComplete() const
+{
+  for (int layer = 0; layer < NUMBER_OF_LAYERS; ++layer)
+  {
+    if (Statistics(this->TileCaches, layer).Pending > 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+void vtkPlanetMapper::WaitForTiles()
+{
+  for (const auto& cache : this->TileCaches)
+  {
+    if (cache)
+    {
+      cache->WaitForLoads();
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 void vtkPlanetMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
+  for (const auto& cache : this->TileCaches)
+  {
+    if (cache)
+    {
+      cache->ReleaseGraphicsResources(window);
+    }
+  }
   this->Shading->ReleaseGraphicsResources(window);
   this->Superclass::ReleaseGraphicsResources(window);
 }
@@ -356,6 +484,7 @@ void vtkPlanetMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     meshes.push_back(input);
     input->GetBounds(bounds);
   }
+  this->PrepareTiles(ren);
   this->UpdateTangentAttributes(
     this->Shading->Update(this, this, act->GetProperty(), meshes, bounds, this));
   // The property loads and binds its own textures; the packs are ours.

@@ -100,7 +100,9 @@ class vtkTexture;
 namespace planetshading
 {
 class LayerShading;
+class TileCache;
 }
+class vtkPlanetTileProvider;
 
 class PLANETSHADINGRENDERING_EXPORT vtkPlanetMapper : public vtkOpenGLPolyDataMapper
 {
@@ -128,6 +130,69 @@ public:
    * layer's colour space, linear interpolation, mipmaps and repeat in u.
    */
   static void SetLayerTexture(vtkProperty* property, int layer, vtkTexture* texture);
+
+  ///@{
+  /**
+   * A layer read from tiles instead of a texture (null, the default: the
+   * property's texture, if any), for maps far larger than a texture can
+   * hold (vtkPlanetTileSource reads any raster GDAL reads). The shader reads
+   * it through a virtual texture: a page table and a cache of TileCacheSize
+   * MiB; the tiles a view shows are found by the render's own fragments and
+   * read on TileLoaderThreads threads, TileUploadsPerRender of them uploaded
+   * per render, the least recently shown evicted. A render never waits for
+   * a read: where a tile is not resident yet, the nearest resident coarser
+   * level is shown (the coarsest level is read when the map opens), and the
+   * view sharpens over the next renders (GetTilesComplete says when it is
+   * done; WaitForTiles blocks until the loaders have read what was asked
+   * for). Tiles win over the property's texture of the same layer. A tiled
+   * layer is never packed with another (SetPackLayers): each reads its own
+   * tiles. Needs OpenGL 4.2 (image load/store).
+   */
+  void SetLayerTiles(int layer, vtkPlanetTileProvider* tiles);
+  vtkPlanetTileProvider* GetLayerTiles(int layer) const;
+  ///@}
+
+  ///@{
+  /**
+   * Budgets of each tiled layer: GPU memory of the tile cache in MiB (default
+   * 256), CPU memory of the tiles read and waiting for upload in MiB
+   * (default 64), uploads per render (default 16) and loader threads
+   * (default 2).
+   */
+  vtkSetClampMacro(TileCacheSize, int, 4, 4096);
+  vtkGetMacro(TileCacheSize, int);
+  vtkSetClampMacro(TileMemorySize, int, 1, 65536);
+  vtkGetMacro(TileMemorySize, int);
+  vtkSetClampMacro(TileUploadsPerRender, int, 1, 4096);
+  vtkGetMacro(TileUploadsPerRender, int);
+  vtkSetClampMacro(TileLoaderThreads, int, 1, 64);
+  vtkGetMacro(TileLoaderThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * A tiled layer's state after the last render: tiles resident in the GPU
+   * cache, tiles the view asked for that are not resident yet, tiles that
+   * failed to read (their parent level is shown; retried after 10 s), tiles
+   * read since the map opened, and the bytes of the GPU cache (with its page
+   * table and request image) and of the tiles waiting for upload, now and at
+   * most. 0 for a layer without tiles.
+   */
+  int GetNumberOfResidentTiles(int layer) const;
+  int GetNumberOfPendingTiles(int layer) const;
+  int GetNumberOfFailedTiles(int layer) const;
+  int GetNumberOfTileSlots(int layer) const;
+  long long GetNumberOfTilesRead(int layer) const;
+  long long GetTileCacheBytes(int layer) const;
+  long long GetTileMemoryBytes(int layer) const;
+  long long GetPeakTileMemoryBytes(int layer) const;
+  ///@}
+
+  /// Whether the last render showed every tile it asked for (no layer has pending tiles).
+  bool GetTilesComplete() const;
+
+  /// Blocks until the loader threads of every tiled layer are idle.
+  void WaitForTiles();
 
   ///@{
   /// Brightness of the city lights (default 1).
@@ -482,6 +547,21 @@ protected:
 
   // Layers, packs, shader code and uniforms (shared with vtkCompositePlanetMapper).
   std::unique_ptr<planetshading::LayerShading> Shading;
+  friend class planetshading::LayerShading; // reads the tile caches
+  friend class vtkCompositePlanetMapper;    // prepares them for its blocks
+
+  /**
+   * Prepares the tiled layers for this render (TileCache::BeginRender): the
+   * ones that can be drawn are in ReadyTiles. Before the layers' Update.
+   */
+  void PrepareTiles(vtkRenderer* ren);
+  vtkSmartPointer<vtkPlanetTileProvider> LayerTiles[NUMBER_OF_LAYERS];
+  std::unique_ptr<planetshading::TileCache> TileCaches[NUMBER_OF_LAYERS];
+  bool ReadyTiles[NUMBER_OF_LAYERS] = {};
+  int TileCacheSize = 256;
+  int TileMemorySize = 64;
+  int TileUploadsPerRender = 16;
+  int TileLoaderThreads = 2;
   int MappedTangents = 0; // 0 none, 3 tangents + binormals, 4 tangents with handedness
   vtkWeakPointer<vtkDataObject> ReportedComposite; // the composite input last reported
 

@@ -22,6 +22,7 @@
 #include "planet_shading_geometric.h"
 #include "planet_sky.h"
 #include "planet_texcoords.h"
+#include "planet_tiles.h"
 
 #include <cstring>
 #include <sstream>
@@ -51,6 +52,56 @@ std::string vtkPlanetShaderComposer::Section(const char* snippet, const char* na
     }
   }
   return body;
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// vtkPlanetMapper's layers' samplers, in its layer order.
+const char* const LayerSamplers[] = { "planetDay", "planetNight", "planetClouds",
+                                      "planetCloudMask", "planetNormal", "planetSpecularMask" };
+const char* const LayerKeys[] = { "day", "night", "clouds", "cloud mask", "normal map", "water" };
+constexpr int LayerCount = 6;
+
+std::string ReplaceAll(std::string text, const std::string& from, const std::string& to)
+{
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
+  {
+    text.replace(at, from.size(), to);
+    at += to.size();
+  }
+  return text;
+}
+} // namespace
+
+std::string vtkPlanetShaderComposer::GetTiledPrefix(int layer)
+{
+  return layer >= 0 && layer < LayerCount ? std::string(LayerSamplers[layer]) + "Tiles" : "";
+}
+
+std::string vtkPlanetShaderComposer::GetFragmentExtensions() const
+{
+  return this->TiledLayers ? Section(planet_tiles, "FSExtensions") : std::string();
+}
+
+int vtkPlanetShaderComposer::ShadowDensityLayer() const
+{
+  return this->CloudMaskLayer ? 3 : 2; // CLOUD_MASK, else CLOUDS
+}
+
+std::string vtkPlanetShaderComposer::ReadTiles(std::string code) const
+{
+  // Every layer reads its texture as texture(<sampler>, uv): a tiled layer's
+  // sampler is not declared, and its virtual texture takes the same uv.
+  for (int layer = 0; layer < LayerCount; ++layer)
+  {
+    if (this->Tiled(layer))
+    {
+      code = ReplaceAll(code, std::string("texture(") + LayerSamplers[layer] + ", ",
+                        GetTiledPrefix(layer) + "Texture(");
+    }
+  }
+  return code;
 }
 
 //------------------------------------------------------------------------------
@@ -98,6 +149,10 @@ const char* vtkPlanetShaderComposer::ShadowSection(int light) const
   if (this->ShadowsInNightRead())
   {
     return light == this->Sun() ? "FSPerLightShadowFromNight" : "FSPerLightShadowFromNightAlpha";
+  }
+  if (this->Tiled(this->ShadowDensityLayer()))
+  {
+    return "FSPerLightShadowFromTiles";
   }
   return this->ShadowDensityMap ? "FSPerLightShadowFromMap"
     : this->CloudMaskLayer      ? "FSPerLightShadowFromMask"
@@ -171,6 +226,17 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   {
     code += Section(planet_lighting, "FSDecSRGBToLinear");
   }
+  if (this->TiledLayers)
+  {
+    code += Section(planet_tiles, "FSDec");
+    for (int layer = 0; layer < LayerCount; ++layer)
+    {
+      if (this->Tiled(layer))
+      {
+        code += ReplaceAll(Section(planet_tiles, "FSDecLayer"), "@T@", GetTiledPrefix(layer));
+      }
+    }
+  }
   if (this->DataLayer)
   {
     code += Section(planet_data, "FSDec");
@@ -205,14 +271,20 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   }
   if (this->UsesCloudShadows())
   {
+    const bool tiled = this->Tiled(this->ShadowDensityLayer());
     const char* density = this->ShadowsInNightRead()   ? nullptr // read in place
+      : tiled && this->CloudMaskLayer                  ? "FSDensityTiledMask"
+      : tiled && this->CloudDensitySource == DENSITY_FROM_ALPHA ? "FSDensityTiledAlpha"
+      : tiled                                          ? "FSDensityTiledLuminance"
       : this->ShadowDensityMap                         ? "FSDensityMap"
       : this->CloudMaskLayer                           ? "FSDensityMask"
       : this->CloudDensitySource == DENSITY_FROM_ALPHA ? "FSDensityAlpha"
       : this->DecodesClouds()                          ? "FSDensityLuminanceUndecoded"
                                                        : "FSDensityLuminance";
     code += Section(planet_cloud_shadows, "FSDec") +
-      (density ? Section(planet_cloud_shadows, density) : std::string()) +
+      (density ? ReplaceAll(Section(planet_cloud_shadows, density), "@T@",
+                            GetTiledPrefix(this->ShadowDensityLayer()))
+               : std::string()) +
       this->PerLight(planet_cloud_shadows, "FSPerLightDec");
   }
   if (this->UsesTangentFrames())
@@ -224,7 +296,7 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   {
     code += Section(planet_normal_map_spherical, "FSDec");
   }
-  return code;
+  return this->ReadTiles(code);
 }
 
 //------------------------------------------------------------------------------
@@ -354,7 +426,7 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
     code += Section(planet_aerial_perspective, "FSComposite");
   }
   code += Section(planet_lighting, "FSOutput");
-  return code;
+  return this->ReadTiles(code);
 }
 
 //------------------------------------------------------------------------------
@@ -418,6 +490,16 @@ std::string vtkPlanetShaderComposer::GetKey() const
   {
     key << "|atmosphere";
   }
+  const char* tiledSep = "|tiled(";
+  for (int layer = 0; layer < LayerCount; ++layer)
+  {
+    if (this->Tiled(layer))
+    {
+      key << tiledSep << LayerKeys[layer];
+      tiledSep = "+";
+    }
+  }
+  key << (this->TiledLayers ? ")" : "");
   return key.str();
 }
 

@@ -210,6 +210,25 @@ public:
 
   ///@{
   /**
+   * The layers read from tiles (vtkPlanetMapper::SetLayerTiles) instead of a
+   * texture: bit i for vtkPlanetMapper's layer i (DAY = 0 ... SPECULAR_MASK =
+   * 5; default 0, none). A tiled layer's reads go through its virtual
+   * texture (shaders/planet_tiles.glsl, uniforms named GetTiledPrefix(i) +
+   * "Cache", "Pages", ...), and the program needs GetFragmentExtensions()
+   * after its #version line. Only for layers that are on, and not packed.
+   */
+  vtkSetClampMacro(TiledLayers, int, 0, 63);
+  vtkGetMacro(TiledLayers, int);
+  ///@}
+
+  /// The uniforms' prefix of tiled layer i ("planetDayTiles", ...), or "" for no such layer.
+  static std::string GetTiledPrefix(int layer);
+
+  /// The #extension lines the fragment shader needs (empty without tiled layers).
+  std::string GetFragmentExtensions() const;
+
+  ///@{
+  /**
    * The sky shell's code (vtkPlanetAtmosphereMapper): vertex code for the
    * model position, and fragment code that replaces VTK's lighting result
    * with the air's in-scattered light and opacity.
@@ -289,6 +308,7 @@ protected:
   int DataLayer = NO_DATA_LAYER;
   bool ShiftedLongitude = false;
   int OnlyLight = -1;
+  int TiledLayers = 0;
 
 private:
   vtkPlanetShaderComposer(const vtkPlanetShaderComposer&) = delete;
@@ -351,6 +371,11 @@ private:
   bool DecodesNight() const { return this->NightLayer && this->DecodeNightInShader; }
   bool DecodesClouds() const { return this->CloudLayer && this->DecodeCloudsInShader; }
   std::string PerLight(const char* snippet, const char* section) const;
+  bool Tiled(int layer) const { return (this->TiledLayers >> layer) & 1; }
+  /// The layer the cloud shadows' density is read from.
+  int ShadowDensityLayer() const;
+  /// Each tiled layer's texture reads turned into reads of its virtual texture.
+  std::string ReadTiles(std::string code) const;
 };
 
 #endif

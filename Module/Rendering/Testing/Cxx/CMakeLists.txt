@@ -24,7 +24,8 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests property_tests
   TestPlanetPhotometry.cxx
   TestPlanetSharedTexture.cxx
   TestPlanetSphericalUV.cxx
-  TestPlanetSunLight.cxx)
+  TestPlanetSunLight.cxx
+  TestPlanetTiledLayer.cxx)
 
 # Image regression tests: each compares against ../Data/Baseline/<name>.png
 # and fails when the baseline is missing.
