@@ -29,3 +29,18 @@ uniform float planetUAtX;
   float planetUCentred = fract(planetU + 0.5) - 0.5;
   vec2 planetTexCoord = vec2(fwidth(planetUWrapped) > 0.5 ? planetUCentred : planetUWrapped,
     0.5 + asin(clamp(planetDirMC.z, -1.0, 1.0)) * 0.31830989);
+//@section FSSphericalRefined
+  // With tiled layers a map may have 100000 texels around, and GLSL's asin
+  // and atan are approximations (on Mesa llvmpipe about 1e-4 radians off at
+  // 20 degrees of latitude: half a texel of a 32768-texel map). One Newton
+  // step with sin and cos, which are exact to float precision, refines both.
+  {
+    vec2 planetAround = length(planetDirMC.xy) > 0.0 ? normalize(planetDirMC.xy) : vec2(1.0, 0.0);
+    float planetLon0 = atan(planetDirMC.y, planetDirMC.x);
+    planetTexCoord.x += (planetAround.y * cos(planetLon0) - planetAround.x * sin(planetLon0)) *
+      0.15915494;
+    float planetLat0 = asin(clamp(planetDirMC.z, -1.0, 1.0));
+    float planetCosLat = cos(planetLat0);
+    planetTexCoord.y += planetCosLat > 0.01 ?
+      (planetDirMC.z - sin(planetLat0)) / planetCosLat * 0.31830989 : 0.0;
+  }

@@ -9,7 +9,7 @@
 // image of the same layout, which the fragments stamp with the render's
 // number: the mapper reads it back after the render and loads what was asked
 // for. A tile that is not resident reads its nearest resident ancestor (the
-// coarsest level always is), so there is never a hole.
+// levels of two tiles or fewer always are), so there is never a hole.
 
 // Looks up the tile of `uv` (u wrapped, v clamped) at one level (its texels
 // in .xy, its first page-table row in .z): true when it is resident, with
@@ -36,7 +36,7 @@ ivec2 planetTilePage(vec3 level, float tileSize, vec2 uv)
 uniform sampler2D @T@Cache;
 uniform sampler2D @T@Pages;
 layout(r32ui) writeonly uniform uimage2D @T@Requests;
-uniform vec3 @T@Levels[16]; // each level's texels (x, y) and first page-table row
+uniform vec3 @T@Levels[24]; // each level's texels (x, y) and first page-table row
 uniform int @T@LevelCount;
 uniform int @T@Stamp;
 uniform float @T@TileSize;

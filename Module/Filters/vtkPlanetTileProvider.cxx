@@ -56,16 +56,22 @@ void vtkPlanetTileProvider::SetMap(int width, int height, int components, double
   this->Height = height;
   this->NumberOfComponents = components;
   this->WestLongitude = westLongitude;
-  // Halve until the level fits in two tiles by one: that level is small
-  // enough for a renderer to keep at all times.
+  // Halve down to one texel, as mipmaps; from the first level that fits in
+  // two tiles by one, the levels are small enough to keep at all times.
   this->NumberOfLevels = 0;
+  this->FirstSmallLevel = 0;
   if (width > 0 && height > 0)
   {
     this->NumberOfLevels = 1;
-    while (this->GetLevelWidth(this->NumberOfLevels - 1) > 2 * this->TileSize ||
-           this->GetLevelHeight(this->NumberOfLevels - 1) > this->TileSize)
+    while (this->GetLevelWidth(this->NumberOfLevels - 1) > 1 ||
+           this->GetLevelHeight(this->NumberOfLevels - 1) > 1)
     {
       ++this->NumberOfLevels;
+    }
+    while (this->GetLevelWidth(this->FirstSmallLevel) > 2 * this->TileSize ||
+           this->GetLevelHeight(this->FirstSmallLevel) > this->TileSize)
+    {
+      ++this->FirstSmallLevel;
     }
   }
 }
@@ -164,7 +170,8 @@ void vtkPlanetTileProvider::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Map: " << this->Width << " x " << this->Height << ", "
      << this->NumberOfComponents << " components, west edge at " << this->WestLongitude
      << " degrees\n";
-  os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
+  os << indent << "NumberOfLevels: " << this->NumberOfLevels << " (from " << this->FirstSmallLevel
+     << " on, two tiles by one or fewer)\n";
   if (!this->InitializeError.empty())
   {
     os << indent << "InitializeError: " << this->InitializeError << "\n";

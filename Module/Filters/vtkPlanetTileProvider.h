@@ -7,10 +7,11 @@
  * be one texture. The map is global and equirectangular: u (columns) from
  * the west edge over 360 degrees, v (rows) from the south pole (v = 0) to
  * the north pole (v = 1), as the layers' textures are. Level 0 is the map,
- * level l is ceil(W / 2^l) x ceil(H / 2^l) texels, down to the coarsest
- * level, which fits in two tiles by one. Each level is cut into tiles of
- * TileSize x TileSize texels from its south-west corner (the last column and
- * row of tiles may be partial).
+ * level l is ceil(W / 2^l) x ceil(H / 2^l) texels, down to 1 x 1, as a
+ * texture's mipmaps. Each level is cut into tiles of TileSize x TileSize
+ * texels from its south-west corner (the last column and row of tiles may be
+ * partial). From GetFirstSmallLevel on, a level fits in two tiles by one:
+ * renderers keep those levels at all times.
  *
  * ReadTile gives a tile with a border of TileBorder texels on each side, the
  * neighbours' texels, so that a renderer can filter across tile edges: in u
@@ -92,6 +93,7 @@ public:
   ///@{
   /// The levels, after a successful Initialize (0 before).
   int GetNumberOfLevels() const { return this->NumberOfLevels; }
+  int GetFirstSmallLevel() const { return this->FirstSmallLevel; }
   int GetLevelWidth(int level) const;
   int GetLevelHeight(int level) const;
   int GetNumberOfTilesX(int level) const;
@@ -146,6 +148,7 @@ private:
   int NumberOfComponents = 0;
   double WestLongitude = -180.0;
   int NumberOfLevels = 0;
+  int FirstSmallLevel = 0;
   vtkMTimeType InitializeTime = 0;
   bool Initialized = false;
   std::string InitializeError;

@@ -24,7 +24,7 @@ namespace planetshading
 {
 namespace
 {
-constexpr int MaximumLevels = 16; // the shader's @T@Levels array
+constexpr int MaximumLevels = 24; // the shader's @T@Levels array
 constexpr double RetryFailedAfter = 10.0; // seconds: a server may be back
 
 using Key = std::uint64_t;
@@ -86,7 +86,7 @@ struct TileCache::Internals
   std::unordered_map<Key, int> SlotOf;
   std::vector<Key> KeyOf;           // per slot; Free when empty
   std::vector<std::uint32_t> LastUsed; // per slot: the stamp that last asked for it
-  std::vector<char> Pinned;         // per slot: the coarsest level's
+  std::vector<char> Pinned;         // per slot: a small level's (kept)
   std::unordered_map<Key, double> FailedAt;
   std::set<std::string> Reported;
   int Wanted = 0;
@@ -196,18 +196,22 @@ struct TileCache::Internals
       this->PageHeight += p->GetNumberOfTilesY(level);
     }
     const std::size_t slotBytes = static_cast<std::size_t>(this->SlotSide) * this->SlotSide * 4;
-    const int coarsest = p->GetNumberOfTilesX(this->Levels - 1) * p->GetNumberOfTilesY(this->Levels - 1);
+    int small = 0; // tiles of the levels kept at all times
+    for (int level = p->GetFirstSmallLevel(); level < this->Levels; ++level)
+    {
+      small += p->GetNumberOfTilesX(level) * p->GetNumberOfTilesY(level);
+    }
     // A square of slots within the budget and the largest texture; at most
     // 256 a side (the page table's 8-bit slot numbers).
     const int maxSide = this->Context ? vtkTextureObject::GetMaximumTextureSize(this->Context) : 16384;
     const int side = std::min({ 255, maxSide / this->SlotSide,
                                 static_cast<int>(std::sqrt(static_cast<double>(this->GPUBudget) / slotBytes)) });
     this->SlotsX = this->SlotsY = std::max(0, side);
-    if (this->SlotsX * this->SlotsY < coarsest + 4)
+    if (this->SlotsX * this->SlotsY < small + 8)
     {
       error = "the tile cache of " + std::to_string(this->GPUBudget >> 20) + " MiB holds " +
-        std::to_string(this->SlotsX * this->SlotsY) + " tiles of " + p->GetMapName() +
-        ", fewer than its coarsest level's " + std::to_string(coarsest) + " and 4 more";
+        std::to_string(this->SlotsX * this->SlotsY) + " tiles, fewer than the " +
+        std::to_string(small) + " of its coarse levels and 8 more";
       return false;
     }
     return true;
@@ -279,7 +283,7 @@ struct TileCache::Internals
   }
 
   // The slot for a new tile: a free one, else the one asked for longest ago
-  // and not by the last render, never the coarsest level's. -1: all in use.
+  // and not by the last two renders, never a small level's. -1: all in use.
   int TakeSlot()
   {
     int best = -1;
@@ -342,25 +346,26 @@ struct TileCache::Internals
     }
   }
 
-  // The coarsest level, read now: every fragment can fall back to it.
-  bool LoadCoarsest(vtkObject* reporter, std::string& error)
+  // The small levels, read now and kept: every fragment can fall back to them.
+  bool LoadSmallLevels(std::string& error)
   {
-    const int level = this->Levels - 1;
     std::vector<unsigned char> texels(this->Provider->GetTileBytes());
-    for (int y = 0; y < this->Provider->GetNumberOfTilesY(level); ++y)
+    for (int level = this->Provider->GetFirstSmallLevel(); level < this->Levels; ++level)
     {
-      for (int x = 0; x < this->Provider->GetNumberOfTilesX(level); ++x)
+      for (int y = 0; y < this->Provider->GetNumberOfTilesY(level); ++y)
       {
-        std::string why;
-        if (!this->Provider->ReadTile(level, x, y, texels.data(), why))
+        for (int x = 0; x < this->Provider->GetNumberOfTilesX(level); ++x)
         {
-          error = "its coarsest level cannot be read: " + why;
-          return false;
+          std::string why;
+          if (!this->Provider->ReadTile(level, x, y, texels.data(), why))
+          {
+            error = "its coarse levels cannot be read: " + why;
+            return false;
+          }
+          this->Upload(MakeKey(level, x, y), texels.data(), true);
         }
-        this->Upload(MakeKey(level, x, y), texels.data(), true);
       }
     }
-    (void)reporter;
     return true;
   }
 
@@ -368,10 +373,6 @@ struct TileCache::Internals
   std::vector<Key> ReadRequests()
   {
     std::vector<Key> wanted;
-    if (this->Stamp == 0)
-    {
-      return wanted;
-    }
     glMemoryBarrier(GL_TEXTURE_UPDATE_BARRIER_BIT);
     GLint bound = 0;
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &bound);
@@ -449,9 +450,7 @@ struct TileCache::Internals
               [](Key a, Key b) { return LevelOf(a) != LevelOf(b) ? LevelOf(a) > LevelOf(b) : a < b; });
     missing.erase(std::unique(missing.begin(), missing.end()), missing.end());
     this->Wanted = static_cast<int>(wanted.size());
-    // Before a render's requests were read back, what the view needs is not
-    // known yet: not complete.
-    this->Pending = this->Stamp == 0 ? 1 : static_cast<int>(missing.size());
+    this->Pending = static_cast<int>(missing.size());
     std::lock_guard<std::mutex> guard(this->Lock);
     // What the view no longer asks for leaves the queue.
     for (Key tile : this->Queue)
@@ -559,7 +558,7 @@ bool TileCache::BeginRender(vtkOpenGLRenderWindow* window, vtkObject* reporter)
     {
       error = "it does not open: " + error;
     }
-    else if (in.Layout(error) && in.CreateTextures(error) && in.LoadCoarsest(reporter, error))
+    else if (in.Layout(error) && in.CreateTextures(error) && in.LoadSmallLevels(error))
     {
       if (!in.Open)
       {
@@ -579,9 +578,7 @@ bool TileCache::BeginRender(vtkOpenGLRenderWindow* window, vtkObject* reporter)
       return false;
     }
   }
-  const double now = vtkTimerLog::GetUniversalTime();
-  in.AskFor(in.ReadRequests(), now);
-  in.UploadReady(reporter, now);
+  in.UploadReady(reporter, vtkTimerLog::GetUniversalTime());
   if (in.PagesChanged)
   {
     in.Pages->Bind();
@@ -592,6 +589,15 @@ bool TileCache::BeginRender(vtkOpenGLRenderWindow* window, vtkObject* reporter)
   }
   ++in.Stamp;
   return true;
+}
+
+void TileCache::EndRender()
+{
+  Internals& in = *this->Internal;
+  if (in.Cache)
+  {
+    in.AskFor(in.ReadRequests(), vtkTimerLog::GetUniversalTime());
+  }
 }
 
 void TileCache::Activate(int imageUnit)
@@ -677,7 +683,7 @@ void TileCache::WaitForLoads() const
 
 void TileCache::ReleaseGraphicsResources(vtkWindow* window)
 {
-  // The GPU's copies are gone: the coarsest level is read again at the next render.
+  // The GPU's copies are gone: the small levels are read again at the next render.
   this->Internal->ReleaseTextures(window);
 }
 } // namespace planetshading

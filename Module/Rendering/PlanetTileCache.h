@@ -3,12 +3,14 @@
 // texture of fixed size and a request image (shaders/planet_tiles.glsl).
 //
 // Each render of the mapper begins with BeginRender, on the render thread:
-// it reads back which tiles the last render's fragments asked for, queues
-// the missing ones for the loader threads, uploads at most
-// UploadsPerRender of the tiles they have read (evicting the least recently
-// asked for), and updates the page table. A render never waits for a read,
-// except for the coarsest level, read once when the map is opened, which
-// every fragment can fall back to.
+// it uploads at most UploadsPerRender of the tiles the loader threads have
+// read (evicting the least recently asked for) and updates the page table.
+// EndRender, after the draws, reads back which tiles the render's fragments
+// asked for and queues the missing ones for the loader threads, so that
+// after a render the statistics say whether it showed all it asked for. A
+// render never waits for a read, except for the small levels (two tiles by
+// one and coarser), read once when the map is opened, which every fragment
+// can fall back to.
 #ifndef PlanetTileCache_h
 #define PlanetTileCache_h
 
@@ -62,10 +64,13 @@ public:
   /**
    * Opens the map when needed and prepares this render (see above). False,
    * after one error through `reporter`, when the layer cannot be drawn (the
-   * map does not open, the cache cannot hold the coarsest level, or OpenGL
+   * map does not open, the cache cannot hold its small levels, or OpenGL
    * lacks image load/store).
    */
   bool BeginRender(vtkOpenGLRenderWindow* window, vtkObject* reporter);
+
+  /// After the render's draws (only after a BeginRender that returned true).
+  void EndRender();
 
   ///@{
   /// Binds the textures and the request image around a draw (`imageUnit` per layer).

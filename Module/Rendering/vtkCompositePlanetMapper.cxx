@@ -215,6 +215,7 @@ void vtkCompositePlanetMapper::Render(vtkRenderer* ren, vtkActor* act)
   this->Internals->ReportedThisRender.clear();
   this->PlanetMapper->PrepareTiles(ren); // once for all blocks
   this->Superclass::Render(ren, act);
+  this->PlanetMapper->FinishTiles();
 }
 
 //------------------------------------------------------------------------------

@@ -335,6 +335,17 @@ void vtkPlanetMapper::PrepareTiles(vtkRenderer* ren)
   }
 }
 
+void vtkPlanetMapper::FinishTiles()
+{
+  for (int layer = 0; layer < NUMBER_OF_LAYERS; ++layer)
+  {
+    if (this->ReadyTiles[layer])
+    {
+      this->TileCaches[layer]->EndRender();
+    }
+  }
+}
+
 namespace
 {
 planetshading::TileStatistics Statistics(
@@ -491,6 +502,7 @@ void vtkPlanetMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   this->Shading->RenderPacks(ren);
   this->Superclass::RenderPiece(ren, act);
   this->Shading->PostRenderPacks(ren);
+  this->FinishTiles();
 }
 
 //------------------------------------------------------------------------------

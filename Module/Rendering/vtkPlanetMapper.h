@@ -141,7 +141,7 @@ public:
    * read on TileLoaderThreads threads, TileUploadsPerRender of them uploaded
    * per render, the least recently shown evicted. A render never waits for
    * a read: where a tile is not resident yet, the nearest resident coarser
-   * level is shown (the coarsest level is read when the map opens), and the
+   * level is shown (the levels of two tiles or fewer are read when the map opens), and the
    * view sharpens over the next renders (GetTilesComplete says when it is
    * done; WaitForTiles blocks until the loaders have read what was asked
    * for). Tiles win over the property's texture of the same layer. A tiled
@@ -555,6 +555,8 @@ protected:
    * ones that can be drawn are in ReadyTiles. Before the layers' Update.
    */
   void PrepareTiles(vtkRenderer* ren);
+  /// After the draws: reads back the tiles the render asked for (TileCache::EndRender).
+  void FinishTiles();
   vtkSmartPointer<vtkPlanetTileProvider> LayerTiles[NUMBER_OF_LAYERS];
   std::unique_ptr<planetshading::TileCache> TileCaches[NUMBER_OF_LAYERS];
   bool ReadyTiles[NUMBER_OF_LAYERS] = {};

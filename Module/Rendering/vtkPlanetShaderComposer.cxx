@@ -316,6 +316,10 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
                     !this->SphericalTextureCoordinates ? "FSMesh"
                       : this->ShiftedLongitude         ? "FSSphericalShifted"
                                                        : "FSSpherical");
+    if (this->SphericalTextureCoordinates && this->TiledLayers)
+    {
+      code += Section(planet_texcoords, "FSSphericalRefined");
+    }
   }
   code += Section(planet_lighting, this->LightsInCode() ? "FSNormal" : "FSNoNormal") +
     Section(planet_lighting, this->LightsInCode() ? "FSEye" : "FSNoEye") +

@@ -76,8 +76,11 @@ void TestLevelsAndTexels()
   Expect(tiles->GetWestLongitude() == -180.0, "west edge -180");
   Expect(std::string(tiles->GetDriverName()) == "GTiff", "driver GTiff");
   Expect(tiles->GetNumberOfOverviews() >= 3, "overviews read from the file");
-  // 1000x500 -> 500x250 -> 250x125: fits in two tiles of 128 by one.
-  Expect(tiles->GetNumberOfLevels() == 3, "3 levels, got " + std::to_string(tiles->GetNumberOfLevels()));
+  // 1000x500 -> 500x250 -> 250x125 (fits in two tiles of 128 by one) ... 1x1.
+  Expect(tiles->GetNumberOfLevels() == 11 && tiles->GetFirstSmallLevel() == 2,
+         "11 levels, small from level 2: got " + std::to_string(tiles->GetNumberOfLevels()) +
+           ", " + std::to_string(tiles->GetFirstSmallLevel()));
+  Expect(tiles->GetLevelWidth(10) == 1 && tiles->GetLevelHeight(10) == 1, "the last level is 1x1");
   Expect(tiles->GetLevelWidth(2) == 250 && tiles->GetLevelHeight(2) == 125, "level 2 is 250x125");
   Expect(tiles->GetNumberOfTilesX(0) == 8 && tiles->GetNumberOfTilesY(0) == 4, "8x4 tiles at level 0");
 

@@ -27,6 +27,12 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests property_tests
   TestPlanetSunLight.cxx
   TestPlanetTiledLayer.cxx)
 
+# Rendering tests of the tiled layers on maps written with GDAL into the
+# test output folder (-T; the largest is written once per build folder).
+vtk_add_test_cxx(PlanetShadingRenderingCxxTests tiled_tests
+  NO_VALID
+  TestPlanetTiledMaps.cxx)
+
 # Image regression tests: each compares against ../Data/Baseline/<name>.png
 # and fails when the baseline is missing.
 vtk_add_test_cxx(PlanetShadingRenderingCxxTests render_tests
@@ -42,7 +48,7 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests render_tests
   TestPlanetMoon.cxx
   TestTangentSpaceGlyphs.cxx)
 
-set(all_tests ${unit_tests} ${property_tests} ${render_tests})
+set(all_tests ${unit_tests} ${property_tests} ${tiled_tests} ${render_tests})
 vtk_test_cxx_executable(PlanetShadingRenderingCxxTests all_tests
   RENDERING_FACTORY
   DISABLE_FLOATING_POINT_EXCEPTIONS
@@ -51,9 +57,12 @@ vtk_test_cxx_executable(PlanetShadingRenderingCxxTests all_tests
 # the fixture's display when none is set (Testing/Display/PlanetDisplay.cmake).
 find_package(X11 REQUIRED)
 target_link_libraries(PlanetShadingRenderingCxxTests PRIVATE X11::X11)
+# The tiled tests write their maps with GDAL (Testing/Cxx/PlanetTestMaps.h).
+target_link_libraries(PlanetShadingRenderingCxxTests PRIVATE GDAL::GDAL)
+target_include_directories(PlanetShadingRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 
 set(planetshading_display_tests)
-foreach (test IN LISTS property_tests render_tests)
+foreach (test IN LISTS property_tests tiled_tests render_tests)
   get_filename_component(test "${test}" NAME_WE)
   list(APPEND planetshading_display_tests "PlanetShading::RenderingCxx-${test}")
 endforeach ()

@@ -91,6 +91,21 @@ int ExpectedLevel(double distance, int pixels, int width)
   return static_cast<int>(std::floor(std::log2(footprint * width / (2.0 * vtkMath::Pi())) + 0.5));
 }
 
+// One render, as it is (Scene::Capture renders twice: vtkWindowToImageFilter renders again).
+vtkSmartPointer<vtkImageData> RenderOnce(Scene& scene)
+{
+  scene.Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(scene.Window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
+}
+
 // Renders until the view is complete (at most `renders` times).
 int RenderUntilComplete(Scene& scene, int renders)
 {
@@ -123,13 +138,13 @@ void TestLevels()
   const double distance = 1.351;
   scene.LookFrom(30, 10, distance);
 
-  auto first = scene.Capture();
-  const int coarsest = tiles->GetNumberOfLevels() - 1;
+  auto first = RenderOnce(scene);
+  const int coarsest = tiles->GetFirstSmallLevel(); // the finest of the levels read at open
   unsigned char rgb[3];
   LevelColours::Colour(coarsest, rgb);
   const unsigned char* centre = Pixel(first, size / 2, size / 2);
   Expect(SameColour(centre, rgb, 1),
-         "the first render shows the coarsest level (" + std::to_string(coarsest) + ") at once (" +
+         "the first render shows the levels read at open (level " + std::to_string(coarsest) + ") (" +
            std::to_string(centre[0]) + " " + std::to_string(centre[1]) + " " +
            std::to_string(centre[2]) + ")");
   Expect(scene.Mapper->GetLayerKey().find("tiled(day)") != std::string::npos,
