@@ -2,7 +2,7 @@
 add_executable(PlanetViewer PlanetViewer.cxx
   Viewer/ViewerData.cxx Viewer/ViewerKeys.cxx Viewer/ViewerOptions.cxx Viewer/ViewerOverlays.cxx Viewer/ViewerScene.cxx Viewer/ViewerTextures.cxx)
 target_link_libraries(PlanetViewer PRIVATE
-  PlanetShading::Rendering
+  PlanetShading::Rendering PlanetShading::IO
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::FiltersSources VTK::IOImage
   VTK::IONetCDF VTK::InteractionStyle VTK::RenderingAnnotation VTK::RenderingFreeType VTK::RenderingLabel VTK::RenderingOpenGL2 VTK::CommonSystem VTK::ImagingCore)
 # The bundled textures: the source tree when run from the build tree; an

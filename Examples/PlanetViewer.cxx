@@ -26,6 +26,11 @@
 //   --night-gain G         brightness of the city lights (default 3)
 //   --textures DIR         folder with the texture files (see CREDITS.md)
 //   --resolution N         sphere with 2N x N quads (default 256)
+//   --day FILE, --night FILE, --clouds FILE, --cloud-mask FILE, --normal FILE,
+//   --water FILE           a layer from any global plate carree map GDAL reads
+//                          (GeoTIFF, COG, JPEG 2000, PDS, ISIS3, VRT, /vsicurl/URL),
+//                          of any size: read as tiles, the view sharpening as they arrive
+//   --tile-cache MIB       each tiled layer's GPU cache (default 256)
 //   --mesh uv|sphere|ico   the planet's mesh: vtkTexturedSphereSource with its
 //                          texture coordinates and vtkTangentSpaceFilter frames
 //                          (default), or vtkSphereSource or vtkIcosphereSource
@@ -42,6 +47,8 @@
 #include "Viewer/ViewerOptions.h"
 #include "Viewer/ViewerScene.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkRenderWindowInteractor.h"
 
@@ -81,6 +88,30 @@ int main(int argc, char* argv[])
     if (!options.Output.empty() && !viewer.WritePNG(options.Output))
     {
       return 1;
+    }
+    // Tiled layers sharpen as their tiles arrive: render again while the
+    // view still waits for some.
+    vtkNew<vtkCallbackCommand> sharpen;
+    sharpen->SetClientData(&viewer);
+    sharpen->SetCallback(
+      [](vtkObject*, unsigned long, void* data, void*)
+      {
+        auto* v = static_cast<Viewer*>(data);
+        if (v->HasTiles() && !v->Mapper->GetTilesComplete())
+        {
+          v->UpdateLegend();
+          v->Window->Render();
+        }
+        else if (v->HasTiles())
+        {
+          v->UpdateLegend();
+        }
+      });
+    if (viewer.HasTiles())
+    {
+      interactor->Initialize();
+      interactor->AddObserver(vtkCommand::TimerEvent, sharpen);
+      interactor->CreateRepeatingTimer(50);
     }
     interactor->Start();
   }

@@ -13,6 +13,8 @@
                       [--colormap cool-warm|rainbow|grey] [--opacity A]
                       [--data-layer below|above|multiply]]
                      [--graticule DEG [--labels]] [--coastlines c|l|i|h|f] [--borders]
+                     [--day FILE] [--night FILE] [--clouds FILE] [--cloud-mask FILE]
+                     [--normal FILE] [--water FILE] [--tile-cache MIB]
 
 0 the Earth with all four layers, 1 the Moon normal-mapped, 2 Mars
 normal-mapped (relief derived from its albedo); the Earth and Mars with their
@@ -30,7 +32,8 @@ import sys
 
 from planetshading import (vtkHeightMapToNormalMap, vtkIcosphereSource, vtkPlanetAtmosphere,
                            vtkPlanetAtmosphereMapper, vtkPlanetGraticuleSource, vtkPlanetMapper,
-                           vtkPlanetShorelineReader, vtkSunEphemeris, vtkTangentSpaceFilter)
+                           vtkPlanetShorelineReader, vtkPlanetTileSource, vtkSunEphemeris,
+                           vtkTangentSpaceFilter)
 from vtkmodules.vtkCommonCore import vtkCommand, vtkLookupTable, vtkPoints
 from vtkmodules.vtkCommonTransforms import vtkTransform
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
@@ -56,6 +59,8 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (OpenGL implementation)
 
 PHOTOMETRY = ("lambert", "lunar-lambert", "lommel-seeliger")
 DATA_LAYERS = ("below", "above", "multiply")  # vtkPlanetMapper's order
+# the options naming each layer's file, in vtkPlanetMapper's layer order
+LAYER_OPTIONS = ("--day", "--night", "--clouds", "--cloud-mask", "--normal", "--water")
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFAULT_TEXTURES = os.path.join(HERE, "..", "Testing", "Data", "Textures")
 
@@ -106,6 +111,11 @@ def parse(argv):
     p.add_argument("--labels", action="store_true", help="the graticule's labels")
     p.add_argument("--coastlines", choices=tuple("clihf"), help="GSHHG coastlines (GMT) at this resolution")
     p.add_argument("--borders", action="store_true", help="national borders (GMT)")
+    for option, what in zip(LAYER_OPTIONS, ("day colour", "city lights", "cloud colour",
+                                            "cloud density", "normal map", "water mask")):
+        p.add_argument(option, metavar="FILE",
+                       help="the %s from any global map GDAL reads, of any size, read as tiles" % what)
+    p.add_argument("--tile-cache", type=int, default=256, help="each tiled layer's GPU cache in MiB")
     args = p.parse_args(argv)
     if args.offscreen and not args.output:
         p.error("--offscreen needs --output FILE.png")
@@ -131,6 +141,8 @@ def parse(argv):
         p.error("--graticule expects degrees between lines, from 1 to 90")
     if args.labels and not args.graticule:
         p.error("--labels needs --graticule DEG")
+    if not 4 <= args.tile_cache <= 4096:
+        p.error("--tile-cache expects a whole number of MiB from 4 to 4096")
     if not 0.0 <= args.opacity <= 1.0:
         p.error("--opacity expects a value from 0 to 1")
     if args.utc:
@@ -423,8 +435,21 @@ def build(args):
         relief.SetHeightScale(0.004)
         relief.Update()
         layers = {vtkPlanetMapper.DAY: texture(colour), vtkPlanetMapper.NORMAL_MAP: texture(relief.GetOutput())}
+    tiles = tiled_layers(args)
+    if args.body == 0 and vtkPlanetMapper.DAY in tiles:
+        # the bundled day image carried the water mask in its alpha: a tiled
+        # day colour takes the mask as a layer of its own (unless --water gave one)
+        water = vtkImageExtractComponents()
+        water.SetInputData(day)
+        water.SetComponents(3)
+        water.Update()
+        layers[vtkPlanetMapper.SPECULAR_MASK] = texture(water.GetOutput())
+        mapper.SetGlintFromDayAlpha(False)
     for layer, t in layers.items():
         vtkPlanetMapper.SetLayerTexture(prop, layer, t)
+    mapper.SetTileCacheSize(args.tile_cache)
+    for layer, source in tiles.items():
+        mapper.SetLayerTiles(layer, source)
 
     sun = vtkLight()
     sun.SetLightTypeToSceneLight()
@@ -481,11 +506,35 @@ def build(args):
     window.SetSize(*args.size)
     window.SetMultiSamples(0)
     window.AddRenderer(renderer)
-    return window, mapper, (frames, sphere, layers, air, field, lines)
+    return window, mapper, (frames, sphere, layers, air, field, lines, tiles)
 
 
-def write_png(window, path):
+def tiled_layers(args):
+    """The layers given as files (--day FILE, ...), opened, by layer."""
+    tiles = {}
+    for layer, option in enumerate(LAYER_OPTIONS):
+        path = getattr(args, option[2:].replace("-", "_"))
+        if path:
+            source = vtkPlanetTileSource()
+            source.SetFileName(path)
+            if not source.Initialize():
+                sys.exit("planet_viewer.py: %s: %s" % (option, source.GetInitializeError()))
+            tiles[layer] = source
+    return tiles
+
+
+def render_complete(window, mapper):
+    """Renders until every tile the view asks for is shown (batch images)."""
     window.Render()
+    renders = 1
+    while not mapper.GetTilesComplete() and renders < 1000:
+        mapper.WaitForTiles()
+        window.Render()
+        renders += 1
+
+
+def write_png(window, mapper, path):
+    render_complete(window, mapper)
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.SetInputBufferTypeToRGB()
@@ -504,14 +553,22 @@ def main(argv):
     window, mapper, keep = build(args)
     if args.offscreen:
         window.SetOffScreenRendering(1)
-        write_png(window, args.output)
+        write_png(window, mapper, args.output)
         print("layers:", mapper.GetLayerKey())
         return 0
     interactor = vtkRenderWindowInteractor()
     interactor.SetRenderWindow(window)
     window.Render()
     if args.output:
-        write_png(window, args.output)
+        write_png(window, mapper, args.output)
+    if keep[-1]:
+        # tiled layers sharpen as their tiles arrive: render again while the view waits for some
+        def sharpen(obj, event):
+            if not mapper.GetTilesComplete():
+                window.Render()
+        interactor.Initialize()
+        interactor.AddObserver(vtkCommand.TimerEvent, sharpen)
+        interactor.CreateRepeatingTimer(50)
     interactor.Start()
     return 0
 

@@ -110,7 +110,18 @@ void Viewer::UpdateLegend()
   s << kBodyNames[Opt.Body] << "\n";
   for (int l = 0; l < vtkPlanetMapper::NUMBER_OF_LAYERS; ++l)
   {
-    if (Layers[l])
+    if (Tiles[l])
+    {
+      s << (l + 1) << "  " << names[l] << (Enabled[l] ? "  on" : "  off") << "  (tiles: "
+        << Mapper->GetNumberOfResidentTiles(l) << " resident, "
+        << Mapper->GetNumberOfPendingTiles(l) << " pending";
+      if (Mapper->GetNumberOfFailedTiles(l) > 0)
+      {
+        s << ", " << Mapper->GetNumberOfFailedTiles(l) << " failed";
+      }
+      s << ")\n";
+    }
+    else if (Layers[l])
     {
       s << (l + 1) << "  " << names[l] << (Enabled[l] ? "  on" : "  off") << "\n";
     }

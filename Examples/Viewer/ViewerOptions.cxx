@@ -23,6 +23,8 @@
 namespace planetviewer
 {
 const char* const kBodyNames[3] = { "Earth", "Moon", "Mars" };
+const char* const kLayerOptions[6] = { "--day",        "--night",  "--clouds",
+                                       "--cloud-mask", "--normal", "--water" };
 
 void Usage(std::ostream& os)
 {
@@ -38,8 +40,12 @@ void Usage(std::ostream& os)
         "                     [--colormap cool-warm|rainbow|grey] [--opacity A]\n"
         "                     [--data-layer below|above|multiply]]\n"
         "                    [--graticule DEG [--labels]] [--coastlines c|l|i|h|f] [--borders]\n"
+        "                    [--day FILE] [--night FILE] [--clouds FILE] [--cloud-mask FILE]\n"
+        "                    [--normal FILE] [--water FILE] [--tile-cache MIB]\n"
         "  0 Earth with day, night lights, clouds and cloud mask (default)\n"
-        "  1 Moon, normal-mapped    2 Mars, normal-mapped (relief derived from albedo)\n";
+        "  1 Moon, normal-mapped    2 Mars, normal-mapped (relief derived from albedo)\n"
+        "  --day FILE ...: a layer from any global map GDAL reads (GeoTIFF, COG, JPEG 2000,\n"
+        "  PDS, ISIS3, VRT, /vsicurl/URL), of any size, read as tiles\n";
 }
 
 std::vector<double> Numbers(const std::string& text, char sep, const std::string& option)
@@ -287,6 +293,23 @@ void ApplyOption(Options& o, const std::string& a, const std::string& value)
       throw std::runtime_error("--night-gain must not be negative");
     }
   }
+  else if (a == "--tile-cache")
+  {
+    const double mib = Numbers(value, ',', "--tile-cache").at(0);
+    if (mib < 4 || mib > 4096 || mib != std::floor(mib))
+    {
+      throw std::runtime_error("--tile-cache expects a whole number of MiB from 4 to 4096");
+    }
+    o.TileCache = static_cast<int>(mib);
+  }
+  else if (std::find(std::begin(kLayerOptions), std::end(kLayerOptions), a) != std::end(kLayerOptions))
+  {
+    if (value.empty())
+    {
+      throw std::runtime_error(a + " expects a file name");
+    }
+    o.LayerFiles[std::find(std::begin(kLayerOptions), std::end(kLayerOptions), a) - kLayerOptions] = value;
+  }
   else if (a == "--textures")
   {
     o.Textures = value;
@@ -335,7 +358,8 @@ Options Parse(int argc, char* argv[])
        { "--output", "--size", "--camera", "--look-at", "--view-angle", "--sun", "--utc",
          "--photometry", "--cloud-shadows", "--cloud-height", "--atmosphere", "--exposure",
          "--mesh", "--rotation", "--night-gain", "--textures", "--resolution", "--data", "--array",
-         "--range", "--colormap", "--opacity", "--data-layer", "--graticule", "--coastlines" })
+         "--range", "--colormap", "--opacity", "--data-layer", "--graticule", "--coastlines",
+         "--tile-cache", "--day", "--night", "--clouds", "--cloud-mask", "--normal", "--water" })
   {
     args.AddCallback(option, vtksys::CommandLineArguments::SPACE_ARGUMENT, OptionCallback, &o,
                      "see --help");

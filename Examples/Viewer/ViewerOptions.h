@@ -47,7 +47,15 @@ struct Options
   bool GraticuleLabels = false; // --labels: the graticule's degrees
   std::string Coastlines;
   bool Borders = false;
+  // Maps of any size read as tiles with GDAL, per vtkPlanetMapper layer
+  // (--day, --night, --clouds, --cloud-mask, --normal, --water; empty: the
+  // bundled texture), and each tiled layer's GPU cache in MiB.
+  std::string LayerFiles[6];
+  int TileCache = 256;
 };
+
+/// The option naming each layer's file ("--day", ...), in vtkPlanetMapper's layer order.
+extern const char* const kLayerOptions[6];
 
 /// The short usage text.
 void Usage(std::ostream& os);

@@ -6,6 +6,7 @@
 #include "vtkCamera.h"
 #include "vtkHeightMapToNormalMap.h"
 #include "vtkImageData.h"
+#include "vtkImageExtractComponents.h"
 #include "vtkPNGWriter.h"
 #include "vtkProperty.h"
 #include "vtkTextProperty.h"
@@ -13,6 +14,8 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <iterator>
+#include <stdexcept>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -218,10 +221,65 @@ void Viewer::LoadLayers()
     normals->ShallowCopy(relief->GetOutput());
     Layers[vtkPlanetMapper::NORMAL_MAP] = MakeTexture(normals);
   }
+  LoadTiledLayers();
   for (int l = 0; l < vtkPlanetMapper::NUMBER_OF_LAYERS; ++l)
   {
-    Enabled[l] = Layers[l] != nullptr;
+    Enabled[l] = Layers[l] != nullptr || Tiles[l] != nullptr;
     vtkPlanetMapper::SetLayerTexture(Actor->GetProperty(), l, Layers[l]);
+    Mapper->SetLayerTiles(l, Tiles[l]);
+  }
+}
+
+//------------------------------------------------------------------------------
+void Viewer::LoadTiledLayers()
+{
+  for (int l = 0; l < vtkPlanetMapper::NUMBER_OF_LAYERS; ++l)
+  {
+    if (Opt.LayerFiles[l].empty())
+    {
+      continue;
+    }
+    auto tiles = vtkSmartPointer<vtkPlanetTileSource>::New();
+    tiles->SetFileName(Opt.LayerFiles[l].c_str());
+    std::string error;
+    if (!tiles->Initialize(error))
+    {
+      throw std::runtime_error(std::string(kLayerOptions[l]) + ": " + error);
+    }
+    Tiles[l] = tiles;
+  }
+  Mapper->SetTileCacheSize(Opt.TileCache);
+  if (Opt.Body == 0 && Tiles[vtkPlanetMapper::DAY] && Layers[vtkPlanetMapper::DAY])
+  {
+    // The bundled day image carried the water mask in its alpha: a tiled day
+    // colour takes the mask as a layer of its own (unless --water gave one).
+    vtkImageData* withWater = Layers[vtkPlanetMapper::DAY]->GetInput();
+    vtkNew<vtkImageExtractComponents> water;
+    water->SetInputData(withWater);
+    water->SetComponents(3);
+    water->Update();
+    auto mask = vtkSmartPointer<vtkImageData>::New();
+    mask->ShallowCopy(water->GetOutput());
+    Layers[vtkPlanetMapper::SPECULAR_MASK] = MakeTexture(mask);
+    Mapper->SetGlintFromDayAlpha(false);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool Viewer::HasTiles() const
+{
+  return std::any_of(std::begin(Tiles), std::end(Tiles),
+                     [](const vtkSmartPointer<vtkPlanetTileSource>& t) { return t != nullptr; });
+}
+
+void Viewer::RenderComplete()
+{
+  Window->Render();
+  // Each render asks for the tiles it shows; the loaders read them meanwhile.
+  for (int renders = 1; HasTiles() && !Mapper->GetTilesComplete() && renders < 1000; ++renders)
+  {
+    Mapper->WaitForTiles();
+    Window->Render();
   }
 }
 
@@ -334,7 +392,7 @@ void Viewer::CyclePhotometry()
 //------------------------------------------------------------------------------
 void Viewer::Toggle(int layer)
 {
-  if (!Layers[layer])
+  if (!Layers[layer] && !Tiles[layer])
   {
     return;
   }
@@ -357,6 +415,7 @@ void Viewer::ApplyLayer(int layer)
   }
   vtkPlanetMapper::SetLayerTexture(Actor->GetProperty(), layer,
                                    on ? Layers[layer].Get() : nullptr);
+  Mapper->SetLayerTiles(layer, on ? Tiles[layer].Get() : nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -374,7 +433,7 @@ void Viewer::Rotate(double deg)
 //------------------------------------------------------------------------------
 bool Viewer::WritePNG(const std::string& file)
 {
-  Window->Render();
+  RenderComplete();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(Window);
   grab->SetInputBufferTypeToRGB();
@@ -403,6 +462,17 @@ bool Viewer::WritePNG(const std::string& file)
     return false;
   }
   std::cout << "wrote " << file << " (" << dims[0] << "x" << dims[1] << ")\n";
+  for (int l = 0; l < vtkPlanetMapper::NUMBER_OF_LAYERS; ++l)
+  {
+    if (Tiles[l])
+    {
+      std::cout << "  " << kLayerOptions[l] << " " << Tiles[l]->GetFileName() << ": "
+                << Tiles[l]->GetWidth() << "x" << Tiles[l]->GetHeight() << ", "
+                << Mapper->GetNumberOfTilesRead(l) << " tiles read, "
+                << Mapper->GetNumberOfResidentTiles(l) << " resident ("
+                << (Mapper->GetTileCacheBytes(l) >> 20) << " MiB of GPU memory)\n";
+    }
+  }
   return true;
 }
 

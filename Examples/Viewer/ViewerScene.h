@@ -16,6 +16,7 @@
 #include "vtkPlanetAtmosphere.h"
 #include "vtkPlanetAtmosphereMapper.h"
 #include "vtkPlanetMapper.h"
+#include "vtkPlanetTileSource.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
@@ -62,6 +63,10 @@ public:
 
   void LoadLayers();
 
+  /// The layers given as files (--day FILE, ...): opened now, read as tiles;
+  /// throws naming the option and what is wrong with the file.
+  void LoadTiledLayers();
+
   void Reset();
 
   void PlaceSun();
@@ -86,6 +91,12 @@ public:
 
   void UpdateLegend();
 
+  /// Whether a layer is read from tiles (a file given on the command line).
+  bool HasTiles() const;
+
+  /// Renders until every tile the view asks for is shown (batch images).
+  void RenderComplete();
+
   /// Renders and writes a PNG; false (and no file) when anything failed.
   bool WritePNG(const std::string& file);
 
@@ -107,6 +118,8 @@ public:
   vtkNew<vtkActor> Sky;
   bool HasAtmosphere = false;
   vtkSmartPointer<vtkTexture> Layers[vtkPlanetMapper::NUMBER_OF_LAYERS];
+  // --day FILE and the like: the layer read as tiles (they win over Layers).
+  vtkSmartPointer<vtkPlanetTileSource> Tiles[vtkPlanetMapper::NUMBER_OF_LAYERS];
   bool Enabled[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
   double Rotation = 0, SunLon = 0, SunLat = 0;
   vtkNew<vtkSunEphemeris> Clock;

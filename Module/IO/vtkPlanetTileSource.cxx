@@ -142,7 +142,8 @@ struct vtkPlanetTileSource::Internals
         return dataset;
       }
     }
-    return GDALOpenEx(fileName, GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr, nullptr, nullptr);
+    return GDALOpenEx(fileName, GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr,
+                      nullptr, nullptr);
   }
 
   void Release(GDALDatasetH dataset)

@@ -159,6 +159,15 @@ tiny = os.path.join(temp, "tiny.nc")
 subprocess.run(["ncgen", "-o", tiny, cdl], check=True)
 cases.append((["--data", tiny, "--array", "sst", "--offscreen", "--output", bad_out],
               "no array 'sst' in " + tiny + " (it has: t)"))
+# Tiled layers: a file GDAL cannot open, a map that is not global, a cache too small.
+cases.append((["--day", os.path.join(temp, "none.tif"), "--offscreen", "--output", bad_out],
+              "--day: " + os.path.join(temp, "none.tif") + ": GDAL cannot open it"))
+part = os.path.join(temp, "part.tif")
+subprocess.run(["gdal_translate", "-q", "-a_srs", "EPSG:4326", "-a_ullr", "0", "40", "20", "30",
+                os.path.join(textures, "moon_color.jpg"), part], check=True)
+cases.append((["1", "--normal", part, "--offscreen", "--output", bad_out],
+              "--normal: " + part + ": it covers longitudes 0 to 20 and latitudes 30 to 40"))
+cases.append((["--tile-cache", "2", "--offscreen", "--output", bad_out], "--tile-cache expects"))
 for args, message in cases:
     if os.path.exists(bad_out):
         os.remove(bad_out)

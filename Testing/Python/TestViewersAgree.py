@@ -56,6 +56,21 @@ CASES += [
 ]
 
 
+def bundled_as_cog(name):
+    """A bundled map as a georeferenced COG with overviews (GDAL's own tools)."""
+    cog = os.path.join(temp, name.rsplit(".", 1)[0] + ".cog.tif")
+    subprocess.run(["gdal_translate", "-q", "-of", "COG", "-a_srs", "EPSG:4326",
+                    "-a_ullr", "-180", "90", "180", "-90", "-co", "BLOCKSIZE=256",
+                    os.path.join(textures, name), cog], check=True)
+    return cog
+
+
+CASES += [
+    ("moon-tiled", ["1", "--day", bundled_as_cog("moon_color.jpg"), "--camera", "10,5,1.8",
+                    "--tile-cache", "64"]),
+]
+
+
 def pixels(path):
     reader = vtkPNGReader()
     reader.SetFileName(path)
