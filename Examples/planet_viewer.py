@@ -14,7 +14,7 @@
                       [--data-layer below|above|multiply]]
                      [--graticule DEG [--labels]] [--coastlines c|l|i|h|f] [--borders]
                      [--day FILE] [--night FILE] [--clouds FILE] [--cloud-mask FILE]
-                     [--normal FILE] [--water FILE] [--tile-cache MIB]
+                     [--normal FILE] [--water FILE] [--tile-cache MIB] [--hide LAYER[,...]]
 
 0 the Earth with all four layers, 1 the Moon normal-mapped, 2 Mars
 normal-mapped (relief derived from its albedo); the Earth and Mars with their
@@ -116,6 +116,8 @@ def parse(argv):
         p.add_argument(option, metavar="FILE",
                        help="the %s from any global map GDAL reads, of any size, read as tiles" % what)
     p.add_argument("--tile-cache", type=int, default=256, help="each tiled layer's GPU cache in MiB")
+    p.add_argument("--hide", default="", metavar="LAYER[,LAYER...]",
+                   help="layers that start switched off: day, night, clouds, cloud-mask, normal, water")
     args = p.parse_args(argv)
     if args.offscreen and not args.output:
         p.error("--offscreen needs --output FILE.png")
@@ -141,6 +143,13 @@ def parse(argv):
         p.error("--graticule expects degrees between lines, from 1 to 90")
     if args.labels and not args.graticule:
         p.error("--labels needs --graticule DEG")
+    args.hidden = set()
+    for name in filter(None, args.hide.split(",")):
+        if "--" + name not in LAYER_OPTIONS:
+            p.error("--hide expects layers among day, night, clouds, cloud-mask, normal, water; got '%s'" % name)
+        args.hidden.add(LAYER_OPTIONS.index("--" + name))
+    if vtkPlanetMapper.CLOUDS in args.hidden:
+        args.hidden.add(vtkPlanetMapper.CLOUD_MASK)  # a mask means nothing without clouds
     if not 4 <= args.tile_cache <= 4096:
         p.error("--tile-cache expects a whole number of MiB from 4 to 4096")
     if not 0.0 <= args.opacity <= 1.0:
@@ -446,10 +455,12 @@ def build(args):
         layers[vtkPlanetMapper.SPECULAR_MASK] = texture(water.GetOutput())
         mapper.SetGlintFromDayAlpha(False)
     for layer, t in layers.items():
-        vtkPlanetMapper.SetLayerTexture(prop, layer, t)
+        if layer not in args.hidden:
+            vtkPlanetMapper.SetLayerTexture(prop, layer, t)
     mapper.SetTileCacheSize(args.tile_cache)
     for layer, source in tiles.items():
-        mapper.SetLayerTiles(layer, source)
+        if layer not in args.hidden:
+            mapper.SetLayerTiles(layer, source)
 
     sun = vtkLight()
     sun.SetLightTypeToSceneLight()

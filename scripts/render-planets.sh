@@ -12,7 +12,7 @@ viewer=build/bin/PlanetViewer
 render() {
   local name=$1
   shift
-  xvfb-run -a -s "-screen 0 1920x1080x24" "$viewer" "$@" --offscreen --size 800x600 \
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$viewer" "$@" --offscreen --size "${size:-800x600}" \
     --output "$out/$name.png"
 }
 # Earth: the seed's sun at (15,15,15), longitude 20 E turned towards it.
@@ -35,6 +35,12 @@ render earth-data-below 0 --camera -150,15 --sun -120,10 --data build/data/sampl
   --range -2,30 --data-layer below --opacity 0.7
 # Coastlines, national borders (GSHHG through GMT) and a 30-degree graticule with its labels.
 render earth-lines 0 --camera -30,20 --graticule 30 --labels --coastlines l --borders
+# A map beyond any texture: the Aegean's glint from the 1024 x 512 bundled
+# water mask and from a 43200 x 21600 one (GSHHG full, read as tiles).
+scripts/make-big-water-mask.sh build/data/earth_water_43200.tif
+size=640x400 render earth-glint-bundled-mask 0 --camera 25,37,1.12 --sun 18,30 --hide clouds
+size=640x400 render earth-glint-tiled-mask 0 --camera 25,37,1.12 --sun 18,30 --hide clouds \
+  --water build/data/earth_water_43200.tif
 # The full Moon with Lunar-Lambert photometry (bright to the limb) and with Lambert's.
 render moon-full 1 --camera 0,0,6 --sun 0,0
 render moon-full-lambert 1 --camera 0,0,6 --sun 0,0 --photometry lambert

@@ -42,6 +42,7 @@ void Usage(std::ostream& os)
         "                    [--graticule DEG [--labels]] [--coastlines c|l|i|h|f] [--borders]\n"
         "                    [--day FILE] [--night FILE] [--clouds FILE] [--cloud-mask FILE]\n"
         "                    [--normal FILE] [--water FILE] [--tile-cache MIB]\n"
+        "                    [--hide LAYER[,LAYER...]]  (day night clouds cloud-mask normal water)\n"
         "  0 Earth with day, night lights, clouds and cloud mask (default)\n"
         "  1 Moon, normal-mapped    2 Mars, normal-mapped (relief derived from albedo)\n"
         "  --day FILE ...: a layer from any global map GDAL reads (GeoTIFF, COG, JPEG 2000,\n"
@@ -293,6 +294,21 @@ void ApplyOption(Options& o, const std::string& a, const std::string& value)
       throw std::runtime_error("--night-gain must not be negative");
     }
   }
+  else if (a == "--hide")
+  {
+    std::stringstream names(value);
+    for (std::string name; std::getline(names, name, ',');)
+    {
+      const std::string option = "--" + name;
+      const auto* found = std::find(std::begin(kLayerOptions), std::end(kLayerOptions), option);
+      if (found == std::end(kLayerOptions))
+      {
+        throw std::runtime_error("--hide expects layers among day, night, clouds, cloud-mask, "
+                                 "normal, water; got '" + name + "'");
+      }
+      o.Hidden[found - kLayerOptions] = true;
+    }
+  }
   else if (a == "--tile-cache")
   {
     const double mib = Numbers(value, ',', "--tile-cache").at(0);
@@ -359,7 +375,7 @@ Options Parse(int argc, char* argv[])
          "--photometry", "--cloud-shadows", "--cloud-height", "--atmosphere", "--exposure",
          "--mesh", "--rotation", "--night-gain", "--textures", "--resolution", "--data", "--array",
          "--range", "--colormap", "--opacity", "--data-layer", "--graticule", "--coastlines",
-         "--tile-cache", "--day", "--night", "--clouds", "--cloud-mask", "--normal", "--water" })
+         "--tile-cache", "--hide", "--day", "--night", "--clouds", "--cloud-mask", "--normal", "--water" })
   {
     args.AddCallback(option, vtksys::CommandLineArguments::SPACE_ARGUMENT, OptionCallback, &o,
                      "see --help");

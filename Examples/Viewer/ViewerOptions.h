@@ -52,6 +52,8 @@ struct Options
   // bundled texture), and each tiled layer's GPU cache in MiB.
   std::string LayerFiles[6];
   int TileCache = 256;
+  // --hide clouds,night: layers that start switched off (as their keys do).
+  bool Hidden[6] = {};
 };
 
 /// The option naming each layer's file ("--day", ...), in vtkPlanetMapper's layer order.

@@ -224,9 +224,11 @@ void Viewer::LoadLayers()
   LoadTiledLayers();
   for (int l = 0; l < vtkPlanetMapper::NUMBER_OF_LAYERS; ++l)
   {
-    Enabled[l] = Layers[l] != nullptr || Tiles[l] != nullptr;
-    vtkPlanetMapper::SetLayerTexture(Actor->GetProperty(), l, Layers[l]);
-    Mapper->SetLayerTiles(l, Tiles[l]);
+    Enabled[l] = (Layers[l] != nullptr || Tiles[l] != nullptr) && !Opt.Hidden[l];
+  }
+  for (int l = 0; l < vtkPlanetMapper::NUMBER_OF_LAYERS; ++l)
+  {
+    ApplyLayer(l);
   }
 }
 

@@ -37,3 +37,12 @@ target_link_libraries(AtmosphereBenchmark PRIVATE
   VTK::TestingCore VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS AtmosphereBenchmark
   MODULES PlanetShading::Rendering VTK::RenderingOpenGL2 VTK::IOImage VTK::InteractionStyle)
+
+# Tiled layers against map size, a jump, and the tile reader against GDAL.
+add_executable(TileBenchmark TileBenchmark.cxx)
+target_include_directories(TileBenchmark PRIVATE ../Cxx)
+target_link_libraries(TileBenchmark PRIVATE
+  PlanetShading::Rendering PlanetShading::IO VTK::FiltersSources VTK::IOImage VTK::RenderingOpenGL2
+  GDAL::GDAL)
+vtk_module_autoinit(TARGETS TileBenchmark
+  MODULES PlanetShading::Rendering VTK::RenderingOpenGL2 VTK::IOImage)

@@ -68,6 +68,8 @@ def bundled_as_cog(name):
 CASES += [
     ("moon-tiled", ["1", "--day", bundled_as_cog("moon_color.jpg"), "--camera", "10,5,1.8",
                     "--tile-cache", "64"]),
+    ("earth-tiled-water-no-clouds", ["0", "--water", bundled_as_cog("earth_water.png"),
+                                     "--hide", "clouds,night", "--camera", "25,37,1.5"]),
 ]
 
 
