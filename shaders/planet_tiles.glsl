@@ -2,8 +2,10 @@
 #extension GL_ARB_shader_image_load_store : require
 //@section FSDec
 // Tiled layers (vtkPlanetMapper::SetLayerTiles): virtual texturing. Each
-// tiled layer has a cache texture of slots of TileSize + 2 texels (a tile and
-// its one-texel border, for filtering across tile edges), a page table (one
+// tiled layer has a cache texture of slots of TileSize + 4 texels (a tile and
+// its two-texel border, for filtering across tile edges) with a second mip
+// level (each slot at half size: the next coarser level's texels, so that
+// one trilinear read blends the two levels), a page table (one
 // RGBA8 texel per tile of every level, the levels' tables one above the
 // other: the tile's slot in .rg, .a = 1 when it is resident) and a request
 // image of the same layout, which the fragments stamp with the render's
@@ -11,25 +13,12 @@
 // for. A tile that is not resident reads its nearest resident ancestor (the
 // levels of two tiles or fewer always are), so there is never a hole.
 
-// Looks up the tile of `uv` (u wrapped, v clamped) at one level (its texels
-// in .xy, its first page-table row in .z): true when it is resident, with
-// its slot and the position in it in texels.
-bool planetTileLookup(sampler2D pages, vec3 level, float tileSize, vec2 uv, out vec2 slot,
-  out vec2 local)
-{
-  vec2 p = vec2(fract(uv.x), clamp(uv.y, 0.0, 1.0)) * level.xy;
-  vec2 tile = min(floor(p / tileSize), ceil(level.xy / tileSize) - 1.0);
-  vec4 entry = texelFetch(pages, ivec2(tile) + ivec2(0, int(level.z)), 0);
-  slot = floor(entry.rg * 255.0 + 0.5);
-  local = p - tile * tileSize;
-  return entry.a > 0.5;
-}
-
-// The page-table texel of the tile of `uv` at one level.
+// The page-table texel of the tile of `uv` (u wrapped, v clamped) at one
+// level: its texels in .xy, its first page-table row in .z.
 ivec2 planetTilePage(vec3 level, float tileSize, vec2 uv)
 {
-  vec2 p = vec2(fract(uv.x), clamp(uv.y, 0.0, 1.0)) * level.xy;
-  return ivec2(min(floor(p / tileSize), ceil(level.xy / tileSize) - 1.0)) + ivec2(0, int(level.z));
+  vec2 tile = min(floor(uv * level.xy / tileSize), ceil(level.xy / tileSize) - 1.0);
+  return ivec2(tile) + ivec2(0, int(level.z));
 }
 //@section FSDecLayer
 // Tiled layer @T@.
@@ -44,27 +33,34 @@ uniform vec2 @T@CacheTexels;
 uniform float @T@UOffset; // the map's u at the layers' u = 0 (its west edge turned to 180 W)
 uniform int @T@Nearest;   // 1: each texel a square of its colour (vtkPlanetTileProvider::Interpolate off)
 
-// The texel at uv from level `first`, or from its nearest resident ancestor.
-vec4 @T@Level(vec2 uv, int first)
+// The layer at uv (wrapped) from level `first`, or from its nearest
+// resident ancestor; `page` is uv's page-table texel at `first`. `lod` picks
+// the blend of the tile's level and its half-size copy (the next level).
+vec4 @T@Level(vec2 uv, int first, ivec2 page, float lod)
 {
-  for (int k = first; k < @T@LevelCount; ++k)
+  vec4 entry = texelFetch(@T@Pages, page, 0);
+  int level = first;
+  // Not resident: the coarser levels, up to the last, which always is.
+  for (int k = first + 1; entry.a < 0.5 && k < @T@LevelCount; ++k)
   {
-    vec2 slot, local;
-    if (planetTileLookup(@T@Pages, @T@Levels[k], @T@TileSize, uv, slot, local) ||
-      k == @T@LevelCount - 1)
-    {
-      vec2 texel = slot * (@T@TileSize + 2.0) + 1.0 + local;
-      return @T@Nearest != 0 ? texelFetch(@T@Cache, ivec2(texel), 0)
-                             : textureLod(@T@Cache, texel / @T@CacheTexels, 0.0);
-    }
+    level = k;
+    page = planetTilePage(@T@Levels[k], @T@TileSize, uv);
+    entry = texelFetch(@T@Pages, page, 0);
   }
-  return vec4(0.0);
+  vec3 info = @T@Levels[level];
+  vec2 tile = vec2(page - ivec2(0, int(info.z)));
+  vec2 texel = floor(entry.rg * 255.0 + 0.5) * (@T@TileSize + 4.0) + 2.0 +
+    (uv * info.xy - tile * @T@TileSize);
+  return @T@Nearest != 0 ? texelFetch(@T@Cache, ivec2(texel), 0)
+                         : textureLod(@T@Cache, texel / @T@CacheTexels,
+                             clamp(lod - float(level), 0.0, 1.0));
 }
 
 // The layer at uv: the level from uv's screen derivatives (in level-0
-// texels, as OpenGL chooses a mip level), trilinear between two levels. One
-// pixel of each 2x2 block of front faces asks for the tiles it would show: a
-// tile spans far more than two pixels at the level it is asked for.
+// texels, as OpenGL chooses a mip level), trilinear between it and the next
+// (one read: the slot's two mip levels). One pixel of each 2x2 block of
+// front faces asks for its tile: a tile spans far more than two pixels at
+// the level it is asked for.
 vec4 @T@Texture(vec2 uv)
 {
   uv.x += @T@UOffset;
@@ -72,14 +68,12 @@ vec4 @T@Texture(vec2 uv)
   vec2 dy = dFdy(uv) * @T@Levels[0].xy;
   float lod = clamp(0.5 * log2(max(max(dot(dx, dx), dot(dy, dy)), 1e-20)), 0.0,
     float(@T@LevelCount - 1));
-  int fine = @T@Nearest != 0 ? int(floor(lod + 0.5)) : int(floor(lod));
-  int coarse = @T@Nearest != 0 ? fine : min(fine + 1, @T@LevelCount - 1);
+  uv = vec2(fract(uv.x), clamp(uv.y, 0.0, 1.0));
+  int level = @T@Nearest != 0 ? int(floor(lod + 0.5)) : int(floor(lod));
+  ivec2 page = planetTilePage(@T@Levels[level], @T@TileSize, uv);
   if (gl_FrontFacing && ((int(gl_FragCoord.x) | int(gl_FragCoord.y)) & 1) == 0)
   {
-    uvec4 stamp = uvec4(uint(@T@Stamp));
-    imageStore(@T@Requests, planetTilePage(@T@Levels[fine], @T@TileSize, uv), stamp);
-    imageStore(@T@Requests, planetTilePage(@T@Levels[coarse], @T@TileSize, uv), stamp);
+    imageStore(@T@Requests, page, uvec4(uint(@T@Stamp)));
   }
-  vec4 texel = @T@Level(uv, fine);
-  return coarse == fine ? texel : mix(texel, @T@Level(uv, coarse), lod - float(fine));
+  return @T@Level(uv, level, page, lod);
 }

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <vector>
 
+constexpr int vtkPlanetTileProvider::TileBorder;
+
 //------------------------------------------------------------------------------
 vtkPlanetTileProvider::vtkPlanetTileProvider() = default;
 vtkPlanetTileProvider::~vtkPlanetTileProvider() = default;

@@ -40,8 +40,12 @@ public:
   vtkTypeMacro(vtkPlanetTileProvider, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Texels of the neighbouring tiles around each tile (enough for bilinear filtering).
-  static constexpr int TileBorder = 1;
+  /**
+   * Texels of the neighbouring tiles around each tile: enough for bilinear
+   * filtering of the tile and of its half-size copy (a renderer's trilinear
+   * filtering within one tile).
+   */
+  static constexpr int TileBorder = 2;
 
   /**
    * Opens the map if it is not open or a setting changed since, and checks

@@ -42,8 +42,32 @@ struct ReadTile
   Key Tile;
   bool Ok;
   std::string Error;
-  std::vector<unsigned char> Texels;
+  std::vector<unsigned char> Texels; // the slot, then its half-size copy
 };
+
+// Appends the half-size copy of a `side` x `side` RGBA slot (2x2 averages,
+// as GDAL's averaged overviews): the cache's second mip level, so that one
+// trilinear read blends a tile's level with the next coarser one.
+void AppendHalfSize(std::vector<unsigned char>& texels, int side)
+{
+  const int half = side / 2;
+  texels.resize(static_cast<std::size_t>(side) * side * 4 + static_cast<std::size_t>(half) * half * 4);
+  const unsigned char* full = texels.data();
+  unsigned char* out = texels.data() + static_cast<std::size_t>(side) * side * 4;
+  for (int y = 0; y < half; ++y)
+  {
+    const unsigned char* row0 = full + static_cast<std::size_t>(2 * y) * side * 4;
+    const unsigned char* row1 = row0 + static_cast<std::size_t>(side) * 4;
+    for (int x = 0; x < half; ++x)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        const int sum = row0[8 * x + c] + row0[8 * x + 4 + c] + row1[8 * x + c] + row1[8 * x + 4 + c];
+        out[(static_cast<std::size_t>(y) * half + x) * 4 + c] = static_cast<unsigned char>((sum + 2) / 4);
+      }
+    }
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -159,6 +183,10 @@ struct TileCache::Internals
       result.Texels.resize(this->Provider->GetTileBytes());
       result.Ok = this->Provider->ReadTile(LevelOf(tile), XOf(tile), YOf(tile),
                                            result.Texels.data(), result.Error);
+      if (result.Ok)
+      {
+        AppendHalfSize(result.Texels, this->SlotSide);
+      }
       lock.lock();
       --this->Busy;
       ++this->Read;
@@ -195,7 +223,8 @@ struct TileCache::Internals
                                   static_cast<float>(this->PageHeight) });
       this->PageHeight += p->GetNumberOfTilesY(level);
     }
-    const std::size_t slotBytes = static_cast<std::size_t>(this->SlotSide) * this->SlotSide * 4;
+    // A slot and its half-size copy.
+    const std::size_t slotBytes = static_cast<std::size_t>(this->SlotSide) * this->SlotSide * 5;
     int small = 0; // tiles of the levels kept at all times
     for (int level = p->GetFirstSmallLevel(); level < this->Levels; ++level)
     {
@@ -228,8 +257,11 @@ struct TileCache::Internals
     this->Cache = vtkSmartPointer<vtkTextureObject>::New();
     this->Cache->SetContext(this->Context);
     this->Cache->SetInternalFormat(this->SRGB ? GL_SRGB8_ALPHA8 : GL_RGBA8);
-    this->Cache->SetMinificationFilter(vtkTextureObject::Linear);
+    // Two mip levels: each slot, and its half-size copy (AppendHalfSize).
+    this->Cache->SetMinificationFilter(vtkTextureObject::LinearMipmapLinear);
     this->Cache->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->Cache->SetBaseLevel(0);
+    this->Cache->SetMaxLevel(1);
     this->Cache->SetWrapS(vtkTextureObject::ClampToEdge);
     this->Cache->SetWrapT(vtkTextureObject::ClampToEdge);
     this->Pages = vtkSmartPointer<vtkTextureObject>::New();
@@ -238,7 +270,9 @@ struct TileCache::Internals
     this->Pages->SetMagnificationFilter(vtkTextureObject::Nearest);
     this->PageTable.assign(static_cast<std::size_t>(this->PageWidth) * this->PageHeight * 4, 0);
     if (!this->Cache->Allocate2D(this->SlotsX * this->SlotSide, this->SlotsY * this->SlotSide, 4,
-                                 VTK_UNSIGNED_CHAR) ||
+                                 VTK_UNSIGNED_CHAR, 0) ||
+        !this->Cache->Allocate2D(this->SlotsX * this->SlotSide / 2, this->SlotsY * this->SlotSide / 2,
+                                 4, VTK_UNSIGNED_CHAR, 1) ||
         !this->Pages->Create2DFromRaw(this->PageWidth, this->PageHeight, 4, VTK_UNSIGNED_CHAR,
                                       this->PageTable.data()))
     {
@@ -327,9 +361,12 @@ struct TileCache::Internals
     }
     this->Cache->Bind();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, (slot % this->SlotsX) * this->SlotSide,
-                    (slot / this->SlotsX) * this->SlotSide, this->SlotSide, this->SlotSide,
-                    GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    const int side = this->SlotSide, half = side / 2;
+    const int x = slot % this->SlotsX, y = slot / this->SlotsX;
+    glTexSubImage2D(GL_TEXTURE_2D, 0, x * side, y * side, side, side, GL_RGBA, GL_UNSIGNED_BYTE,
+                    texels);
+    glTexSubImage2D(GL_TEXTURE_2D, 1, x * half, y * half, half, half, GL_RGBA, GL_UNSIGNED_BYTE,
+                    texels + static_cast<std::size_t>(side) * side * 4);
     this->KeyOf[slot] = tile;
     this->SlotOf[tile] = slot;
     this->LastUsed[slot] = this->Stamp;
@@ -349,7 +386,7 @@ struct TileCache::Internals
   // The small levels, read now and kept: every fragment can fall back to them.
   bool LoadSmallLevels(std::string& error)
   {
-    std::vector<unsigned char> texels(this->Provider->GetTileBytes());
+    std::vector<unsigned char> texels;
     for (int level = this->Provider->GetFirstSmallLevel(); level < this->Levels; ++level)
     {
       for (int y = 0; y < this->Provider->GetNumberOfTilesY(level); ++y)
@@ -357,7 +394,10 @@ struct TileCache::Internals
         for (int x = 0; x < this->Provider->GetNumberOfTilesX(level); ++x)
         {
           std::string why;
-          if (!this->Provider->ReadTile(level, x, y, texels.data(), why))
+          texels.resize(this->Provider->GetTileBytes());
+          const bool read = this->Provider->ReadTile(level, x, y, texels.data(), why);
+          AppendHalfSize(texels, this->SlotSide);
+          if (!read)
           {
             error = "its coarse levels cannot be read: " + why;
             return false;
@@ -662,7 +702,7 @@ TileStatistics TileCache::GetStatistics() const
   s.Uploaded = in.Uploaded;
   if (in.Cache)
   {
-    s.GPUBytes = static_cast<std::size_t>(s.Slots) * in.SlotSide * in.SlotSide * 4 +
+    s.GPUBytes = static_cast<std::size_t>(s.Slots) * in.SlotSide * in.SlotSide * 5 +
       static_cast<std::size_t>(in.PageWidth) * in.PageHeight * 8;
   }
   std::lock_guard<std::mutex> guard(in.Lock);

@@ -1,7 +1,8 @@
 // Tiled layers against map size, in one run (docs/benchmarks.md):
 // 1. the frame with a day layer read from tiles of maps 1k to 64k wide against
 //    the same frame with the bundled 1k texture, 800x600 and 1920x1080, the
-//    view complete (every tile it asks for resident), interleaved frames;
+//    view complete (every tile it asks for resident), interleaved frames
+//    (ratios to the faster of two plain-texture variants);
 // 2. a jump from the whole globe to a close-up of the 64k map: renders and
 //    time until the view is complete, and the slowest frame meanwhile
 //    against a steady frame;
@@ -111,7 +112,7 @@ void FrameTimes(const Arguments& args, int frames)
   sphere->SetPhiResolution(256);
   auto day = ReadTexture(args.TextureDir, "earth_day.jpg", true);
   std::vector<std::unique_ptr<Planet>> planets;
-  for (int k = 0; k < 5; ++k)
+  for (int k = 0; k < 6; ++k)
   {
     planets.emplace_back(new Planet);
     Planet& p = *planets.back();
@@ -119,7 +120,7 @@ void FrameTimes(const Arguments& args, int frames)
     p.Actor->SetMapper(p.Mapper);
     p.Actor->GetProperty()->SetAmbient(0.0);
     p.Actor->GetProperty()->SetDiffuse(1.0);
-    if (k == 0)
+    if (k == 0 || k == 5)
     {
       vtkPlanetMapper::SetLayerTexture(p.Actor->GetProperty(), vtkPlanetMapper::DAY, day);
     }
@@ -130,7 +131,11 @@ void FrameTimes(const Arguments& args, int frames)
       p.Mapper->SetLayerTiles(vtkPlanetMapper::DAY, p.Tiles);
     }
   }
-  const char* names[] = { "plain 1k texture", "tiled 1k", "tiled 4k", "tiled 16k", "tiled 64k" };
+  // The plain texture first and last: a frame drawn right after a tiled one
+  // sometimes runs slower (the plain texture's, not the tiles' path), and the
+  // ratios take the faster of the two.
+  const char* names[] = { "plain 1k texture", "tiled 1k", "tiled 4k", "tiled 16k", "tiled 64k",
+                          "plain 1k again" };
   std::printf("\n1. Frame time, day layer only, the whole globe in view (median of %d interleaved frames)\n",
               frames);
   std::printf("%-18s %14s %8s %14s %8s\n", "map", "800x600 ms", "ratio", "1920x1080 ms", "ratio");
@@ -180,10 +185,12 @@ void FrameTimes(const Arguments& args, int frames)
       p->Actor->ReleaseGraphicsResources(window);
     }
   }
+  const double plain[2] = { std::min(medians[0][0], medians[0][5]),
+                            std::min(medians[1][0], medians[1][5]) };
   for (std::size_t k = 0; k < planets.size(); ++k)
   {
     std::printf("%-18s %14.2f %8.2f %14.2f %8.2f\n", names[k], medians[0][k],
-                medians[0][k] / medians[0][0], medians[1][k], medians[1][k] / medians[1][0]);
+                medians[0][k] / plain[0], medians[1][k], medians[1][k] / plain[1]);
   }
 }
 

@@ -84,7 +84,8 @@ void TestLevelsAndTexels()
   Expect(tiles->GetLevelWidth(2) == 250 && tiles->GetLevelHeight(2) == 125, "level 2 is 250x125");
   Expect(tiles->GetNumberOfTilesX(0) == 8 && tiles->GetNumberOfTilesY(0) == 4, "8x4 tiles at level 0");
 
-  const int side = 128 + 2;
+  const int b = vtkPlanetTileProvider::TileBorder;
+  const int side = 128 + 2 * b;
   std::vector<unsigned char> tile(tiles->GetTileBytes());
   std::string error;
   // Every texel of the corner tiles, the borders included: (0, 0) wraps west
@@ -95,15 +96,15 @@ void TestLevelsAndTexels()
     for (const int ty : { 0, 3 })
     {
       Expect(tiles->ReadTile(0, tx, ty, tile.data(), error), "reads a tile: " + error);
-      const int columns = std::min(128, w - tx * 128) + 2;
-      const int rows = std::min(128, h - ty * 128) + 2;
+      const int columns = std::min(128, w - tx * 128) + 2 * b;
+      const int rows = std::min(128, h - ty * 128) + 2 * b;
       int wrong = 0;
       for (int j = 0; j < rows; ++j)
       {
         for (int i = 0; i < columns; ++i)
         {
-          const int x = ((tx * 128 - 1 + i) % w + w) % w;
-          const int y = std::min(h - 1, std::max(0, ty * 128 - 1 + j));
+          const int x = ((tx * 128 - b + i) % w + w) % w;
+          const int y = std::min(h - 1, std::max(0, ty * 128 - b + j));
           unsigned char rgb[3];
           Texel(x, y, h, rgb);
           const unsigned char* got = &tile[(static_cast<std::size_t>(j) * side + i) * 4];
@@ -117,11 +118,11 @@ void TestLevelsAndTexels()
   // Level 1 from the overview: the average of each 2x2 block of level 0.
   Expect(tiles->ReadTile(1, 1, 0, tile.data(), error), "reads a level-1 tile: " + error);
   int far = 0;
-  for (int j = 1; j <= 128; ++j)
+  for (int j = b; j < 128 + b; ++j)
   {
-    for (int i = 1; i <= 128; ++i)
+    for (int i = b; i < 128 + b; ++i)
     {
-      const int x1 = 128 + i - 1, y1 = j - 1;
+      const int x1 = 128 + i - b, y1 = j - b;
       for (int c = 0; c < 3; ++c)
       {
         double sum = 0.0;
@@ -245,10 +246,12 @@ void TestBandsAndTypes()
     Expect(tiles->Initialize() && tiles->GetNumberOfComponents() == bands &&
              tiles->ReadTile(0, 0, 0, tile.data(), error),
            path + " reads: " + tiles->GetInitializeError() + error);
-    // Texel (0, 255) of the map (row 0 from the north) is in tile (0, 0) at border+(0, 255).
+    // Texel (5, 0) of the map (row 0 from the north, 255 from the south) is
+    // in tile (0, 0) at the border + (5, 255).
+    const int b = vtkPlanetTileProvider::TileBorder, side = 256 + 2 * b;
     unsigned char rgb[3];
     planettest::IndexColour(5, 0, rgb);
-    const unsigned char* got = &tile[(static_cast<std::size_t>(256) * 258 + 6) * 4];
+    const unsigned char* got = &tile[(static_cast<std::size_t>(255 + b) * side + 5 + b) * 4];
     const unsigned char want[4][4] = { { rgb[0], rgb[0], rgb[0], 255 }, { rgb[0], rgb[0], rgb[0], rgb[1] },
                                        {}, { rgb[0], rgb[1], rgb[2], 255 } };
     Expect(std::equal(got, got + 4, want[bands - 1]), path + ": grey, grey+alpha or RGBA channels");
@@ -265,10 +268,11 @@ void TestBandsAndTypes()
   vtkNew<vtkPlanetTileSource> wordTiles;
   wordTiles->SetFileName("/vsimem/words.tif");
   wordTiles->SetTileSize(32);
+  const int b = vtkPlanetTileProvider::TileBorder;
   std::vector<unsigned char> tile(wordTiles->GetTileBytes());
   // Texel (0, 0) from the north is row 31 from the south: tile (0, 0), border + (0, 31).
   Expect(wordTiles->Initialize() && wordTiles->ReadTile(0, 0, 0, tile.data(), error) &&
-           tile[(32 * 34 + 1) * 4] == 100 && tile[(0 * 34 + 1) * 4] == 255,
+           tile[((31 + b) * (32 + 2 * b) + b) * 4] == 100 && tile[(b * (32 + 2 * b) + b) * 4] == 255,
          "16-bit values scaled by 255/65535: " + wordTiles->GetInitializeError() + error);
   GDALDatasetH indexed = GDALCreate(driver, "/vsimem/palette.tif", 64, 32, 1, GDT_Byte, nullptr);
   GDALColorTableH table = GDALCreateColorTable(GPI_RGB);
@@ -283,7 +287,7 @@ void TestBandsAndTypes()
   vtkNew<vtkPlanetTileSource> paletteTiles;
   paletteTiles->SetFileName("/vsimem/palette.tif");
   paletteTiles->SetTileSize(32);
-  const unsigned char* texel = &tile[(5 * 34 + 5) * 4];
+  const unsigned char* texel = &tile[(5 * (32 + 2 * b) + 5) * 4];
   Expect(paletteTiles->Initialize() && paletteTiles->GetNumberOfComponents() == 4 &&
            paletteTiles->ReadTile(0, 0, 0, tile.data(), error) && texel[0] == 10 &&
            texel[1] == 20 && texel[2] == 200 && texel[3] == 255,
