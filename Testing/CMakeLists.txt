@@ -51,6 +51,10 @@ if (PLANETSHADING_WRAP_PYTHON)
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestViewersAgree.py"
             "$<TARGET_FILE:PlanetViewer>" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
             "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures" "${CMAKE_BINARY_DIR}/Testing/Temporary/agree")
+  # A tiled layer over HTTP (/vsicurl/) from a server the test starts and stops.
+  add_test(NAME PlanetShading::TiledRemote
+    COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestTiledRemote.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures" "${CMAKE_BINARY_DIR}/Testing/Temporary/remote")
   # ... on an icosphere without texture coordinates (spherical ones per fragment).
   add_test(NAME PlanetShading::PythonViewerIcosphere
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
@@ -68,7 +72,7 @@ if (PLANETSHADING_WRAP_PYTHON)
   set_tests_properties(PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     PASS_REGULAR_EXPRESSION "layers: day[^\n]*\\|atmosphere")
   set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonPackage PlanetShading::ViewersAgree PlanetShading::NetCDFDataLayer
-    PlanetShading::Coastlines
+    PlanetShading::Coastlines PlanetShading::TiledRemote
     PlanetShading::PythonEarth
     PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere
     PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
@@ -92,7 +96,7 @@ set_tests_properties(PlanetShading::SoakShort PROPERTIES FAIL_REGULAR_EXPRESSION
 
 set(display_tests PlanetShading::PlanetViewerBatch PlanetShading::SoakShort)
 if (PLANETSHADING_WRAP_PYTHON)
-  list(APPEND display_tests PlanetShading::ViewersAgree PlanetShading::NetCDFDataLayer PlanetShading::PythonEarth PlanetShading::PythonViewerExample
+  list(APPEND display_tests PlanetShading::ViewersAgree PlanetShading::NetCDFDataLayer PlanetShading::TiledRemote PlanetShading::PythonEarth PlanetShading::PythonViewerExample
     PlanetShading::PythonViewerIcosphere PlanetShading::PythonViewerMarsAtmosphere)
 endif ()
 set_tests_properties(${display_tests} PROPERTIES FIXTURES_REQUIRED PlanetShadingDisplay)

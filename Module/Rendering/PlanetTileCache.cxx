@@ -14,7 +14,6 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
-#include <set>
 #include <thread>
 #include <unordered_map>
 #include <unordered_set>
@@ -25,7 +24,6 @@ namespace planetshading
 namespace
 {
 constexpr int MaximumLevels = 24; // the shader's @T@Levels array
-constexpr double RetryFailedAfter = 10.0; // seconds: a server may be back
 
 using Key = std::uint64_t;
 constexpr Key Free = ~Key(0); // a slot without a tile
@@ -112,9 +110,13 @@ struct TileCache::Internals
   std::vector<std::uint32_t> LastUsed; // per slot: the stamp that last asked for it
   std::vector<char> Pinned;         // per slot: a small level's (kept)
   std::unordered_map<Key, double> FailedAt;
-  std::set<std::string> Reported;
+  bool Failing = false; // reported a failure, and no failed tile has read since
+  std::unordered_set<Key> Retried; // failed tiles queued again
+  int FailuresSinceReport = 0;
+  double RetryAfter = 10.0; // seconds before a failed tile is read again
   int Wanted = 0;
   int Pending = 0;
+  int FailedInView = 0; // tiles the last render asked for that failed
   long long Uploaded = 0;
 
 
@@ -375,11 +377,34 @@ struct TileCache::Internals
     ++this->Uploaded;
   }
 
-  void Report(vtkObject* reporter, const std::string& message)
+  // One warning when reads start failing (a server gone, a corrupt file):
+  // the first failure's reason; the next ones are counted until a read
+  // succeeds, which says so with their number.
+  void ReportFailure(vtkObject* reporter, const std::string& error)
   {
-    if (this->Reported.size() < 16 && this->Reported.insert(message).second)
+    ++this->FailuresSinceReport;
+    if (!this->Failing)
     {
-      vtkWarningWithObjectMacro(reporter, << message);
+      vtkWarningWithObjectMacro(reporter, << error << ": its parent level is shown there, and "
+                                          << "it is read again in " << this->RetryAfter
+                                          << " s (further failures are counted until a read "
+                                             "succeeds).");
+      this->Failing = true;
+      this->FailuresSinceReport = 0;
+    }
+  }
+
+  // A tile that had failed read: the map reads again (tiles GDAL had cached
+  // may read while the others fail, and say nothing).
+  void ReportRecovery(vtkObject* reporter, Key tile)
+  {
+    if (this->Retried.erase(tile) && this->Failing)
+    {
+      vtkWarningWithObjectMacro(reporter, << this->Provider->GetMapName()
+                                          << " reads again, after " << this->FailuresSinceReport
+                                          << " more failed tiles.");
+      this->Failing = false;
+      this->FailuresSinceReport = 0;
     }
   }
 
@@ -460,6 +485,7 @@ struct TileCache::Internals
   void AskFor(const std::vector<Key>& wanted, double now)
   {
     std::vector<Key> missing;
+    this->FailedInView = 0;
     for (Key tile : wanted)
     {
       auto resident = this->SlotOf.find(tile);
@@ -471,7 +497,8 @@ struct TileCache::Internals
       auto failed = this->FailedAt.find(tile);
       if (failed != this->FailedAt.end())
       {
-        if (now - failed->second < RetryFailedAfter)
+        ++this->FailedInView;
+        if (now - failed->second < this->RetryAfter)
         {
           // Its parent stands in for it: ask for that (the fragments ask for
           // the level they show, not its ancestors).
@@ -483,6 +510,7 @@ struct TileCache::Internals
           continue;
         }
         this->FailedAt.erase(failed);
+        this->Retried.insert(tile);
       }
       missing.push_back(tile);
     }
@@ -527,9 +555,11 @@ struct TileCache::Internals
       if (!tile.Ok)
       {
         this->FailedAt[tile.Tile] = now;
-        this->Report(reporter, tile.Error + ": its parent level is shown there");
+        this->ReportFailure(reporter, tile.Error);
+        continue;
       }
-      else if (!this->SlotOf.count(tile.Tile))
+      this->ReportRecovery(reporter, tile.Tile);
+      if (!this->SlotOf.count(tile.Tile))
       {
         this->Upload(tile.Tile, tile.Texels.data(), false);
       }
@@ -546,9 +576,11 @@ TileCache::TileCache()
 TileCache::~TileCache() = default;
 
 void TileCache::Configure(vtkPlanetTileProvider* provider, bool srgb, std::size_t gpuBytes,
-                          std::size_t cpuBytes, int uploadsPerRender, int threads)
+                          std::size_t cpuBytes, int uploadsPerRender, int threads,
+                          double retryAfter)
 {
   Internals& in = *this->Internal;
+  in.RetryAfter = retryAfter; // takes effect at once, without starting over
   if (in.Provider == provider && in.SRGB == srgb && in.GPUBudget == gpuBytes &&
       in.CPUBudget == cpuBytes && in.UploadsPerRender == uploadsPerRender &&
       in.ThreadCount == threads)
@@ -603,7 +635,9 @@ bool TileCache::BeginRender(vtkOpenGLRenderWindow* window, vtkObject* reporter)
       if (!in.Open)
       {
         in.FailedAt.clear();
-        in.Reported.clear();
+        in.Failing = false;
+        in.FailuresSinceReport = 0;
+        in.Retried.clear();
         in.StartWorkers();
       }
       in.Open = true;
@@ -697,7 +731,7 @@ TileStatistics TileCache::GetStatistics() const
   TileStatistics s;
   s.Resident = static_cast<int>(in.SlotOf.size());
   s.Pending = in.Pending;
-  s.Failed = static_cast<int>(in.FailedAt.size());
+  s.Failed = in.FailedInView;
   s.Slots = in.SlotsX * in.SlotsY;
   s.Uploaded = in.Uploaded;
   if (in.Cache)

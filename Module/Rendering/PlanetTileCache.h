@@ -36,7 +36,7 @@ struct TileStatistics
 {
   int Resident = 0;         ///< tiles in the GPU cache
   int Pending = 0;          ///< asked for by the last render, not resident yet
-  int Failed = 0;           ///< tiles that could not be read (their ancestor is shown)
+  int Failed = 0;           ///< asked for by the last render, could not be read (an ancestor is shown)
   int Slots = 0;            ///< tiles the GPU cache holds
   long long Read = 0;       ///< tiles read since the map was opened
   long long Uploaded = 0;   ///< tiles uploaded since the map was opened
@@ -56,10 +56,11 @@ public:
   /**
    * The map and how it is sampled: sRGB for a colour layer. Budgets in
    * bytes: the GPU cache, the tiles read and waiting; tiles uploaded per
-   * render; loader threads. A change of map or budget starts over.
+   * render; loader threads; seconds before a failed tile is read again. A
+   * change of map or budget starts over.
    */
   void Configure(vtkPlanetTileProvider* provider, bool srgb, std::size_t gpuBytes,
-                 std::size_t cpuBytes, int uploadsPerRender, int threads);
+                 std::size_t cpuBytes, int uploadsPerRender, int threads, double retryAfter);
 
   /**
    * Opens the map when needed and prepares this render (see above). False,

@@ -330,7 +330,8 @@ void vtkPlanetMapper::PrepareTiles(vtkRenderer* ren)
     this->TileCaches[layer]->Configure(this->LayerTiles[layer], planetshading::IsColourLayer(layer),
                                        this->TileCacheSize * mebibyte,
                                        this->TileMemorySize * mebibyte,
-                                       this->TileUploadsPerRender, this->TileLoaderThreads);
+                                       this->TileUploadsPerRender, this->TileLoaderThreads,
+                                       this->TileRetryInterval);
     this->ReadyTiles[layer] = this->TileCaches[layer]->BeginRender(window, this);
   }
 }

@@ -171,6 +171,16 @@ public:
 
   ///@{
   /**
+   * Seconds before a tile that failed to read is read again (default 10):
+   * a remote map's server may be back. The first failure is reported once
+   * (with its reason); later ones are counted until a read succeeds.
+   */
+  vtkSetClampMacro(TileRetryInterval, double, 0.0, 1e6);
+  vtkGetMacro(TileRetryInterval, double);
+  ///@}
+
+  ///@{
+  /**
    * A tiled layer's state after the last render: tiles resident in the GPU
    * cache, tiles the view asked for that are not resident yet, tiles that
    * failed to read (their parent level is shown; retried after 10 s), tiles
@@ -564,6 +574,7 @@ protected:
   int TileMemorySize = 64;
   int TileUploadsPerRender = 16;
   int TileLoaderThreads = 2;
+  double TileRetryInterval = 10.0;
   int MappedTangents = 0; // 0 none, 3 tangents + binormals, 4 tangents with handedness
   vtkWeakPointer<vtkDataObject> ReportedComposite; // the composite input last reported
 

@@ -3,7 +3,8 @@
 // level has a colour of its own: the first render shows the coarsest level
 // (read when the map opens) and nothing black; the view completes, at the
 // level the texels' screen size predicts; the GPU cache stays within its
-// budget; tiles that fail to read show their parent level, with one warning;
+// budget; tiles that fail to read show their parent level, with one warning
+// for them all;
 // a map that does not open draws the property's texture with one error; a
 // layer without tiles is the same image as before, bit for bit.
 #include "PlanetTestScene.h"
@@ -12,7 +13,6 @@
 #include "vtkPlanetTileProvider.h"
 
 #include <atomic>
-#include <set>
 
 using namespace planet_test;
 
@@ -213,9 +213,8 @@ void TestFailures()
          "failed tiles show their parent level: " + std::to_string(twos) + " pixels of level 2, " +
            std::to_string(threes) + " of level 3, " + std::to_string(other) + " other");
   Expect(scene.Mapper->GetNumberOfFailedTiles(vtkPlanetMapper::DAY) > 0, "failed tiles are counted");
-  std::set<std::string> distinct(messages->Warnings.begin(), messages->Warnings.end());
-  Expect(!messages->Warnings.empty() && messages->Warnings.size() == distinct.size(),
-         "each failure is reported once (" + std::to_string(messages->Warnings.size()) + " warnings)");
+  Expect(messages->Warnings.size() == 1,
+         "the failures are reported once (" + std::to_string(messages->Warnings.size()) + " warnings)");
   Expect(!messages->Warnings.empty() &&
            messages->Warnings[0].find("level 2 fails here") != std::string::npos &&
            messages->Warnings[0].find("parent level") != std::string::npos,
