@@ -14,6 +14,8 @@ find_package(Python3 COMPONENTS Interpreter Development REQUIRED)
 find_package(MPI COMPONENTS C REQUIRED)
 find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingViews)
 find_package(glm REQUIRED)
+# The tiled layers' reader (module PlanetShading::IO).
+find_package(GDAL CONFIG REQUIRED)
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 # One self-contained plugin .so (the module linked in) instead of a plugin

@@ -8,7 +8,8 @@
 # (ParaView/Testing/planet_paraview_sun.py); the normal-mapped Moon rendered on
 # a client and on a server, from pvpython and from the GUI (planet_paraview_moon.py,
 # planet_paraview_moon_gui.py); a NetCDF field coloured
-# with the Planet look on 1 and 2 ranks (planet_paraview_data.py).
+# with the Planet look on 1 and 2 ranks (planet_paraview_data.py); a day layer
+# read as tiles on 1 and 2 ranks (planet_paraview_tiles.py).
 # Prints the stage's time. PLANETSHADING_PV_OUT keeps the outputs somewhere.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -63,6 +64,17 @@ data="$PWD/ParaView/Testing/planet_paraview_data.py"
 "${xvfb[@]}" "$bin/pvbatch3.11" "$data" --plugin "$plugin" --image "$out/data1.png" --work "$out/data"
 "${xvfb[@]}" mpiexec -np 2 "$bin/pvbatch3.11" "$data" --plugin "$plugin" --image "$out/data2.png" \
   --work "$out/data"
+
+echo "== a day layer read as tiles (PlanetDayFile, a COG): pvbatch on 1 and 2 ranks, each rank its own tiles"
+gdal_translate -q -of COG -outsize 8192 4096 -r bilinear -a_srs EPSG:4326 -a_ullr -180 90 180 -90 \
+  -co BLOCKSIZE=256 Testing/Data/Textures/earth_day.jpg "$out/day-8192.tif"
+tiles="$PWD/ParaView/Testing/planet_paraview_tiles.py"
+rm -f "$out"/tiles1-rank*.txt "$out"/tiles2-rank*.txt
+"${xvfb[@]}" "$bin/pvbatch3.11" --symmetric "$tiles" --plugin "$plugin" --map "$out/day-8192.tif" \
+  --image "$out/tiles1.png" --counts "$out/tiles1"
+"${xvfb[@]}" mpiexec -np 2 "$bin/pvbatch3.11" --symmetric "$tiles" --plugin "$plugin" \
+  --map "$out/day-8192.tif" --image "$out/tiles2.png" --counts "$out/tiles2"
+/usr/bin/python3 "$tiles" --compare "$out/tiles1.png" "$out/tiles2.png" "$out/tiles1" "$out/tiles2" 2
 
 echo "== Planet Sphere: 1 rank and mpiexec -np 3, the same coordinates and frames"
 sphere="$PWD/ParaView/Testing/planet_paraview_sphere.py"

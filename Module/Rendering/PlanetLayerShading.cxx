@@ -989,6 +989,11 @@ std::string LayerShading::GetKey() const
   return this->Composer->GetKey();
 }
 
+bool LayerShading::ReadsMeshTextureCoordinates() const
+{
+  return this->Composer->GetFragmentImplementation().find("tcoordVCVSOutput") != std::string::npos;
+}
+
 bool LayerShading::GetLayerUsed(int layer) const
 {
   return layer >= 0 && layer < kLayers && this->LayerUsed[layer];

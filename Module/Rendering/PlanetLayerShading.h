@@ -119,6 +119,8 @@ public:
 
   std::string GetKey() const;
   bool GetLayerUsed(int layer) const;
+  /// Whether this render's layers read the mesh's texture coordinates (a layer on mesh uv).
+  bool ReadsMeshTextureCoordinates() const;
   std::size_t GetNumberOfCachedPrograms() const { return this->CompiledPrograms.size(); }
 
   /**

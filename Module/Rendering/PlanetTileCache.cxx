@@ -428,6 +428,8 @@ struct TileCache::Internals
             return false;
           }
           this->Upload(MakeKey(level, x, y), texels.data(), true);
+          std::lock_guard<std::mutex> guard(this->Lock);
+          ++this->Read;
         }
       }
     }

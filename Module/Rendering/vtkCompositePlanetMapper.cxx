@@ -158,6 +158,13 @@ protected:
                                     pd->GetArray(settings->GetBinormalArrayName()), VTK_FLOAT);
       }
     }
+    // VTK's helper uploads the texture coordinates only for the actor's own
+    // textures: tiled layers alone read them too.
+    vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
+    if (!shared && uv && !this->HaveTextures(act) && this->Shading.ReadsMeshTextureCoordinates())
+    {
+      this->VBOs->AppendDataArray("tcoord", uv, VTK_FLOAT);
+    }
     vtkSmartPointer<vtkPolyData> view = planetshading::LayerShading::BufferView(mesh);
     hdata->Data = view ? view.Get() : mesh;
     this->Superclass::AppendOneBufferObject(ren, act, hdata, offset, colors, normals);

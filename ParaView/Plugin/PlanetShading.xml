@@ -238,6 +238,48 @@
         </ProxyGroupDomain>
         <Documentation>Water mask (linear, red channel): 1 water, 0 land; the ocean glint shows only on water.</Documentation>
       </ProxyProperty>
+      <StringVectorProperty name="PlanetDayFile" command="SetDayFile" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>Day colour from a map file of any size (GeoTIFF, COG, JPEG 2000, PDS, ISIS3, VRT, /vsicurl/URL: any global plate carree raster GDAL reads), read as tiles; wins over the texture. Each rank reads only the tiles its piece shows.</Documentation>
+        <Hints><FileChooser extensions="tif tiff jp2 img cub vrt png jpg" file_description="Global map"/></Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="PlanetNightFile" command="SetNightFile" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>City lights from a map file of any size (GeoTIFF, COG, JPEG 2000, PDS, ISIS3, VRT, /vsicurl/URL: any global plate carree raster GDAL reads), read as tiles; wins over the texture. Each rank reads only the tiles its piece shows.</Documentation>
+        <Hints><FileChooser extensions="tif tiff jp2 img cub vrt png jpg" file_description="Global map"/></Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="PlanetCloudFile" command="SetCloudFile" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>Cloud colour from a map file of any size (GeoTIFF, COG, JPEG 2000, PDS, ISIS3, VRT, /vsicurl/URL: any global plate carree raster GDAL reads), read as tiles; wins over the texture. Each rank reads only the tiles its piece shows.</Documentation>
+        <Hints><FileChooser extensions="tif tiff jp2 img cub vrt png jpg" file_description="Global map"/></Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="PlanetCloudMaskFile" command="SetCloudMaskFile" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>Cloud density from a map file of any size (GeoTIFF, COG, JPEG 2000, PDS, ISIS3, VRT, /vsicurl/URL: any global plate carree raster GDAL reads), read as tiles; wins over the texture. Each rank reads only the tiles its piece shows.</Documentation>
+        <Hints><FileChooser extensions="tif tiff jp2 img cub vrt png jpg" file_description="Global map"/></Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="PlanetNormalMapFile" command="SetNormalMapFile" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>Normal map from a map file of any size (GeoTIFF, COG, JPEG 2000, PDS, ISIS3, VRT, /vsicurl/URL: any global plate carree raster GDAL reads), read as tiles; wins over the texture. Each rank reads only the tiles its piece shows.</Documentation>
+        <Hints><FileChooser extensions="tif tiff jp2 img cub vrt png jpg" file_description="Global map"/></Hints>
+      </StringVectorProperty>
+      <StringVectorProperty name="PlanetWaterMaskFile" command="SetWaterMaskFile" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Documentation>Water mask from a map file of any size (GeoTIFF, COG, JPEG 2000, PDS, ISIS3, VRT, /vsicurl/URL: any global plate carree raster GDAL reads), read as tiles; wins over the texture. Each rank reads only the tiles its piece shows.</Documentation>
+        <Hints><FileChooser extensions="tif tiff jp2 img cub vrt png jpg" file_description="Global map"/></Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="TilesRead" command="GetNumberOfTilesRead" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>Tiles this process's tiled layers have read (on the server's first rank, or each rank in a symmetric pvbatch).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TilesResident" command="GetNumberOfResidentTiles" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>Tiles this process's tiled layers hold on the GPU.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TileCacheSize" command="SetTileCacheSize" number_of_elements="1" default_values="256" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="4" max="4096"/>
+        <Documentation>GPU memory of each tiled layer's cache, in MiB (per rank).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="NightLightGain" command="SetNightLightGain" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Brightness of the city lights.</Documentation>
@@ -380,6 +422,15 @@
             <Property name="PlanetCloudMaskTexture"/>
             <Property name="PlanetNormalMapTexture"/>
             <Property name="PlanetWaterMaskTexture"/>
+            <Property name="PlanetDayFile"/>
+            <Property name="PlanetNightFile"/>
+            <Property name="PlanetCloudFile"/>
+            <Property name="PlanetCloudMaskFile"/>
+            <Property name="PlanetNormalMapFile"/>
+            <Property name="PlanetWaterMaskFile"/>
+            <Property name="TileCacheSize"/>
+            <Property name="TilesRead"/>
+            <Property name="TilesResident"/>
             <Property name="NightLightGain"/>
             <Property name="TwilightWidth"/>
             <Property name="NormalMapStrength"/>
@@ -427,6 +478,15 @@
             <Property name="PlanetCloudMaskTexture"/>
             <Property name="PlanetNormalMapTexture"/>
             <Property name="PlanetWaterMaskTexture"/>
+            <Property name="PlanetDayFile"/>
+            <Property name="PlanetNightFile"/>
+            <Property name="PlanetCloudFile"/>
+            <Property name="PlanetCloudMaskFile"/>
+            <Property name="PlanetNormalMapFile"/>
+            <Property name="PlanetWaterMaskFile"/>
+            <Property name="TileCacheSize"/>
+            <Property name="TilesRead"/>
+            <Property name="TilesResident"/>
             <Property name="NightLightGain"/>
             <Property name="TwilightWidth"/>
             <Property name="NormalMapStrength"/>
@@ -474,6 +534,15 @@
             <Property name="PlanetCloudMaskTexture"/>
             <Property name="PlanetNormalMapTexture"/>
             <Property name="PlanetWaterMaskTexture"/>
+            <Property name="PlanetDayFile"/>
+            <Property name="PlanetNightFile"/>
+            <Property name="PlanetCloudFile"/>
+            <Property name="PlanetCloudMaskFile"/>
+            <Property name="PlanetNormalMapFile"/>
+            <Property name="PlanetWaterMaskFile"/>
+            <Property name="TileCacheSize"/>
+            <Property name="TilesRead"/>
+            <Property name="TilesResident"/>
             <Property name="NightLightGain"/>
             <Property name="TwilightWidth"/>
             <Property name="NormalMapStrength"/>

@@ -19,6 +19,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkSunEphemeris.h"
+#include "vtkPlanetTileSource.h"
 #include "vtkTexture.h"
 
 #include <algorithm>
@@ -93,6 +94,46 @@ void vtkPlanetRepresentation::SetLayer(int layer, vtkTexture* texture)
 {
   vtkPlanetMapper::SetLayerTexture(this->Property, layer, texture);
   this->Modified();
+}
+
+//------------------------------------------------------------------------------
+void vtkPlanetRepresentation::SetLayerFile(int layer, const char* file)
+{
+  const std::string path = file ? file : "";
+  vtkSmartPointer<vtkPlanetTileSource>& tiles = this->Tiles[layer];
+  if (path.empty())
+  {
+    tiles = nullptr;
+  }
+  else if (!tiles || path != tiles->GetFileName())
+  {
+    tiles = vtkSmartPointer<vtkPlanetTileSource>::New();
+    tiles->SetFileName(path.c_str());
+  }
+  // A map that does not open is reported once by the mapper (and its
+  // texture, if any, drawn).
+  this->GetPlanetMapper()->SetLayerTiles(layer, tiles);
+  this->Modified();
+}
+
+int vtkPlanetRepresentation::GetNumberOfTilesRead()
+{
+  long long read = 0;
+  for (int layer = 0; layer < vtkPlanetMapper::NUMBER_OF_LAYERS; ++layer)
+  {
+    read += this->GetPlanetMapper()->GetNumberOfTilesRead(layer);
+  }
+  return static_cast<int>(read);
+}
+
+int vtkPlanetRepresentation::GetNumberOfResidentTiles()
+{
+  int resident = 0;
+  for (int layer = 0; layer < vtkPlanetMapper::NUMBER_OF_LAYERS; ++layer)
+  {
+    resident += this->GetPlanetMapper()->GetNumberOfResidentTiles(layer);
+  }
+  return resident;
 }
 
 //------------------------------------------------------------------------------

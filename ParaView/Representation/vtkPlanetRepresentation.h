@@ -41,6 +41,7 @@
 #include "vtkLight.h"                   // for vtkNew<vtkLight>
 #include "vtkNew.h"                     // for vtkNew
 #include "vtkPlanetAtmosphereMapper.h" // for vtkNew<vtkPlanetAtmosphereMapper>
+#include "vtkSmartPointer.h"            // for the tile sources
 
 #include <string> // for std::string
 
@@ -48,6 +49,7 @@
 
 class vtkPlanetAtmosphere;
 class vtkTexture;
+class vtkPlanetTileSource;
 
 /**
  * A mapper parameter exposed to ParaView in one line: the setter forwards to
@@ -70,6 +72,9 @@ class vtkTexture;
 /// A layer's texture, set from ParaView's texture list (an ImageTexture proxy).
 #define vtkPlanetLayerMacro(name, layer)                                                          \
   void Set##name##Texture(vtkTexture* texture) { this->SetLayer(vtkPlanetMapper::layer, texture); }
+/// A layer read as tiles from a map file of any size ("" for none).
+#define vtkPlanetLayerFileMacro(name, layer)                                                      \
+  void Set##name##File(const char* file) { this->SetLayerFile(vtkPlanetMapper::layer, file); }
 
 class PLANETPARAVIEW_EXPORT vtkPlanetRepresentation : public vtkGeometryRepresentationWithFaces
 {
@@ -86,6 +91,25 @@ public:
   vtkPlanetLayerMacro(CloudMask, CLOUD_MASK);
   vtkPlanetLayerMacro(NormalMap, NORMAL_MAP);
   vtkPlanetLayerMacro(WaterMask, SPECULAR_MASK);
+  ///@}
+
+  ///@{
+  /**
+   * The layers from map files of any size, read as tiles with GDAL
+   * (vtkPlanetTileSource; "" for none): they win over the layer's texture.
+   * Each process reads only the tiles its piece shows; the counts are that
+   * process's.
+   */
+  vtkPlanetLayerFileMacro(Day, DAY);
+  vtkPlanetLayerFileMacro(Night, NIGHT);
+  vtkPlanetLayerFileMacro(Cloud, CLOUDS);
+  vtkPlanetLayerFileMacro(CloudMask, CLOUD_MASK);
+  vtkPlanetLayerFileMacro(NormalMap, NORMAL_MAP);
+  vtkPlanetLayerFileMacro(WaterMask, SPECULAR_MASK);
+  vtkPlanetForwardMacro(TileCacheSize, int);
+  /// Tiles this process has read and holds, over all tiled layers (ParaView's TilesRead, TilesResident).
+  int GetNumberOfTilesRead();
+  int GetNumberOfResidentTiles();
   ///@}
 
   ///@{
@@ -181,6 +205,8 @@ protected:
   ~vtkPlanetRepresentation() override;
 
   void SetLayer(int layer, vtkTexture* texture);
+  void SetLayerFile(int layer, const char* file);
+  vtkSmartPointer<vtkPlanetTileSource> Tiles[vtkPlanetMapper::NUMBER_OF_LAYERS];
   bool AddToView(vtkView* view) override;
   bool RemoveFromView(vtkView* view) override;
   /// Shows the shell when it is wanted and one process renders; when

@@ -10,6 +10,8 @@
 #include "PlanetTestScene.h"
 
 #include "vtkCommand.h"
+#include "vtkCompositePlanetMapper.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkPlanetTileProvider.h"
 
 #include <atomic>
@@ -222,6 +224,39 @@ void TestFailures()
            (messages->Warnings.empty() ? std::string() : messages->Warnings[0]));
 }
 
+// vtkCompositePlanetMapper draws the same tiles (VTK's helper uploads no
+// texture coordinates for a property without textures: ours does).
+void TestComposite()
+{
+  const int size = 300;
+  Scene scene(size, size, 64);
+  scene.Window->SetOffScreenRendering(1);
+  scene.Actor->GetProperty()->LightingOff();
+  vtkNew<LevelColours> tiles;
+  tiles->InterpolateOff();
+  scene.Mapper->SetLayerTiles(vtkPlanetMapper::DAY, tiles);
+  scene.LookFrom(30, 10, 1.351);
+  RenderUntilComplete(scene, 60);
+  auto single = scene.Capture();
+  scene.Frames->Update();
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetBlock(0, scene.Frames->GetOutput());
+  vtkNew<vtkCompositePlanetMapper> composite;
+  composite->SetInputDataObject(blocks);
+  composite->GetPlanetMapper()->SetLayerTiles(vtkPlanetMapper::DAY, tiles);
+  scene.Actor->SetMapper(composite);
+  int renders = 0;
+  do
+  {
+    composite->GetPlanetMapper()->WaitForTiles();
+    scene.Render();
+  } while (!composite->GetPlanetMapper()->GetTilesComplete() && ++renders < 60);
+  auto blocked = scene.Capture();
+  Expect(composite->GetPlanetMapper()->GetTilesComplete() && MaxDifference(single, blocked, 1) <= 1,
+         "vtkCompositePlanetMapper draws the tiles as vtkPlanetMapper does (" +
+           std::to_string(MaxDifference(single, blocked, 1)) + " levels apart)");
+}
+
 void TestRefusedMap(int argc, char* argv[])
 {
   const int size = 200;
@@ -253,6 +288,7 @@ int TestPlanetTiledLayer(int argc, char* argv[])
 {
   TestLevels();
   TestFailures();
+  TestComposite();
   TestRefusedMap(argc, argv);
   return Failures() ? EXIT_FAILURE : EXIT_SUCCESS;
 }
