@@ -9,7 +9,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/install-packages.sh clang-14 libclang-rt-14-dev
-flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1"
+# -march=native as the sanitizer stage: the frame builder's four-lane path needs AVX to compile with clang.
+flags="-fsanitize=thread -fno-omit-frame-pointer -g -O1 -march=native"
 log="${TMPDIR:-/tmp}/planetshading-tsan-configure.log"
 cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \

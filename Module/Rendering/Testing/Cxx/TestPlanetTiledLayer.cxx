@@ -276,6 +276,20 @@ void TestRefusedMap(int argc, char* argv[])
            messages->Errors[0].find("refused to open") != std::string::npos,
          "a map that does not open: one error (" + std::to_string(messages->Errors.size()) + ")");
   Expect(MaxDifference(plain, refused, 0) == 0, "and the property's texture is drawn instead");
+  // A cache too small for the levels kept at all times: one error, no tiles.
+  vtkNew<LevelColours> big;
+  vtkNew<Messages> small;
+  scene.Mapper->AddObserver(vtkCommand::ErrorEvent, small);
+  scene.Mapper->SetTileCacheSize(4);
+  scene.Mapper->SetLayerTiles(vtkPlanetMapper::DAY, big);
+  auto starved = scene.Capture();
+  scene.Render();
+  const std::string said = small->Errors.empty() ? "" : small->Errors[0];
+  Expect(small->Errors.size() == 1 && said.find("tile cache of 4 MiB holds 9 tiles") != std::string::npos &&
+           MaxDifference(plain, starved, 0) == 0,
+         "a cache too small for the small levels: one error, the texture drawn (" +
+           said.substr(std::min(said.size(), said.find("The tiled"))) + ")");
+  scene.Mapper->SetTileCacheSize(256);
   scene.Mapper->SetLayerTiles(vtkPlanetMapper::DAY, nullptr);
   auto again = scene.Capture();
   Expect(MaxDifference(plain, again, 0) == 0 &&
