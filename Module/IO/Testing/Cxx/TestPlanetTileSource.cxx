@@ -2,13 +2,15 @@
 // levels and their tiles, texel for texel with the borders (wrapped in
 // longitude, repeated at the poles), the overviews' averages, maps of 0 to
 // 360 degrees and in metres (Mars), grey, grey + alpha, 16-bit and palette
-// maps, one clear error per bad file, and the same bytes from 4 threads.
+// maps, a VRT mosaic of two files and a JPEG 2000, one clear error per bad
+// file, and the same bytes from 4 threads.
 #include "PlanetTestMaps.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlanetTileSource.h"
 
 #include <cpl_vsi.h>
+#include <gdal_utils.h>
 
 #include <atomic>
 #include <cmath>
@@ -306,6 +308,85 @@ void TestBandsAndTypes()
   }
 }
 
+// The texels of tile (x, y) of level 0 against the index map's (height rows).
+int WrongTexels(vtkPlanetTileSource* tiles, int x, int y, int width, int height)
+{
+  std::vector<unsigned char> tile(tiles->GetTileBytes());
+  std::string error;
+  if (!tiles->ReadTile(0, x, y, tile.data(), error))
+  {
+    return -1;
+  }
+  const int size = tiles->GetTileSize(), b = vtkPlanetTileProvider::TileBorder, side = size + 2 * b;
+  int wrong = 0;
+  for (int j = b; j < b + size; ++j)
+  {
+    for (int i = b; i < b + size; ++i)
+    {
+      unsigned char rgb[3];
+      Texel((x * size + i - b) % width, std::min(height - 1, y * size + j - b), height, rgb);
+      const unsigned char* got = &tile[(static_cast<std::size_t>(j) * side + i) * 4];
+      wrong += got[0] != rgb[0] || got[1] != rgb[1] || got[2] != rgb[2];
+    }
+  }
+  return wrong;
+}
+
+// A VRT mosaic of two files (the west and east halves) and a lossless JPEG
+// 2000 read as the map they make.
+void TestFormats()
+{
+  const int w = 512, h = 256;
+  for (int half = 0; half < 2; ++half)
+  {
+    planettest::MapOptions options;
+    options.West = half ? 0.0 : -180.0;
+    options.Width = 180.0;
+    std::string error;
+    const std::string path = "/vsimem/half" + std::to_string(half) + ".tif";
+    Expect(planettest::WriteMap(path, w / 2, h,
+                                [half](int x, int y, unsigned char rgb[3])
+                                { planettest::IndexColour(x + half * 256, y, rgb); },
+                                options, error),
+           "writes " + path + error);
+  }
+  const char* halves[] = { "/vsimem/half0.tif", "/vsimem/half1.tif" };
+  GDALDatasetH vrt = GDALBuildVRT("/vsimem/mosaic.vrt", 2, nullptr, halves, nullptr, nullptr);
+  Expect(vrt != nullptr, "GDAL builds the VRT mosaic");
+  if (vrt)
+  {
+    GDALClose(vrt);
+    vtkNew<vtkPlanetTileSource> tiles;
+    tiles->SetFileName("/vsimem/mosaic.vrt");
+    tiles->SetTileSize(128);
+    const bool opened = tiles->Initialize();
+    Expect(opened && std::string(tiles->GetDriverName()) == "VRT" && tiles->GetWidth() == w &&
+             WrongTexels(tiles, 1, 0, w, h) == 0 && WrongTexels(tiles, 2, 1, w, h) == 0,
+           "a VRT mosaic of two files reads as one map, texel for texel: " +
+             tiles->GetInitializeError());
+  }
+  std::string error;
+  if (GDALGetDriverByName("JP2OpenJPEG"))
+  {
+    Write("/vsimem/jp2-source.tif", w, h);
+    Expect(planettest::CopyMap("/vsimem/jp2-source.tif", "/vsimem/map.jp2", "JP2OpenJPEG",
+                               { "REVERSIBLE=YES", "QUALITY=100", "BLOCKXSIZE=128", "BLOCKYSIZE=128" },
+                               error),
+           "writes a lossless JPEG 2000: " + error);
+    vtkNew<vtkPlanetTileSource> jp2;
+    jp2->SetFileName("/vsimem/map.jp2");
+    jp2->SetTileSize(128);
+    Expect(jp2->Initialize() && WrongTexels(jp2, 3, 1, w, h) == 0,
+           "a lossless JPEG 2000 reads texel for texel: " + jp2->GetInitializeError());
+    VSIUnlink("/vsimem/jp2-source.tif");
+    VSIUnlink("/vsimem/map.jp2");
+  }
+  for (const char* path : { "/vsimem/half0.tif", "/vsimem/half1.tif", "/vsimem/mosaic.vrt" })
+  {
+    VSIUnlink(path);
+  }
+}
+
 void TestBadFiles()
 {
   ExpectRefused("/vsimem/missing.tif", "cannot open");
@@ -369,6 +450,7 @@ int TestPlanetTileSource(int, char*[])
   TestLevelsAndTexels();
   TestGeoreferencing();
   TestBandsAndTypes();
+  TestFormats();
   TestBadFiles();
   std::cout << (Failures ? "FAILED" : "passed") << ": " << Failures << " failures\n";
   return Failures ? 1 : 0;
