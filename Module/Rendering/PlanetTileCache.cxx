@@ -732,6 +732,7 @@ TileStatistics TileCache::GetStatistics() const
   const Internals& in = *this->Internal;
   TileStatistics s;
   s.Resident = static_cast<int>(in.SlotOf.size());
+  s.Wanted = in.Wanted;
   s.Pending = in.Pending;
   s.Failed = in.FailedInView;
   s.Slots = in.SlotsX * in.SlotsY;

@@ -35,6 +35,7 @@ namespace planetshading
 struct TileStatistics
 {
   int Resident = 0;         ///< tiles in the GPU cache
+  int Wanted = 0;           ///< asked for by the last render
   int Pending = 0;          ///< asked for by the last render, not resident yet
   int Failed = 0;           ///< asked for by the last render, could not be read (an ancestor is shown)
   int Slots = 0;            ///< tiles the GPU cache holds

@@ -338,13 +338,23 @@ void vtkPlanetMapper::PrepareTiles(vtkRenderer* ren)
 
 void vtkPlanetMapper::FinishTiles()
 {
+  int wanted = 0, pending = 0;
   for (int layer = 0; layer < NUMBER_OF_LAYERS; ++layer)
   {
     if (this->ReadyTiles[layer])
     {
       this->TileCaches[layer]->EndRender();
+      const planetshading::TileStatistics s = this->TileCaches[layer]->GetStatistics();
+      wanted += s.Wanted;
+      pending += s.Pending;
     }
   }
+  // Progress while the view waits for tiles, and 1 once when it has them all.
+  if (pending > 0 || this->TilesWerePending)
+  {
+    this->UpdateProgress(wanted > 0 ? 1.0 - static_cast<double>(pending) / wanted : 1.0);
+  }
+  this->TilesWerePending = pending > 0;
 }
 
 namespace

@@ -198,7 +198,12 @@ public:
   long long GetPeakTileMemoryBytes(int layer) const;
   ///@}
 
-  /// Whether the last render showed every tile it asked for (no layer has pending tiles).
+  /**
+   * Whether the last render showed every tile it asked for (no layer has
+   * pending tiles). While tiles are pending, each render ends with a
+   * vtkCommand::ProgressEvent (the share of the asked-for tiles shown), and
+   * with one of 1 when the view is complete.
+   */
   bool GetTilesComplete() const;
 
   /// Blocks until the loader threads of every tiled layer are idle.
@@ -570,6 +575,7 @@ protected:
   vtkSmartPointer<vtkPlanetTileProvider> LayerTiles[NUMBER_OF_LAYERS];
   std::unique_ptr<planetshading::TileCache> TileCaches[NUMBER_OF_LAYERS];
   bool ReadyTiles[NUMBER_OF_LAYERS] = {};
+  bool TilesWerePending = false; // the last render's view waited for tiles
   int TileCacheSize = 256;
   int TileMemorySize = 64;
   int TileUploadsPerRender = 16;

@@ -9,6 +9,7 @@
 // layer without tiles is the same image as before, bit for bit.
 #include "PlanetTestScene.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkCompositePlanetMapper.h"
 #include "vtkMultiBlockDataSet.h"
@@ -140,6 +141,12 @@ void TestLevels()
   const double distance = 1.351;
   scene.LookFrom(30, 10, distance);
 
+  std::vector<double> progress;
+  vtkNew<vtkCallbackCommand> onProgress;
+  onProgress->SetClientData(&progress);
+  onProgress->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+                          { static_cast<std::vector<double>*>(client)->push_back(*static_cast<double*>(call)); });
+  scene.Mapper->AddObserver(vtkCommand::ProgressEvent, onProgress);
   auto first = RenderOnce(scene);
   const int coarsest = tiles->GetFirstSmallLevel(); // the finest of the levels read at open
   unsigned char rgb[3];
@@ -158,6 +165,12 @@ void TestLevels()
            std::to_string(scene.Mapper->GetNumberOfResidentTiles(vtkPlanetMapper::DAY)) +
            " tiles resident, " +
            std::to_string(scene.Mapper->GetNumberOfTilesRead(vtkPlanetMapper::DAY)) + " read)");
+  // (VTK's own pipeline update of the mapper sends a progress of 1 first.)
+  const auto waiting = std::find_if(progress.begin(), progress.end(), [](double p) { return p < 1.0; });
+  Expect(waiting != progress.end() && progress.back() == 1.0,
+         "progress events while tiles are pending (" + std::to_string(progress.size()) +
+           " events, from " + (waiting == progress.end() ? "-" : std::to_string(*waiting)) +
+           "), then 1");
   auto done = scene.Capture();
   const int level = ExpectedLevel(distance, size, tiles->GetWidth());
   LevelColours::Colour(level, rgb);
