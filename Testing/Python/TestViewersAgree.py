@@ -70,6 +70,10 @@ CASES += [
                     "--tile-cache", "64"]),
     ("earth-tiled-water-no-clouds", ["0", "--water", bundled_as_cog("earth_water.png"),
                                      "--hide", "clouds,night", "--camera", "25,37,1.5"]),
+    # tiled clouds and density: the cloud shadows read the density from its tiles
+    ("earth-tiled-clouds", ["0", "--clouds", bundled_as_cog("earth_clouds.jpg"),
+                            "--cloud-mask", bundled_as_cog("earth_clouds.jpg"),
+                            "--night", bundled_as_cog("earth_night.jpg")]),
 ]
 
 
