@@ -51,6 +51,10 @@ if (PLANETSHADING_WRAP_PYTHON)
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestViewersAgree.py"
             "$<TARGET_FILE:PlanetViewer>" "${PROJECT_SOURCE_DIR}/Examples/planet_viewer.py"
             "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures" "${CMAKE_BINARY_DIR}/Testing/Temporary/agree")
+  # A TMS folder (gdal2tiles.py --profile=geodetic) read as a map.
+  add_test(NAME PlanetShading::TileMapFolder
+    COMMAND "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestTileMapFolder.py"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Data/Textures" "${CMAKE_BINARY_DIR}/Testing/Temporary/tms")
   # A tiled layer over HTTP (/vsicurl/) from a server the test starts and stops.
   add_test(NAME PlanetShading::TiledRemote
     COMMAND ${with_display} "${PLANETSHADING_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/TestTiledRemote.py"
@@ -72,7 +76,7 @@ if (PLANETSHADING_WRAP_PYTHON)
   set_tests_properties(PlanetShading::PythonViewerMarsAtmosphere PROPERTIES
     PASS_REGULAR_EXPRESSION "layers: day[^\n]*\\|atmosphere")
   set_tests_properties(PlanetShading::PythonTangentSpace PlanetShading::PythonPackage PlanetShading::ViewersAgree PlanetShading::NetCDFDataLayer
-    PlanetShading::Coastlines PlanetShading::TiledRemote
+    PlanetShading::Coastlines PlanetShading::TiledRemote PlanetShading::TileMapFolder
     PlanetShading::PythonEarth
     PlanetShading::PythonViewerExample PlanetShading::PythonViewerIcosphere
     PlanetShading::PythonViewerMarsAtmosphere PROPERTIES

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(cmake make g++ pkg-config libvtk9-dev python3-vtk9 python3-dev libglm-dev mpi-default-dev netcdf-bin
-  libgdal-dev gdal-bin
+  libgdal-dev gdal-bin python3-gdal
   gmt gmt-gshhg-low
   xvfb xauth libgl1-mesa-dri)
 scripts/install-packages.sh "${packages[@]}"

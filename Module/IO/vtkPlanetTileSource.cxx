@@ -4,11 +4,15 @@
 #include "vtkObjectFactory.h"
 
 #include <cpl_error.h>
+#include <cpl_minixml.h>
+#include <cpl_string.h>
+#include <cpl_vsi.h>
 #include <gdal.h>
 #include <ogr_srs_api.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <mutex>
 #include <sstream>
@@ -107,6 +111,70 @@ bool DegreesPerUnit(GDALDatasetH dataset, double& scale, double& originLongitude
   OSRDestroySpatialReference(srs);
   return ok;
 }
+// What GDAL opens for `path`: the path itself, or for a TMS folder (a
+// tilemapresource.xml, as gdal2tiles.py --profile=geodetic writes) a
+// description for GDAL's WMS driver of its z/x/y tiles. False with `error`
+// for a folder that is not a geodetic tile map.
+bool TileMapTarget(const char* path, std::string& target, std::string& error)
+{
+  target = path;
+  VSIStatBufL stat;
+  if (VSIStatL(path, &stat) != 0 || !VSI_ISDIR(stat.st_mode))
+  {
+    return true;
+  }
+  const std::string folder = path;
+  const std::string resource = folder + "/tilemapresource.xml";
+  CPLXMLNode* root = CPLParseXMLFile(resource.c_str());
+  if (!root)
+  {
+    error = "it is a folder without a readable tilemapresource.xml (a TMS tile map)";
+    return false;
+  }
+  const CPLXMLNode* map = CPLGetXMLNode(root, "=TileMap");
+  const std::string profile = map ? CPLGetXMLValue(map, "TileSets.profile", "") : "";
+  const std::string extension = map ? CPLGetXMLValue(map, "TileFormat.extension", "png") : "png";
+  const int tileWidth = map ? std::atoi(CPLGetXMLValue(map, "TileFormat.width", "256")) : 0;
+  const int tileHeight = map ? std::atoi(CPLGetXMLValue(map, "TileFormat.height", "256")) : 0;
+  int deepest = -1;
+  double coarsestUnits = 0.0;
+  const CPLXMLNode* sets = map ? CPLGetXMLNode(map, "TileSets") : nullptr;
+  for (const CPLXMLNode* set = sets ? sets->psChild : nullptr; set; set = set->psNext)
+  {
+    if (set->eType == CXT_Element && EQUAL(set->pszValue, "TileSet"))
+    {
+      const int order = std::atoi(CPLGetXMLValue(set, "order", "-1"));
+      deepest = std::max(deepest, order);
+      if (order == 0)
+      {
+        coarsestUnits = CPLAtof(CPLGetXMLValue(set, "units-per-pixel", "0"));
+      }
+    }
+  }
+  CPLDestroyXMLNode(root);
+  if (profile != "geodetic" || deepest < 0 || coarsestUnits <= 0.0 || tileWidth <= 0 ||
+      tileHeight <= 0)
+  {
+    error = "its tile map (" + resource + ") is not a geodetic one with levels from 0" +
+      (profile.empty() ? std::string() : " (profile " + profile + ")") +
+      ": only plate carree tile maps are read (gdal2tiles.py --profile=geodetic)";
+    return false;
+  }
+  // Level 0's tiles across the globe: 2 x 1 for --tmscompatible, 1 x 1 (its
+  // tile 360 degrees high, half of it empty) otherwise.
+  const int across = std::max(1, static_cast<int>(std::lround(360.0 / (coarsestUnits * tileWidth))));
+  const int down = std::max(1, static_cast<int>(std::lround(180.0 / (coarsestUnits * tileHeight))));
+  std::ostringstream xml;
+  xml << "<GDAL_WMS><Service name=\"TMS\"><ServerUrl>file://" << folder << "/${z}/${x}/${y}."
+      << extension << "</ServerUrl></Service><DataWindow><UpperLeftX>-180</UpperLeftX>"
+      << "<UpperLeftY>90</UpperLeftY><LowerRightX>180</LowerRightX><LowerRightY>-90</LowerRightY>"
+      << "<TileLevel>" << deepest << "</TileLevel><TileCountX>" << across << "</TileCountX>"
+      << "<TileCountY>" << down << "</TileCountY><YOrigin>bottom</YOrigin></DataWindow>"
+      << "<Projection>EPSG:4326</Projection><BlockSizeX>" << tileWidth << "</BlockSizeX>"
+      << "<BlockSizeY>" << tileHeight << "</BlockSizeY><BandsCount>4</BandsCount></GDAL_WMS>";
+  target = xml.str();
+  return true;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -114,6 +182,7 @@ struct vtkPlanetTileSource::Internals
 {
   std::mutex Lock;
   std::vector<GDALDatasetH> Idle; // open datasets no thread is reading
+  std::string Target;             // what GDAL opens: the file name, or a TMS folder's WMS XML
   std::string Driver;
   int Overviews = 0;
   int Bands = 0;
@@ -131,7 +200,7 @@ struct vtkPlanetTileSource::Internals
     this->Idle.clear();
   }
 
-  GDALDatasetH Acquire(const char* fileName)
+  GDALDatasetH Acquire()
   {
     {
       std::lock_guard<std::mutex> guard(this->Lock);
@@ -142,8 +211,8 @@ struct vtkPlanetTileSource::Internals
         return dataset;
       }
     }
-    return GDALOpenEx(fileName, GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr,
-                      nullptr, nullptr);
+    return GDALOpenEx(this->Target.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
+                      nullptr, nullptr, nullptr);
   }
 
   void Release(GDALDatasetH dataset)
@@ -196,7 +265,12 @@ bool vtkPlanetTileSource::OpenMap(std::string& error)
   }
   RegisterDrivers();
   CaughtMessages messages;
-  GDALDatasetH dataset = in.Acquire(this->FileName);
+  if (!TileMapTarget(this->FileName, in.Target, error))
+  {
+    error = name + ": " + error;
+    return false;
+  }
+  GDALDatasetH dataset = in.Acquire();
   if (!dataset)
   {
     error = name + ": GDAL cannot open it as a raster" + messages.Text();
@@ -308,7 +382,7 @@ bool vtkPlanetTileSource::ReadLevelRegion(int level, int x, int y, int width, in
 {
   Internals& in = *this->Internal;
   CaughtMessages messages;
-  GDALDatasetH dataset = in.Acquire(this->FileName);
+  GDALDatasetH dataset = in.Acquire();
   if (!dataset)
   {
     error = this->GetMapName() + ": GDAL cannot open it again" + messages.Text();

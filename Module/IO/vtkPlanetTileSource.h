@@ -5,9 +5,11 @@
  * vtkPlanetTileSource reads the tiles of a tiled planet layer
  * (vtkPlanetMapper::SetLayerTiles) from any raster GDAL opens: GeoTIFF and
  * Cloud Optimized GeoTIFF with internal tiles and overviews, JPEG, PNG,
- * JPEG 2000, PDS, PDS4, ISIS3 cubes, a VRT mosaic of many files, and remote
+ * JPEG 2000, PDS, PDS4, ISIS3 cubes, a VRT mosaic of many files, remote
  * files through GDAL's virtual file systems (`/vsicurl/https://...`: only
- * the byte ranges of the tiles read travel). A level of detail is read from
+ * the byte ranges of the tiles read travel), and a TMS folder as
+ * `gdal2tiles.py --profile=geodetic` writes it (FileName the folder: its
+ * tilemapresource.xml is read, and GDAL's WMS driver reads the z/x/y tiles). A level of detail is read from
  * the file's overview of that size when it has one, else averaged from the
  * full resolution by GDAL (slow for a large map: add overviews with
  * `gdaladdo`, or write a COG with `gdal_translate -of COG`).
@@ -44,7 +46,7 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The raster: a file name or a GDAL path (/vsicurl/..., /vsimem/...).
+  /// The raster: a file name, a GDAL path (/vsicurl/..., /vsimem/...) or a TMS folder.
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
   ///@}
