@@ -27,7 +27,9 @@ trap 'rm -rf "$work"' EXIT
   gmt grdlandmask -R-180/180/-90/90 -I${width}+n/$((width / 2))+n -r -Df -N1/0/1/0/1 \
     -G"$work/water.nc=nb"
 )
-gdal_translate -q -of COG -ot Byte -scale 0 1 0 255 -a_srs EPSG:4326 -a_ullr -180 90 180 -90 \
+# -a_nodata none: GMT marks a nodata value, which would become 0 (land) and leave
+# land out of the averaged overviews, drawing the coasts wet at coarse levels.
+gdal_translate -q -of COG -ot Byte -scale 0 1 0 255 -a_nodata none -a_srs EPSG:4326 -a_ullr -180 90 180 -90 \
   -co COMPRESS=DEFLATE -co BLOCKSIZE=256 -co OVERVIEW_RESAMPLING=AVERAGE -co NUM_THREADS=2 \
   "$work/water.nc" "$out.partial"
 mv "$out.partial" "$out"
