@@ -5,8 +5,8 @@
 # islands in lakes dry) at WIDTH x WIDTH/2 (default 43200 x 21600, 30 arc
 # seconds), and gdal_translate writes it as a Cloud Optimized GeoTIFF with
 # averaged overviews (white = water), 180 W at the west edge. Installs
-# Debian's gmt, gmt-gshhg-full and gdal-bin when missing. About 3 minutes and
-# 2 GB of memory at the default size on 2 cores.
+# Debian's gmt, gmt-gshhg-full and gdal-bin when missing; GMT's rasterising
+# takes a few minutes at the default size.
 # Usage: scripts/make-big-water-mask.sh [OUTPUT.tif] [WIDTH]
 #        (defaults: build/data/earth_water_43200.tif, 43200)
 set -euo pipefail

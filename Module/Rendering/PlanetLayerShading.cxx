@@ -387,7 +387,6 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
   }
 
   // Tiles win over the property's texture of the same layer.
-  int tiledMask = 0;
   for (int layer = 0; layer < kLayers; ++layer)
   {
     this->Tiles[layer] = settings->ReadyTiles[layer] ? settings->TileCaches[layer].get() : nullptr;
@@ -395,7 +394,6 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
     {
       textures[layer] = nullptr;
       this->LayerUsed[layer] = true;
-      tiledMask |= 1 << layer;
     }
   }
   // Components of a layer's image: a tiled layer's map, else its texture's.
@@ -499,6 +497,13 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
   c->SetAtmosphere(settings->GetAtmosphere() != nullptr);
   c->SetDayNightInOneRead(this->DayNightArray);
   const int mode = settings->GetDataLayerMode();
+  // A tiled layer ignored above (no texture coordinates, say) binds nothing.
+  int tiledMask = 0;
+  for (int layer = 0; layer < kLayers; ++layer)
+  {
+    this->Tiles[layer] = used[layer] ? this->Tiles[layer] : nullptr;
+    tiledMask |= this->Tiles[layer] ? 1 << layer : 0;
+  }
   c->SetTiledLayers(tiledMask);
   c->SetDataLayer(mode == vtkPlanetMapper::DATA_MULTIPLIES_DAY || !DrawsScalarColours(colouring, meshes)
       ? vtkPlanetShaderComposer::NO_DATA_LAYER

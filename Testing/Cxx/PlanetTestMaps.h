@@ -28,13 +28,6 @@ inline void IndexColour(int x, int y, unsigned char rgb[3])
   rgb[2] = static_cast<unsigned char>((y >> 4) & 255);
 }
 
-/// The texel (x mod 4096, y mod 4096) that IndexColour gave `rgb`.
-inline void IndexOfColour(const unsigned char rgb[3], int& x, int& y)
-{
-  x = rgb[0] | ((rgb[1] & 15) << 8);
-  y = (rgb[1] >> 4) | (rgb[2] << 4);
-}
-
 struct MapOptions
 {
   int Bands = 3;
