@@ -13,6 +13,7 @@
                       [--colormap cool-warm|rainbow|grey] [--opacity A]
                       [--data-layer below|above|multiply]]
                      [--graticule DEG [--labels]] [--coastlines c|l|i|h|f] [--borders]
+                     [--lit-lines]
                      [--day FILE] [--night FILE] [--clouds FILE] [--cloud-mask FILE]
                      [--normal FILE] [--water FILE] [--tile-cache MIB] [--hide LAYER[,...]]
 
@@ -32,7 +33,7 @@ import sys
 
 from planetshading import (vtkHeightMapToNormalMap, vtkIcosphereSource, vtkPlanetAtmosphere,
                            vtkPlanetAtmosphereMapper, vtkPlanetGraticuleSource, vtkPlanetMapper,
-                           vtkPlanetShorelineReader, vtkPlanetTileSource, vtkSunEphemeris,
+                           vtkPlanetOverlayMapper, vtkPlanetShorelineReader, vtkPlanetTileSource, vtkSunEphemeris,
                            vtkTangentSpaceFilter)
 from vtkmodules.vtkCommonCore import vtkCommand, vtkLookupTable, vtkPoints
 from vtkmodules.vtkCommonTransforms import vtkTransform
@@ -42,8 +43,7 @@ from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkFiltersSources import vtkSphereSource, vtkTexturedSphereSource
 from vtkmodules.vtkIONetCDF import vtkNetCDFCFReader
 from vtkmodules.vtkRenderingAnnotation import vtkScalarBarActor
-from vtkmodules.vtkRenderingCore import (vtkActor2D, vtkColorTransferFunction, vtkMapper,
-                                         vtkPolyDataMapper)
+from vtkmodules.vtkRenderingCore import vtkActor2D, vtkColorTransferFunction, vtkMapper
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPointData, vtkPolyData
 from vtkmodules.vtkRenderingLabel import vtkLabeledDataMapper
 import subprocess
@@ -111,6 +111,9 @@ def parse(argv):
     p.add_argument("--labels", action="store_true", help="the graticule's labels")
     p.add_argument("--coastlines", choices=tuple("clihf"), help="GSHHG coastlines (GMT) at this resolution")
     p.add_argument("--borders", action="store_true", help="national borders (GMT)")
+    p.add_argument("--lit-lines", action="store_true",
+                   help="the lines lit by the sun as the ground (else unlit); with the atmosphere "
+                        "they are seen through the air either way")
     for option, what in zip(LAYER_OPTIONS, ("day colour", "city lights", "cloud colour",
                                             "cloud density", "normal map", "water mask")):
         p.add_argument(option, metavar="FILE",
@@ -143,6 +146,8 @@ def parse(argv):
         p.error("--graticule expects degrees between lines, from 1 to 90")
     if args.labels and not args.graticule:
         p.error("--labels needs --graticule DEG")
+    if args.lit_lines and not (args.graticule or args.coastlines or args.borders):
+        p.error("--lit-lines needs --graticule, --coastlines or --borders")
     args.hidden = set()
     for name in filter(None, args.hide.split(",")):
         if "--" + name not in LAYER_OPTIONS:
@@ -311,10 +316,12 @@ def graticule_labels(graticule, rotation, renderer):
     return labels, (turned, front, select)
 
 
-def overlays(args, renderer):
+def overlays(args, renderer, air):
     """PlanetViewer's overlays (Viewer/ViewerOverlays): the graticule (and its
-    labels) and GMT's coastlines and borders, unlit lines just above the
-    surface pulled towards the camera in depth; added to `renderer`."""
+    labels) and GMT's coastlines and borders, lines just above the surface
+    pulled towards the camera in depth (vtkPlanetOverlayMapper's default),
+    unlit or lit (--lit-lines), seen through `air` when there is one; added to
+    `renderer`."""
     sources = []
     labels = None
     if args.graticule:
@@ -342,10 +349,12 @@ def overlays(args, renderer):
         sources.append((reader, colour, 1.5))
     actors = []
     for source, colour, width in sources:
-        mapper = vtkPolyDataMapper()
+        mapper = vtkPlanetOverlayMapper()
         mapper.SetInputConnection(source.GetOutputPort())
         mapper.ScalarVisibilityOff()
-        mapper.SetRelativeCoincidentTopologyLineOffsetParameters(-2, -4)
+        mapper.SetLit(args.lit_lines)
+        mapper.SetNightLevel(0.2)  # as PlanetViewer's: lit lines stay in sight at night
+        mapper.SetAtmosphere(air)
         actor = vtkActor()
         actor.SetMapper(mapper)
         actor.GetProperty().SetColor(*colour)
@@ -491,7 +500,7 @@ def build(args):
         renderer.AddActor(sky)
     renderer.AddLight(sun)
     renderer.SetBackground(0, 0, 0)
-    lines = overlays(args, renderer)
+    lines = overlays(args, renderer, air)
     if field:
         bar = vtkScalarBarActor()  # as PlanetViewer's
         bar.SetLookupTable(field[3])

@@ -33,8 +33,9 @@ render earth-data 0 --camera -150,15 --sun -120,10 --data build/data/sample-sst.
   --range -2,30 --data-layer above --opacity 0.9
 render earth-data-below 0 --camera -150,15 --sun -120,10 --data build/data/sample-sst.nc --array sst \
   --range -2,30 --data-layer below --opacity 0.7
-# Coastlines, national borders (GSHHG through GMT) and a 30-degree graticule with its labels.
-render earth-lines 0 --camera -30,20 --graticule 30 --labels --coastlines l --borders
+# Coastlines, national borders (GSHHG through GMT) and a 30-degree graticule with its labels,
+# lit by the sun and seen through the air.
+render earth-lines 0 --camera -30,20 --graticule 30 --labels --coastlines l --borders --lit-lines
 # A map beyond any texture: the Aegean's glint from the 1024 x 512 bundled
 # water mask and from a 43200 x 21600 one (GSHHG full, read as tiles).
 scripts/make-big-water-mask.sh build/data/earth_water_43200.tif

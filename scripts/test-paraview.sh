@@ -24,6 +24,11 @@ run="$PWD/ParaView/Testing/planet_paraview_run.py"
 # mpiexec as root (CI) needs Open MPI's consent.
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 xvfb=(xvfb-run -a -s "-screen 0 1024x768x24 -noreset")
+withpv="$PWD/scripts/with-pvserver.sh"
+# The GUI runs with --dr: without the registry ParaView opens no welcome dialog,
+# a modal window that would wait for a click when its timer fires during a
+# script (as it can while the GUI connects to a server).
+gui=(timeout -k 10 600 "$bin/paraview" --dr)
 
 echo "== pvbatch, 1 rank"
 "${xvfb[@]}" "$bin/pvbatch3.11" "$run" --plugin "$plugin" --image "$out/serial.png" --table "$out/serial.txt"
@@ -35,28 +40,16 @@ echo "== mpiexec -np 2 pvbatch"
   --image "$out/mpi2.png" --table "$out/mpi2.txt"
 echo "== pvserver on 2 ranks + pvpython client"
 port=$((20000 + RANDOM % 20000))
-"${xvfb[@]}" bash -c "mpiexec -np 2 '$bin/pvserver' --server-port=$port --force-offscreen-rendering &
-  server=\$!
-  for i in \$(seq 60); do (exec 3<>/dev/tcp/localhost/$port) 2>/dev/null && break; sleep 0.5; done
-  '$bin/pvpython3.11' '$run' --plugin '$plugin' --server localhost:$port \
-    --image '$out/client-server.png' --table '$out/client-server.txt'
-  status=\$?
-  kill \$server 2>/dev/null; wait \$server 2>/dev/null
-  exit \$status"
+"${xvfb[@]}" "$withpv" "$bin/pvserver" 2 "$port" "$bin/pvpython3.11" "$run" --plugin "$plugin" \
+  --server "localhost:$port" --image "$out/client-server.png" --table "$out/client-server.txt"
 
 echo "== the Moon (normal map): pvbatch, then a 3-rank pvserver rendering on the client and on the server"
 moon="$PWD/ParaView/Testing/planet_paraview_moon.py"
 "${xvfb[@]}" "$bin/pvbatch3.11" "$moon" --plugin "$plugin" --image "$out/moon-batch.png"
 for mode in client:20 server:0; do
   port=$((20000 + RANDOM % 20000))
-  "${xvfb[@]}" bash -c "mpiexec -np 3 '$bin/pvserver' --server-port=$port --force-offscreen-rendering &
-    server=\$!
-    for i in \$(seq 60); do (exec 3<>/dev/tcp/localhost/$port) 2>/dev/null && break; sleep 0.5; done
-    '$bin/pvpython3.11' '$moon' --plugin '$plugin' --server localhost:$port \
-      --threshold ${mode#*:} --image '$out/moon-${mode%%:*}.png'
-    status=\$?
-    kill \$server 2>/dev/null; wait \$server 2>/dev/null
-    exit \$status"
+  "${xvfb[@]}" "$withpv" "$bin/pvserver" 3 "$port" "$bin/pvpython3.11" "$moon" --plugin "$plugin" \
+    --server "localhost:$port" --threshold "${mode#*:}" --image "$out/moon-${mode%%:*}.png"
 done
 
 echo "== a NetCDF field with the Planet look: pvbatch on 1 and 2 ranks"
@@ -89,13 +82,9 @@ for mode in client:20 server:0; do
   PLANETSHADING_PLUGIN="$plugin" PLANETSHADING_IMAGE="$out/moon-gui-${mode%%:*}.png" \
     PLANETSHADING_THRESHOLD="${mode#*:}" PLANETSHADING_TESTING_DIR="$PWD/ParaView/Testing" \
     QT_QPA_PLATFORM=xcb XDG_RUNTIME_DIR="$(mktemp -d)" \
-    "${xvfb[@]}" bash -c "mpiexec -np 3 '$bin/pvserver' --server-port=$port --force-offscreen-rendering &
-      server=\$!
-      for i in \$(seq 60); do (exec 3<>/dev/tcp/localhost/$port) 2>/dev/null && break; sleep 0.5; done
-      '$bin/paraview' --server-url=cs://localhost:$port \
-        --script='$PWD/ParaView/Testing/planet_paraview_moon_gui.py' --exit
-      kill \$server 2>/dev/null; wait \$server 2>/dev/null
-      true"
+    "${xvfb[@]}" "$withpv" "$bin/pvserver" 3 "$port" "$bin/paraview" --dr \
+      --server-url="cs://localhost:$port" --script="$PWD/ParaView/Testing/planet_paraview_moon_gui.py" \
+      --exit || true
 done
 
 echo "== the GUI (paraview --script)"
@@ -103,7 +92,7 @@ rm -f "$out/gui.png"
 PLANETSHADING_PLUGIN="$plugin" PLANETSHADING_IMAGE="$out/gui.png" PLANETSHADING_TABLE="$out/gui.txt" \
   PLANETSHADING_TESTING_DIR="$PWD/ParaView/Testing" \
   QT_QPA_PLATFORM=xcb XDG_RUNTIME_DIR="$(mktemp -d)" \
-  "${xvfb[@]}" "$bin/paraview" --script="$PWD/ParaView/Testing/planet_paraview_gui.py" --exit
+  "${xvfb[@]}" "${gui[@]}" --script="$PWD/ParaView/Testing/planet_paraview_gui.py" --exit
 
 echo "== checks"
 /usr/bin/python3 ParaView/Testing/planet_paraview_check.py ParaView/Testing/Baseline/PlanetParaView.png \

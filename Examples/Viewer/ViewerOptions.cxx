@@ -40,13 +40,16 @@ void Usage(std::ostream& os)
         "                     [--colormap cool-warm|rainbow|grey] [--opacity A]\n"
         "                     [--data-layer below|above|multiply]]\n"
         "                    [--graticule DEG [--labels]] [--coastlines c|l|i|h|f] [--borders]\n"
+        "                    [--lit-lines]\n"
         "                    [--day FILE] [--night FILE] [--clouds FILE] [--cloud-mask FILE]\n"
         "                    [--normal FILE] [--water FILE] [--tile-cache MIB]\n"
         "                    [--hide LAYER[,LAYER...]]  (day night clouds cloud-mask normal water)\n"
         "  0 Earth with day, night lights, clouds and cloud mask (default)\n"
         "  1 Moon, normal-mapped    2 Mars, normal-mapped (relief derived from albedo)\n"
         "  --day FILE ...: a layer from any global map GDAL reads (GeoTIFF, COG, JPEG 2000,\n"
-        "  PDS, ISIS3, VRT, /vsicurl/URL), of any size, read as tiles\n";
+        "  PDS, ISIS3, VRT, /vsicurl/URL), of any size, read as tiles\n"
+        "  --lit-lines: the lines lit by the sun as the ground (else unlit); with the\n"
+        "  atmosphere they are seen through the air either way\n";
 }
 
 std::vector<double> Numbers(const std::string& text, char sep, const std::string& option)
@@ -370,6 +373,7 @@ Options Parse(int argc, char* argv[])
   args.AddBooleanArgument("--offscreen", &o.Offscreen, "render without a window and exit");
   args.AddBooleanArgument("--borders", &o.Borders, "national borders (GMT)");
   args.AddBooleanArgument("--labels", &o.GraticuleLabels, "the graticule's labels");
+  args.AddBooleanArgument("--lit-lines", &o.LitLines, "the lines lit by the sun");
   for (const char* option :
        { "--output", "--size", "--camera", "--look-at", "--view-angle", "--sun", "--utc",
          "--photometry", "--cloud-shadows", "--cloud-height", "--atmosphere", "--exposure",
@@ -409,6 +413,10 @@ Options Parse(int argc, char* argv[])
   if (o.GraticuleLabels && o.Graticule <= 0)
   {
     throw std::runtime_error("--labels needs --graticule DEG");
+  }
+  if (o.LitLines && o.Graticule <= 0 && o.Coastlines.empty() && !o.Borders)
+  {
+    throw std::runtime_error("--lit-lines needs --graticule, --coastlines or --borders");
   }
   if (o.Offscreen && o.Output.empty())
   {

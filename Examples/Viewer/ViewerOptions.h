@@ -47,6 +47,7 @@ struct Options
   bool GraticuleLabels = false; // --labels: the graticule's degrees
   std::string Coastlines;
   bool Borders = false;
+  bool LitLines = false; // --lit-lines: lit by the sun as the ground
   // Maps of any size read as tiles with GDAL, per vtkPlanetMapper layer
   // (--day, --night, --clouds, --cloud-mask, --normal, --water; empty: the
   // bundled texture), and each tiled layer's GPU cache in MiB.

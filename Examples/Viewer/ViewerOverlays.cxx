@@ -1,6 +1,7 @@
 #include "ViewerOverlays.h"
 
 #include "vtkPlanetGraticuleSource.h"
+#include "vtkPlanetOverlayMapper.h"
 #include "vtkPlanetShorelineReader.h"
 
 #include "vtkCallbackCommand.h"
@@ -11,7 +12,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkTextProperty.h"
@@ -25,6 +25,13 @@
 
 namespace planetviewer
 {
+namespace
+{
+// Lit lines keep a fifth of their colour on the night side, where the ground
+// is dark, so that they stay in sight.
+constexpr double NightLevel = 0.2;
+}
+
 //------------------------------------------------------------------------------
 ViewerOverlays::ViewerOverlays(const Options& o)
 {
@@ -35,7 +42,7 @@ ViewerOverlays::ViewerOverlays(const Options& o)
     graticule->SetSpacing(o.Graticule);
     graticule->SetStep(0.5);
     graticule->Update();
-    this->AddLines(graticule->GetOutput(), 0.75, 0.75, 0.75, 1.0);
+    this->AddLines(graticule->GetOutput(), 0.75, 0.75, 0.75, 1.0, o.LitLines);
     parts.push_back("graticule " + std::to_string(static_cast<int>(o.Graticule)) +
                     (o.GraticuleLabels ? " with labels" : ""));
     if (o.GraticuleLabels)
@@ -43,7 +50,7 @@ ViewerOverlays::ViewerOverlays(const Options& o)
       this->AddLabels(graticule->GetLabelOutput());
     }
   }
-  const auto gmtLines = [this, &parts](const std::string& res, const std::string& flag,
+  const auto gmtLines = [this, &parts, &o](const std::string& res, const std::string& flag,
                           const std::string& what, double r, double g, double b)
   {
     const std::string file = RunGMTCoast(res, flag);
@@ -51,7 +58,7 @@ ViewerOverlays::ViewerOverlays(const Options& o)
     lines->SetFileName(file.c_str());
     lines->Update();
     vtksys::SystemTools::RemoveFile(file);
-    this->AddLines(lines->GetOutput(), r, g, b, 1.5);
+    this->AddLines(lines->GetOutput(), r, g, b, 1.5, o.LitLines);
     parts.push_back(what + " (" + res + ")");
   };
   if (!o.Coastlines.empty())
@@ -65,6 +72,10 @@ ViewerOverlays::ViewerOverlays(const Options& o)
   for (std::size_t i = 0; i < parts.size(); ++i)
   {
     this->Description += (i ? ", " : "") + parts[i];
+  }
+  if (o.LitLines)
+  {
+    this->Description += ", lit";
   }
 }
 
@@ -98,16 +109,20 @@ std::string ViewerOverlays::RunGMTCoast(const std::string& res, const std::strin
 }
 
 //------------------------------------------------------------------------------
-void ViewerOverlays::AddLines(vtkPolyData* lines, double r, double g, double b, double width)
+void ViewerOverlays::AddLines(vtkPolyData* lines, double r, double g, double b, double width,
+                              bool lit)
 {
   vtkNew<vtkPolyData> copy; // the source (a file read once) is gone after this
   copy->ShallowCopy(lines);
-  vtkNew<vtkPolyDataMapper> mapper;
+  // Its default line offset pulls the lines towards the camera in depth
+  // (TestPlanetOverlays): raised just above the surface alone, lines fight it
+  // where they are steep in depth.
+  vtkNew<vtkPlanetOverlayMapper> mapper;
   mapper->SetInputData(copy);
   mapper->ScalarVisibilityOff();
-  // Pulled towards the camera in depth (TestPlanetOverlays): raised just
-  // above the surface alone, lines fight it where they are steep in depth.
-  mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2, -4);
+  mapper->SetLit(lit);
+  mapper->SetNightLevel(NightLevel);
+  this->Mappers.push_back(mapper);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
   actor->GetProperty()->SetColor(r, g, b);
@@ -197,6 +212,14 @@ void ViewerOverlays::AddTo(vtkRenderer* renderer)
                             static_cast<vtkRenderer*>(caller));
                         });
     renderer->AddObserver(vtkCommand::StartEvent, select);
+  }
+}
+
+void ViewerOverlays::SetAtmosphere(vtkPlanetAtmosphere* air)
+{
+  for (auto& mapper : this->Mappers)
+  {
+    mapper->SetAtmosphere(air);
   }
 }
 

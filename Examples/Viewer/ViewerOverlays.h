@@ -1,6 +1,7 @@
 // PlanetViewer's overlays: the graticule (--graticule DEG, --labels) and GMT's GSHHG
-// coastlines and national borders (--coastlines RES, --borders), unlit lines
-// just above the surface that turn with the planet.
+// coastlines and national borders (--coastlines RES, --borders), lines just
+// above the surface that turn with the planet (vtkPlanetOverlayMapper: unlit,
+// or lit by the sun with --lit-lines; seen through the planet's air).
 #ifndef ViewerOverlays_h
 #define ViewerOverlays_h
 
@@ -8,6 +9,7 @@
 
 #include "vtkActor.h"
 #include "vtkActor2D.h"
+#include "vtkPlanetOverlayMapper.h"
 #include "vtkSmartPointer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -15,6 +17,7 @@
 #include <string>
 #include <vector>
 
+class vtkPlanetAtmosphere;
 class vtkPolyData;
 class vtkRenderer;
 
@@ -28,6 +31,9 @@ public:
 
   /// Adds the overlays' actors to `renderer`.
   void AddTo(vtkRenderer* renderer);
+
+  /// Draws the lines through the planet's air (none: without).
+  void SetAtmosphere(vtkPlanetAtmosphere* air);
 
   /// Turns them with the planet (its actor's orientation about z, degrees).
   void SetRotation(double degrees);
@@ -49,13 +55,14 @@ public:
   static std::string RunGMTCoast(const std::string& res, const std::string& flag);
 
 private:
-  void AddLines(vtkPolyData* lines, double r, double g, double b, double width);
+  void AddLines(vtkPolyData* lines, double r, double g, double b, double width, bool lit);
   /// The graticule's labels, turned with the planet, those behind it hidden.
   void AddLabels(vtkPolyData* labels);
   /// The labels on the camera's side of the planet (before each render).
   void SelectFrontLabels(vtkRenderer* renderer);
 
   std::vector<vtkSmartPointer<vtkActor>> Actors;
+  std::vector<vtkSmartPointer<vtkPlanetOverlayMapper>> Mappers;
   vtkSmartPointer<vtkActor2D> Labels; // none without --labels
   vtkSmartPointer<vtkTransform> LabelTurn; // the planet's rotation
   vtkSmartPointer<vtkTransformPolyDataFilter> TurnedLabels;

@@ -114,6 +114,7 @@ void Viewer::SetAtmosphere(bool on)
 {
   Mapper->SetAtmosphere(on ? Air.Get() : nullptr);
   Sky->SetVisibility(on);
+  Overlays->SetAtmosphere(on ? Air.Get() : nullptr);
 }
 
 //------------------------------------------------------------------------------

@@ -2,6 +2,7 @@ set(classes
   vtkCompositePlanetMapper
   vtkPlanetAtmosphereMapper
   vtkPlanetMapper
+  vtkPlanetOverlayMapper
   vtkPlanetShaderComposer)
 
 # GLSL snippets (the top-level shaders/ folder), embedded as C strings:
@@ -22,6 +23,7 @@ set(shader_files
   planet_night
   planet_normal_map
   planet_normal_map_spherical
+  planet_overlay
   planet_photometry
   planet_shading_geometric
   planet_sky

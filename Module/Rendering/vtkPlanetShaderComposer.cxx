@@ -18,6 +18,7 @@
 #include "planet_night.h"
 #include "planet_normal_map.h"
 #include "planet_normal_map_spherical.h"
+#include "planet_overlay.h"
 #include "planet_photometry.h"
 #include "planet_shading_geometric.h"
 #include "planet_sky.h"
@@ -528,6 +529,61 @@ std::string vtkPlanetShaderComposer::GetSkyFragmentDeclarations()
 std::string vtkPlanetShaderComposer::GetSkyFragmentImplementation()
 {
   return Section(planet_sky, "FSImpl");
+}
+
+//------------------------------------------------------------------------------
+std::string vtkPlanetShaderComposer::GetOverlayVertexDeclarations(bool lit, bool air)
+{
+  return lit || air ? GetSkyVertexDeclarations() : std::string();
+}
+
+std::string vtkPlanetShaderComposer::GetOverlayVertexImplementation(bool lit, bool air)
+{
+  return lit || air ? GetSkyVertexImplementation() : std::string();
+}
+
+std::string vtkPlanetShaderComposer::GetOverlayFragmentDeclarations(bool lit, bool air)
+{
+  if (!lit && !air)
+  {
+    return std::string();
+  }
+  std::string code = "// PlanetShading overlay lines\n" + Section(planet_lighting, "FSDec") +
+    Section(planet_lighting, "FSDecSRGBToLinear") + Section(planet_model_position, "FSDec") +
+    Section(planet_overlay, "FSDec");
+  if (air)
+  {
+    code += Section(planet_atmosphere, "FSDec");
+  }
+  if (lit)
+  {
+    code += Section(planet_overlay, "FSDecLit");
+  }
+  return code;
+}
+
+std::string vtkPlanetShaderComposer::GetOverlayFragmentImplementation(bool lit, bool air)
+{
+  if (!lit && !air)
+  {
+    return std::string();
+  }
+  std::string code = Section(planet_overlay, "FSImpl");
+  if (lit)
+  {
+    code += Section(planet_overlay, "FSImplLit");
+    if (air)
+    {
+      code += Section(planet_overlay, "FSImplSunThroughAir");
+    }
+    code += Section(planet_overlay, "FSImplLitApply");
+  }
+  if (air)
+  {
+    code += Section(planet_overlay, "FSImplAir") +
+      Section(planet_overlay, lit ? "FSImplAirLit" : "FSImplAirUnlit");
+  }
+  return code + Section(planet_overlay, "FSOutput");
 }
 
 //------------------------------------------------------------------------------

@@ -241,6 +241,19 @@ public:
 
   ///@{
   /**
+   * The overlay lines' code (vtkPlanetOverlayMapper): lit by the sun on the
+   * sphere's radial normal (`lit`) and/or seen through the air (`air`), after
+   * VTK's unlit colour. Empty strings when neither: the lines keep VTK's own
+   * shaders.
+   */
+  static std::string GetOverlayVertexDeclarations(bool lit, bool air);
+  static std::string GetOverlayVertexImplementation(bool lit, bool air);
+  static std::string GetOverlayFragmentDeclarations(bool lit, bool air);
+  static std::string GetOverlayFragmentImplementation(bool lit, bool air);
+  ///@}
+
+  ///@{
+  /**
    * Light the planet by one of VTK's lights alone, the sun (its index among
    * the lights VTK uploads, the renderer's switched-on lights in order), or
    * by all of them with light 0 the sun (-1, the default).

@@ -4,13 +4,18 @@
 // day-side pixels of TestPlanetAtmosphereReference's three views, and the
 // frame time of the full Earth with the atmosphere (aerial perspective and
 // sky shell) against the same Earth without it, frames interleaved so that
-// the machine's noise hits every variant alike.
+// the machine's noise hits every variant alike. Then the cost of overlay
+// lines lit and seen through the air (vtkPlanetOverlayMapper) over the same
+// Earth with its air, against VTK's unlit lines.
 //
 // Usage: AtmosphereBenchmark TEXTURE_DIR [--quick] [--no-errors]
 #include "PlanetAtmosphereScene.h"
 #include "PlanetBenchmark.h"
 
 #include "vtkJPEGReader.h"
+#include "vtkPlanetGraticuleSource.h"
+#include "vtkPlanetOverlayMapper.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkOpenGLRenderWindow.h"
 
 #include <array>
@@ -116,6 +121,86 @@ void PrintErrorByRayKind(const std::vector<int>& segments)
       std::printf(" %.2f %% / %.1f %% |", 100 * kind.Rms(), 100 * kind.Max);
     }
     std::printf("\n");
+  }
+}
+
+/**
+ * Overlay lines (a 5-degree graticule, 1.5 px wide) over a planet with its
+ * air, drawn by VTK's mapper and by vtkPlanetOverlayMapper lit, through the
+ * air, and both: the median frame of each, interleaved, at both sizes.
+ */
+void PrintOverlayCost(vtkRenderWindow* window, vtkRenderer* renderer, const Variant& earth,
+                      int frames, const int sizes[2][2])
+{
+  vtkNew<vtkPlanetGraticuleSource> graticule;
+  graticule->SetSpacing(5.0);
+  graticule->SetStep(0.25);
+  struct Lines
+  {
+    const char* Name;
+    bool Lit, Air;
+    vtkSmartPointer<vtkActor> Actor;
+  };
+  std::vector<Lines> lines = { { "VTK's unlit lines (vtkPolyDataMapper)", false, false },
+                               { "lit", true, false },
+                               { "seen through the air", false, true },
+                               { "lit and seen through the air", true, true } };
+  for (Lines& l : lines)
+  {
+    vtkSmartPointer<vtkPolyDataMapper> mapper;
+    if (l.Lit || l.Air)
+    {
+      auto overlay = vtkSmartPointer<vtkPlanetOverlayMapper>::New();
+      overlay->SetLit(l.Lit);
+      overlay->SetAtmosphere(l.Air ? earth.Air.GetPointer() : nullptr);
+      mapper = overlay;
+    }
+    else
+    {
+      mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+      mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2, -4);
+    }
+    mapper->SetInputConnection(graticule->GetOutputPort());
+    mapper->ScalarVisibilityOff();
+    l.Actor = vtkSmartPointer<vtkActor>::New();
+    l.Actor->SetMapper(mapper);
+    l.Actor->GetProperty()->SetColor(1.0, 0.85, 0.35);
+    l.Actor->GetProperty()->SetLineWidth(1.5);
+    l.Actor->GetProperty()->LightingOff();
+    renderer->AddActor(l.Actor);
+  }
+  vtkMapper::SetResolveCoincidentTopologyToPolygonOffset();
+  earth.Planet->VisibilityOn();
+  earth.Sky->VisibilityOn();
+  auto show = [&](std::size_t k)
+  {
+    for (std::size_t j = 0; j < lines.size(); ++j)
+    {
+      lines[j].Actor->SetVisibility(j == k);
+    }
+    earth.Planet->RotateZ(0.5);
+    lines[k].Actor->RotateZ(0.5);
+  };
+  std::vector<std::array<double, 2>> median(lines.size());
+  for (int s = 0; s < 2; ++s)
+  {
+    window->SetSize(sizes[s][0], sizes[s][1]);
+    const auto timings = planet_benchmark::TimeInterleaved(window, lines.size(), show, frames);
+    for (std::size_t v = 0; v < lines.size(); ++v)
+    {
+      median[v][s] = timings.MedianMs[v];
+    }
+  }
+  std::printf("\nOverlay lines over the full Earth with its air (%d view segments): a 5-degree "
+              "graticule (%lld points), median frame (%d frames, interleaved)\n\n",
+              earth.Segments, static_cast<long long>(graticule->GetOutput()->GetNumberOfPoints()),
+              frames);
+  std::printf("| lines | frame ms 800x600 | / VTK's | frame ms 1920x1080 | / VTK's |\n"
+              "|---|---|---|---|---|\n");
+  for (std::size_t v = 0; v < lines.size(); ++v)
+  {
+    std::printf("| %s | %.2f | %.2f | %.2f | %.2f |\n", lines[v].Name, median[v][0],
+                median[v][0] / median[0][0], median[v][1], median[v][1] / median[0][1]);
   }
 }
 } // namespace
@@ -275,5 +360,16 @@ int main(int argc, char* argv[])
               "%.1f %%\n",
               100 * errors[0][4], 100 * errors[0][5]);
   PrintErrorByRayKind(segments);
+  for (Variant& v : variants)
+  {
+    v.Planet->VisibilityOff();
+    if (v.Sky)
+    {
+      v.Sky->VisibilityOff();
+    }
+  }
+  const auto byDefault = std::find_if(variants.begin(), variants.end(), [&](const Variant& v)
+                                      { return v.Segments == defaultSegments && v.Aerial && v.Shell; });
+  PrintOverlayCost(window, renderer, *byDefault, frames, sizes);
   return 0;
 }

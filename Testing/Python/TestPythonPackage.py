@@ -29,7 +29,7 @@ EXPECTED = {
     "PlanetShadingIO": ["vtkPlanetTileSource"],
     "PlanetShadingAstronomy": ["vtkPlanetAtmosphere", "vtkSunEphemeris"],
     "PlanetShadingRendering": ["vtkCompositePlanetMapper", "vtkPlanetAtmosphereMapper",
-                               "vtkPlanetMapper", "vtkPlanetShaderComposer"],
+                               "vtkPlanetMapper", "vtkPlanetOverlayMapper", "vtkPlanetShaderComposer"],
 }
 ABSTRACT = {"vtkPlanetTileProvider"}
 every = sorted(c for classes in EXPECTED.values() for c in classes)

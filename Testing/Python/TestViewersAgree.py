@@ -49,6 +49,9 @@ def sample_field():
 FIELD = sample_field()
 CASES += [
     ("earth-lines", ["0", "--graticule", "30", "--coastlines", "c", "--borders", "--camera", "10,30"]),
+    ("earth-lit-lines", ["0", "--graticule", "15", "--coastlines", "c", "--lit-lines", "--camera", "300,10",
+                         "--sun", "30,5"]),
+    ("moon-lit-lines", ["1", "--graticule", "20", "--lit-lines", "--sun", "40,0"]),
     ("earth-labels", ["0", "--graticule", "30", "--labels", "--rotation", "40", "--camera", "25,20"]),
     ("earth-data", ["0", "--data", FIELD, "--array", "sst", "--camera", "120,20"]),
     ("earth-data-above", ["0", "--data", FIELD, "--array", "sst", "--data-layer", "above",

@@ -20,6 +20,7 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests property_tests
   TestPlanetLayerProperties.cxx
   TestPlanetMapperInputs.cxx
   TestPlanetMapperRobustness.cxx
+  TestPlanetOverlayMapper.cxx
   TestPlanetOverlays.cxx
   TestPlanetPhotometry.cxx
   TestPlanetSharedTexture.cxx

@@ -429,6 +429,39 @@ int TestPlanetShaderComposer(int, char*[])
            "all lights again: the same code and key");
   }
 
+  // The overlay lines' code: none unless lit or through the air; each part only when asked for.
+  {
+    using C = vtkPlanetShaderComposer;
+    Expect(C::GetOverlayVertexDeclarations(false, false).empty() &&
+             C::GetOverlayVertexImplementation(false, false).empty() &&
+             C::GetOverlayFragmentDeclarations(false, false).empty() &&
+             C::GetOverlayFragmentImplementation(false, false).empty(),
+           "overlay neither lit nor through the air: no code (VTK's own lines)");
+    for (bool lit : { false, true })
+    {
+      for (bool air : { false, true })
+      {
+        if (!lit && !air)
+        {
+          continue;
+        }
+        const std::string what = std::string("overlay") + (lit ? " lit" : "") + (air ? " air" : "");
+        const std::string fs =
+          C::GetOverlayFragmentDeclarations(lit, air) + C::GetOverlayFragmentImplementation(lit, air);
+        const std::string vs =
+          C::GetOverlayVertexDeclarations(lit, air) + C::GetOverlayVertexImplementation(lit, air);
+        Expect(Has(vs, "planetPositionMC = planetVertexModel();") && Has(fs, "in vec3 planetPositionMC;"),
+               what + ": the model position");
+        Expect(Has(fs, "planetOverlaySunMC") == lit, what + ": the sun's uniforms iff lit");
+        Expect(Has(fs, "planetAtmScatter(") == air, what + ": the air's code iff through the air");
+        Expect(Has(fs, "planetAtmSunTransmittance(planetOverlayNormal)") == (lit && air),
+               what + ": the sun through the air iff both");
+        Expect(Count(fs, "fragOutput0 =") == 1 && !Has(fs, "//@section"),
+               what + ": one output, sections resolved");
+      }
+    }
+  }
+
   // Section(): extraction and light index substitution.
   const char* snippet = "//@section A\nx@N@ = 1;\n//@section B\ny = 2;\n";
   Expect(vtkPlanetShaderComposer::Section(snippet, "A", 3) == "x3 = 1;\n", "Section A, light 3");
