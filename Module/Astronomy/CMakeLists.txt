@@ -12,8 +12,9 @@ if (PLANETSHADING_PLUGIN_STATIC_MODULES)
 endif ()
 # PlanetAtmosphereModel: the atmosphere's CPU integrators (reference and the
 # shader's mirror), private, used by the rendering module's uniforms and the
-# benchmarks.
+# benchmarks; PlanetMultipleScattering: the reference of all scattering orders;
+# PlanetScatteringTables: precomputed multiple scattering and the march that reads it.
 vtk_module_add_module(PlanetShading::Astronomy ${planetshading_force_static}
   CLASSES         ${classes}
-  SOURCES         PlanetAtmosphereModel.cxx
-  PRIVATE_HEADERS PlanetAtmosphereModel.h)
+  SOURCES         PlanetAtmosphereModel.cxx PlanetMultipleScattering.cxx PlanetScatteringTables.cxx
+  PRIVATE_HEADERS PlanetAtmosphereModel.h PlanetMultipleScattering.h PlanetScatteringTables.h)

@@ -22,49 +22,12 @@ void At(const double o[3], const double d[3], double t, double p[3])
   }
 }
 
-/// Both roots of |o + t d| = r (unit d); false when the ray misses the sphere.
-bool SphereRoots(const double o[3], const double d[3], double r, double& near, double& far)
-{
-  const double b = Dot(o, d);
-  const double c = Dot(o, o) - r * r;
-  const double disc = b * b - c;
-  if (disc < 0.0)
-  {
-    return false;
-  }
-  const double s = std::sqrt(disc);
-  near = -b - s;
-  far = -b + s;
-  return true;
-}
-
 /// The position along [t0, t1] of the ray's closest approach to the centre:
 /// the densest point, around which the segments are packed.
 double ClosestApproach(const double o[3], const double d[3], double t0, double t1)
 {
   return std::min(t1, std::max(t0, -Dot(o, d)));
 }
-
-/**
- * Segment boundaries t(w) = tc + w |w| for w uniform in [-sqrt(tc - t0),
- * sqrt(t1 - tc)]: spacing that grows linearly away from the closest approach,
- * where the density changes slowest in w, for limb and ground rays alike.
- */
-struct Warp
-{
-  double Tc, W0, Dw;
-  Warp(double t0, double t1, double tc, int n)
-    : Tc(tc)
-    , W0(-std::sqrt(tc - t0))
-    , Dw((std::sqrt(t1 - tc) + std::sqrt(tc - t0)) / n)
-  {
-  }
-  double T(int i) const
-  {
-    const double w = this->W0 + i * this->Dw;
-    return this->Tc + w * std::abs(w);
-  }
-};
 
 /// exp(y^2) erfc(y) for y >= 0, from Boerjesson and Sundberg's (1979)
 /// approximation of the Gaussian tail (a = 0.339, b = 5.510; within 0.28 %).
@@ -100,14 +63,6 @@ double ChapmanColumn(double r, double mu, double h)
   return tangent - upwards(r, -mu);
 }
 
-/// Mean density over a segment whose ends have heights ha, hb: the log-mean,
-/// exact for a density that falls exponentially along it.
-double SegmentDensity(double rhoA, double rhoB, double ha, double hb, double h)
-{
-  const double dh = hb - ha;
-  return std::abs(dh) > 1e-3 * h ? (rhoA - rhoB) * h / dh : 0.5 * (rhoA + rhoB);
-}
-
 /// What both integrators start from: the ray's part in the air and the
 /// phase functions' values for its angle with the sun.
 struct RayStart
@@ -123,6 +78,84 @@ void Extinction(const AtmosphereMedium& m, double rayleighColumn, double mieColu
   }
 }
 } // namespace
+
+//------------------------------------------------------------------------------
+bool SphereRoots(const double o[3], const double d[3], double r, double& near, double& far)
+{
+  const double b = Dot(o, d);
+  const double c = Dot(o, o) - r * r;
+  const double disc = b * b - c;
+  if (disc < 0.0)
+  {
+    return false;
+  }
+  const double s = std::sqrt(disc);
+  near = -b - s;
+  far = -b + s;
+  return true;
+}
+
+Warp::Warp(double t0, double t1, double tc, int n)
+  : Tc(tc)
+  , W0(-std::sqrt(tc - t0))
+  , Dw((std::sqrt(t1 - tc) + std::sqrt(tc - t0)) / n)
+{
+}
+
+double Warp::T(int i) const
+{
+  const double w = this->W0 + i * this->Dw;
+  return this->Tc + w * std::abs(w);
+}
+
+//------------------------------------------------------------------------------
+double SegmentDensity(double rhoA, double rhoB, double ha, double hb, double h)
+{
+  const double dh = hb - ha;
+  return std::abs(dh) > 1e-3 * h ? (rhoA - rhoB) * h / dh : 0.5 * (rhoA + rhoB);
+}
+
+void OpticalDepthMarched(const AtmosphereMedium& m, const double p[3], const double w[3], double t1,
+                         int steps, double tau[3])
+{
+  tau[0] = tau[1] = tau[2] = 0.0;
+  if (t1 <= 0.0)
+  {
+    return;
+  }
+  const Warp warp(0.0, t1, std::min(t1, std::max(0.0, -Dot(p, w))), steps);
+  for (int i = 0; i < steps; ++i)
+  {
+    const double a = warp.T(i), b = warp.T(i + 1);
+    double q[3];
+    At(p, w, 0.5 * (a + b), q);
+    double sigma[3];
+    ExtinctionOf(m, DensitiesAt(m, std::sqrt(Dot(q, q)) - 1.0), sigma);
+    for (int k = 0; k < 3; ++k)
+    {
+      tau[k] += sigma[k] * (b - a);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+AtmosphereDensities DensitiesAt(const AtmosphereMedium& m, double h)
+{
+  AtmosphereDensities rho;
+  rho.Rayleigh = std::exp(-h / m.RayleighHeight);
+  rho.Mie = std::exp(-h / m.MieHeight);
+  rho.Ozone = std::max(0.0, 1.0 - std::abs(h - m.OzoneCenter) / m.OzoneHalfWidth);
+  return rho;
+}
+
+void ExtinctionOf(const AtmosphereMedium& m, const AtmosphereDensities& rho, double sigma[3])
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    sigma[k] = m.RayleighScattering[k] * rho.Rayleigh + m.MieExtinction * rho.Mie +
+      m.OzoneAbsorption[k] * rho.Ozone;
+  }
+}
 
 //------------------------------------------------------------------------------
 double RayleighPhase(double c)

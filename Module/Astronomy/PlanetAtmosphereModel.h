@@ -30,7 +30,47 @@ struct AtmosphereMedium
   double MieExtinction = 0.0;                 ///< scattering + absorption
   double MieHeight = 0.00019;
   double MieAsymmetry = 0.8; ///< Cornette-Shanks g
+  /// Ozone: absorption only, at its densest at OzoneCenter (a height), its
+  /// density falling linearly to 0 at OzoneHalfWidth above and below (Bruneton
+  /// 2017's tent from 10 to 40 km). 0 (none) unless set.
+  double OzoneAbsorption[3] = { 0, 0, 0 };
+  double OzoneCenter = 25e3 / 6371e3;
+  double OzoneHalfWidth = 15e3 / 6371e3;
 };
+
+/// Both roots of |o + t d| = r (unit d); false when the ray misses the sphere.
+bool SphereRoots(const double o[3], const double d[3], double r, double& near, double& far);
+
+/**
+ * Segment boundaries t(w) = tc + w |w| for w uniform in [-sqrt(tc - t0),
+ * sqrt(t1 - tc)], i = 0..n: spacing that grows linearly away from tc (the
+ * ray's closest approach to the centre, its densest point), where the
+ * density changes slowest in w, for limb and ground rays alike.
+ */
+struct Warp
+{
+  double Tc, W0, Dw;
+  Warp(double t0, double t1, double tc, int n);
+  double T(int i) const;
+};
+
+/// Optical depth along p + t w (unit w) for t in [0, t1], in `steps` warped
+/// midpoint steps, all three constituents.
+void OpticalDepthMarched(const AtmosphereMedium& m, const double p[3], const double w[3], double t1,
+                         int steps, double tau[3]);
+
+/// Mean density over a segment whose ends have heights ha, hb and densities
+/// rhoA, rhoB of scale height h: the log-mean, exact for an exponential.
+double SegmentDensity(double rhoA, double rhoB, double ha, double hb, double h);
+
+/// The densities of the three constituents at height h (planet radii).
+struct AtmosphereDensities
+{
+  double Rayleigh, Mie, Ozone;
+};
+AtmosphereDensities DensitiesAt(const AtmosphereMedium& m, double h);
+/// Extinction (per planet radius, per channel) for those densities.
+void ExtinctionOf(const AtmosphereMedium& m, const AtmosphereDensities& rho, double sigma[3]);
 
 struct AtmosphereSample
 {

@@ -1,0 +1,74 @@
+// Precomputed tables of the atmosphere's light (a private unit of the module,
+// no OpenGL), built on the CPU in double precision with vtkSMPTools and
+// stored as floats for upload:
+// - Transmittance T(r, mu) to the top of the air (Bruneton 2017's
+//   parameterisation of r and mu, so that rays to the horizon get the most
+//   texels);
+// - Multiple scattering Psi(r, mu_s): the mean radiance of the light that has
+//   scattered at least once, all orders, arriving at a point (Hillaire 2020's
+//   isotropic approximation: the second order from a sphere of directions,
+//   the higher ones as the geometric series 1 / (1 - f_ms)), the Lambert
+//   ground's reflection included;
+// - Irradiance E(r, mu_s) of a horizontal surface from the sky (not the sun),
+//   from the sky's radiance marched with the two tables above.
+// And the march that reads them (MarchWithTables), the mirror of a shader
+// that would: single scattering with the table's sun transmittance, plus
+// sigma_s Psi, plus the ground lit by the sun and the sky.
+//
+// Units as PlanetAtmosphereModel.h (planet radii; display radiance pi L for
+// a sun of irradiance 1).
+#ifndef PlanetScatteringTables_h
+#define PlanetScatteringTables_h
+
+#include "PlanetAtmosphereModel.h"
+
+#include <vector>
+
+namespace planetshading
+{
+struct ScatteringTables
+{
+  int TransmittanceMu = 256, TransmittanceR = 64;
+  int MultipleMuS = 32, MultipleR = 32;
+  int IrradianceMuS = 64, IrradianceR = 16;
+  int MultipleDirections = 64; ///< sphere directions per multiple-scattering texel
+  int MultipleSteps = 20;      ///< steps along each of them
+  /// RGB texels, rows of r (from the ground up), columns of mu or mu_s.
+  std::vector<float> Transmittance, Multiple, Irradiance;
+  double Top = 1.0; ///< the air's top radius they were made for
+  double Albedo = 0.0;
+};
+
+/// Builds the three tables for medium `m` and a ground of `albedo`.
+void BuildScatteringTables(const AtmosphereMedium& m, double albedo, ScatteringTables& tables);
+
+/// Bilinear reads of the tables, as a shader's texture reads.
+void TableTransmittance(const ScatteringTables& t, double r, double mu, double out[3]);
+void TableMultiple(const ScatteringTables& t, double r, double muS, double out[3]);
+void TableIrradiance(const ScatteringTables& t, double r, double muS, double out[3]);
+
+/// The transmittance from p (radius r) to the sun at cosine muS from the
+/// vertical: the table's, 0 where the planet is in the way.
+void TableSunTransmittance(const ScatteringTables& t, double r, double muS, double out[3]);
+
+/**
+ * The transmittance between points a and b of a ray along d, from the table
+ * (Bruneton's ratio T(a)/T(b) to the top; for a ray that meets the ground,
+ * the ratio of the reversed rays'): the ozone layer and all, exactly as the
+ * table has it, with no segment rule.
+ */
+void SegmentTransmittance(const ScatteringTables& t, const double a[3], const double b[3],
+                          const double d[3], bool ground, double out[3]);
+
+/**
+ * What pixel (o, d) shows with the tables, `segments` segments along the
+ * view ray (as LikeShader's): the air's light of all orders and, where the
+ * ray meets the ground, the ground of the tables' albedo lit by the sun and
+ * the sky, seen through the air. `radiance` in display units.
+ */
+void MarchWithTables(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
+                     const double d[3], const double sun[3], int segments, double radiance[3],
+                     double transmittance[3] = nullptr);
+} // namespace planetshading
+
+#endif
