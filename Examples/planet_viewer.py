@@ -6,7 +6,7 @@
                      [--sun LON,LAT] [--rotation DEG]
                      [--utc YYYY-MM-DDTHH:MM:SSZ] [--photometry MODEL]
                      [--cloud-shadows S] [--cloud-height KM]
-                     [--atmosphere on|off] [--exposure E]
+                     [--atmosphere on|off] [--exposure E] [--scattering single|precomputed]
                      [--night-gain G] [--textures DIR] [--resolution N]
                      [--mesh uv|sphere|ico]
                      [--data FILE.nc --array NAME [--range LO,HI]
@@ -95,6 +95,9 @@ def parse(argv):
     p.add_argument("--atmosphere", choices=("on", "off"),
                    help="default: on for the Earth and Mars (the Moon has none)")
     p.add_argument("--exposure", type=float, default=1.0, help="the atmosphere's exposure")
+    p.add_argument("--scattering", choices=("single", "precomputed"), default="single",
+                   help="the atmosphere's model: single scattering, or the precomputed tables "
+                        "(all orders, ozone, the sky's light on the ground)")
     p.add_argument("--night-gain", type=float, default=3.0)
     p.add_argument("--textures", default=os.environ.get("PLANETSHADING_TEXTURES", DEFAULT_TEXTURES))
     p.add_argument("--resolution", type=int, default=256)
@@ -492,6 +495,8 @@ def build(args):
         if args.body == 2:
             air.SetMarsPreset()
         air.SetExposure(args.exposure)
+        air.SetScatteringModel(vtkPlanetAtmosphere.PRECOMPUTED if args.scattering == "precomputed"
+                               else vtkPlanetAtmosphere.SINGLE_SCATTERING)
         mapper.SetAtmosphere(air)  # the aerial perspective over the surface
         sky_mapper = vtkPlanetAtmosphereMapper()  # the glow around the limb
         sky_mapper.SetAtmosphere(air)

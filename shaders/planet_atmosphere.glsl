@@ -1,10 +1,9 @@
 //@section FSDec
-// Atmosphere: single scattering in an exponential atmosphere (Rayleigh per
-// channel, grey Mie), the algorithm of vtkPlanetAtmosphere::Shader(), mirrored
-// step for step on the CPU (Module/PlanetAtmosphereModel.cxx) where it is
-// measured against a reference integrator. Lengths in planet radii (the
-// planet is the unit sphere about the model origin), coefficients per planet
-// radius, radiance for a sun of irradiance 1 in the mapper's display units.
+// Atmosphere: the parameters, the view ray and the display, shared by its two
+// models (FSDecSingle here, planet_atmosphere_tables.glsl). Lengths in planet
+// radii (the planet is the unit sphere about the model origin), coefficients
+// per planet radius, radiance for a sun of irradiance 1 in the mapper's
+// display units.
 uniform float planetAtmTop;            // radius of the top
 uniform vec3 planetAtmRayleigh;        // scattering = extinction
 uniform float planetAtmRayleighHeight; // scale height
@@ -21,6 +20,39 @@ uniform float planetAtmModelScale;     // 1 / the planet's radius in model units
 uniform float planetAtmExposure;
 uniform int planetAtmToneCurve;        // 0 clamp, 1 exponential
 
+// Mean density over a segment with end heights ha, hb: the log-mean.
+float planetAtmSegmentDensity(float rhoA, float rhoB, float ha, float hb, float h)
+{
+  float dh = hb - ha;
+  return abs(dh) > 1e-3 * h ? (rhoA - rhoB) * h / dh : 0.5 * (rhoA + rhoB);
+}
+
+// The view ray through model point p (planet radii): origin and direction.
+void planetAtmViewRay(vec3 p, out vec3 o, out vec3 d)
+{
+  if (cameraParallel == 1)
+  {
+    d = planetAtmViewDirectionMC;
+    o = p - (2.0 * planetAtmTop + 2.0 * length(p)) * d;
+  }
+  else
+  {
+    o = planetAtmCameraMC;
+    d = normalize(p - o);
+  }
+}
+
+// Exposure and the tone curve, on linear radiance.
+vec3 planetAtmDisplay(vec3 radiance)
+{
+  vec3 x = planetAtmExposure * radiance;
+  return planetAtmToneCurve == 1 ? 1.0 - exp(-x) : x;
+}
+//@section FSDecSingle
+// Single scattering in an exponential atmosphere (Rayleigh per channel, grey
+// Mie), the algorithm of vtkPlanetAtmosphere::Shader(), mirrored step for step
+// on the CPU (Module/Astronomy/PlanetAtmosphereModel.cxx) where it is measured
+// against a reference integrator.
 // exp(y^2) erfc(y), y >= 0 (Boerjesson and Sundberg 1979; within 0.28 %).
 float planetAtmScaledErfc(float y)
 {
@@ -61,13 +93,6 @@ vec3 planetAtmSunTransmittance(vec3 p)
   float r = length(p);
   return planetAtmSunTransmittanceAt(r, dot(p, planetAtmSunMC) / r,
     exp(-(r - 1.0) / planetAtmRayleighHeight), exp(-(r - 1.0) / planetAtmMieHeight));
-}
-
-// Mean density over a segment with end heights ha, hb: the log-mean.
-float planetAtmSegmentDensity(float rhoA, float rhoB, float ha, float hb, float h)
-{
-  float dh = hb - ha;
-  return abs(dh) > 1e-3 * h ? (rhoA - rhoB) * h / dh : 0.5 * (rhoA + rhoB);
 }
 
 // In-scattered light and transmittance along o + t d (unit d), t in
@@ -138,26 +163,4 @@ vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
     sunA = sunB;
   }
   return 3.14159265 * inscattered;
-}
-
-// The view ray through model point p (planet radii): origin and direction.
-void planetAtmViewRay(vec3 p, out vec3 o, out vec3 d)
-{
-  if (cameraParallel == 1)
-  {
-    d = planetAtmViewDirectionMC;
-    o = p - (2.0 * planetAtmTop + 2.0 * length(p)) * d;
-  }
-  else
-  {
-    o = planetAtmCameraMC;
-    d = normalize(p - o);
-  }
-}
-
-// Exposure and the tone curve, on linear radiance.
-vec3 planetAtmDisplay(vec3 radiance)
-{
-  vec3 x = planetAtmExposure * radiance;
-  return planetAtmToneCurve == 1 ? 1.0 - exp(-x) : x;
 }

@@ -134,6 +134,12 @@ void Viewer::UpdateLegend()
   if (HasAtmosphere)
   {
     s << "\na  atmosphere" << (Mapper->GetAtmosphere() ? "  on" : "  off");
+    if (Mapper->GetAtmosphere())
+    {
+      s << (Mapper->GetAtmosphere()->GetScatteringModel() == vtkPlanetAtmosphere::PRECOMPUTED
+              ? " (precomputed)"
+              : " (single scattering)");
+    }
   }
   if (Overlays && !Overlays->Empty())
   {

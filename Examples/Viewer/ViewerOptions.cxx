@@ -33,7 +33,7 @@ void Usage(std::ostream& os)
         "                    [--sun LON,LAT] [--rotation DEG]\n"
         "                    [--utc YYYY-MM-DDTHH:MM:SSZ] [--photometry MODEL]\n"
         "                    [--cloud-shadows S] [--cloud-height KM]\n"
-        "                    [--atmosphere on|off] [--exposure E]\n"
+        "                    [--atmosphere on|off] [--exposure E] [--scattering single|precomputed]\n"
         "                    [--night-gain G] [--textures DIR] [--resolution N]\n"
         "                    [--mesh uv|sphere|ico]\n"
         "                    [--data FILE.nc --array NAME [--range LO,HI]\n"
@@ -201,6 +201,15 @@ void ApplyOption(Options& o, const std::string& a, const std::string& value)
       throw std::runtime_error("--atmosphere expects on or off, got '" + onOff + "'");
     }
     o.Atmosphere = onOff == "on" ? 1 : 0;
+  }
+  else if (a == "--scattering")
+  {
+    if (value != std::string("single") && value != std::string("precomputed"))
+    {
+      throw std::runtime_error("--scattering expects single or precomputed, got '" +
+                               std::string(value) + "'");
+    }
+    o.Precomputed = value == std::string("precomputed");
   }
   else if (a == "--exposure")
   {
@@ -376,7 +385,7 @@ Options Parse(int argc, char* argv[])
   args.AddBooleanArgument("--lit-lines", &o.LitLines, "the lines lit by the sun");
   for (const char* option :
        { "--output", "--size", "--camera", "--look-at", "--view-angle", "--sun", "--utc",
-         "--photometry", "--cloud-shadows", "--cloud-height", "--atmosphere", "--exposure",
+         "--photometry", "--cloud-shadows", "--cloud-height", "--atmosphere", "--exposure", "--scattering",
          "--mesh", "--rotation", "--night-gain", "--textures", "--resolution", "--data", "--array",
          "--range", "--colormap", "--opacity", "--data-layer", "--graticule", "--coastlines",
          "--tile-cache", "--hide", "--day", "--night", "--clouds", "--cloud-mask", "--normal", "--water" })

@@ -31,6 +31,7 @@ struct Options
   double CloudShadows = 0.75, CloudHeight = 7.0;
   int Atmosphere = -1; // -1: the body's default (on for the Earth and Mars)
   double Exposure = 1.0;
+  bool Precomputed = false; // --scattering precomputed: all orders, ozone, skylight
   std::string Textures;
   int Resolution = 256;
   std::string Mesh = "uv";

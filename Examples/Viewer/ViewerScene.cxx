@@ -98,6 +98,8 @@ void Viewer::SetUpAtmosphere(const Options& o)
     Air->SetMarsPreset();
   }
   Air->SetExposure(o.Exposure);
+  Air->SetScatteringModel(o.Precomputed ? vtkPlanetAtmosphere::PRECOMPUTED
+                                        : vtkPlanetAtmosphere::SINGLE_SCATTERING);
   SkyMapper->SetAtmosphere(Air);
   Sky->SetMapper(SkyMapper);
   Sky->PickableOff();

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <mutex>
+#include <utility>
 
 namespace planetshading
 {
@@ -287,6 +290,35 @@ void SegmentTransmittance(const ScatteringTables& t, const double a[3], const do
   {
     out[k] = std::min(1.0, ta[k] / std::max(1e-30, tb[k]));
   }
+}
+
+//------------------------------------------------------------------------------
+std::shared_ptr<const ScatteringTables> SharedScatteringTables(const AtmosphereMedium& m,
+                                                               double albedo)
+{
+  static std::mutex lock;
+  static std::vector<std::pair<std::vector<double>, std::shared_ptr<const ScatteringTables>>> kept;
+  // The parameters as a key: every field of the medium, and the albedo.
+  std::vector<double> key = { m.Top, m.RayleighHeight, m.MieScattering, m.MieExtinction,
+                              m.MieHeight, m.MieAsymmetry, m.OzoneCenter, m.OzoneHalfWidth, albedo };
+  key.insert(key.end(), m.RayleighScattering, m.RayleighScattering + 3);
+  key.insert(key.end(), m.OzoneAbsorption, m.OzoneAbsorption + 3);
+  std::lock_guard<std::mutex> guard(lock);
+  for (const auto& k : kept)
+  {
+    if (k.first == key)
+    {
+      return k.second;
+    }
+  }
+  auto tables = std::make_shared<ScatteringTables>();
+  BuildScatteringTables(m, albedo, *tables);
+  kept.emplace_back(key, tables);
+  if (kept.size() > 4)
+  {
+    kept.erase(kept.begin());
+  }
+  return tables;
 }
 
 //------------------------------------------------------------------------------

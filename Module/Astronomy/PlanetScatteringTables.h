@@ -22,6 +22,7 @@
 
 #include "PlanetAtmosphereModel.h"
 
+#include <memory>
 #include <vector>
 
 namespace planetshading
@@ -41,6 +42,14 @@ struct ScatteringTables
 
 /// Builds the three tables for medium `m` and a ground of `albedo`.
 void BuildScatteringTables(const AtmosphereMedium& m, double albedo, ScatteringTables& tables);
+
+/**
+ * The tables for medium `m` and `albedo`, built once and shared by every
+ * caller asking for the same parameters (the few most recent sets are kept;
+ * thread-safe).
+ */
+std::shared_ptr<const ScatteringTables> SharedScatteringTables(const AtmosphereMedium& m,
+                                                               double albedo);
 
 /// Bilinear reads of the tables, as a shader's texture reads.
 void TableTransmittance(const ScatteringTables& t, double r, double mu, double out[3]);

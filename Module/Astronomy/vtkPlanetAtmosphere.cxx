@@ -33,6 +33,8 @@ void vtkPlanetAtmosphere::SetEarthPreset()
   this->SetMieExtinction(4.44e-6);
   this->SetMieScaleHeight(1200.0);
   this->SetMieAsymmetry(0.8);
+  // Bruneton's ozone: 300 Dobson units in the 10-40 km tent, its cross-sections at 680/550/440 nm.
+  this->SetOzoneAbsorption(0.650e-6, 1.881e-6, 0.085e-6);
 }
 
 //------------------------------------------------------------------------------
@@ -49,6 +51,7 @@ void vtkPlanetAtmosphere::SetMarsPreset()
   this->SetMieExtinction(53.6e-6 / 0.9);
   this->SetMieScaleHeight(3100.0);
   this->SetMieAsymmetry(0.65);
+  this->SetOzoneAbsorption(0.0, 0.0, 0.0);
 }
 
 //------------------------------------------------------------------------------
@@ -71,6 +74,12 @@ AtmosphereMedium MediumOf(const vtkPlanetAtmosphere* a)
     std::max(atmosphere->GetMieExtinction(), atmosphere->GetMieScattering()) * radius;
   m.MieHeight = atmosphere->GetMieScaleHeight() / radius;
   m.MieAsymmetry = atmosphere->GetMieAsymmetry();
+  for (int i = 0; i < 3; ++i)
+  {
+    m.OzoneAbsorption[i] = atmosphere->GetOzoneAbsorption()[i] * radius;
+  }
+  m.OzoneCenter = 25e3 / radius;
+  m.OzoneHalfWidth = 15e3 / radius;
   return m;
 }
 } // namespace planetshading
@@ -194,6 +203,11 @@ void vtkPlanetAtmosphere::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MieExtinction: " << this->MieExtinction << "\n";
   os << indent << "MieScaleHeight: " << this->MieScaleHeight << "\n";
   os << indent << "MieAsymmetry: " << this->MieAsymmetry << "\n";
+  os << indent << "OzoneAbsorption: (" << this->OzoneAbsorption[0] << ", "
+     << this->OzoneAbsorption[1] << ", " << this->OzoneAbsorption[2] << ")\n";
+  os << indent << "ScatteringModel: "
+     << (this->ScatteringModel == PRECOMPUTED ? "precomputed" : "single scattering") << "\n";
+  os << indent << "GroundAlbedo: " << this->GroundAlbedo << "\n";
   os << indent << "ModelRadius: " << this->ModelRadius << "\n";
   os << indent << "ModelRadiusFromData: " << (this->ModelRadiusFromData ? "On" : "Off") << "\n";
   os << indent << "ViewSamples: " << this->ViewSamples << "\n";

@@ -130,6 +130,49 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Ozone's absorption at its densest (per m, red, green, blue), a layer
+   * rising from 0 at 10 km to its maximum at 25 km and back to 0 at 40 km
+   * (Bruneton 2017). Default, and in the Earth preset, Bruneton's 300 Dobson
+   * units at 680, 550 and 440 nm: (0.650, 1.881, 0.085)e-6 per m; 0 in the
+   * Mars preset. Only the PRECOMPUTED model has ozone.
+   */
+  vtkSetVector3Macro(OzoneAbsorption, double);
+  vtkGetVector3Macro(OzoneAbsorption, double);
+  ///@}
+
+  enum ScatteringModels
+  {
+    SINGLE_SCATTERING = 0, ///< the march above: single scattering, no ozone, the sun alone on the ground
+    PRECOMPUTED = 1        ///< tables: all orders, ozone, the sky's light on the ground
+  };
+
+  ///@{
+  /**
+   * The shaders' model (default SINGLE_SCATTERING). PRECOMPUTED reads tables
+   * made on the CPU whenever a physical parameter changes (a few hundred ms;
+   * PlanetScatteringTables.h): the transmittance to the top, Hillaire 2020's
+   * multiple scattering of all orders and the sky's irradiance on the
+   * ground, so the twilight keeps its light and blue, and the surface and
+   * clouds get the sky's light besides the sun's. Its error against a Monte
+   * Carlo reference of all orders is in docs/atmosphere.md (AtmosphereBenchmark).
+   */
+  vtkSetClampMacro(ScatteringModel, int, SINGLE_SCATTERING, PRECOMPUTED);
+  vtkGetMacro(ScatteringModel, int);
+  void SetScatteringModelToSingleScattering() { this->SetScatteringModel(SINGLE_SCATTERING); }
+  void SetScatteringModelToPrecomputed() { this->SetScatteringModel(PRECOMPUTED); }
+  ///@}
+
+  ///@{
+  /**
+   * The ground's albedo in the PRECOMPUTED tables' multiple scattering (the
+   * light the ground sends back into the air; default 0.3).
+   */
+  vtkSetClampMacro(GroundAlbedo, double, 0.0, 1.0);
+  vtkGetMacro(GroundAlbedo, double);
+  ///@}
+
+  ///@{
   /// The planet's radius in its actor's model coordinates (default 1).
   vtkSetClampMacro(ModelRadius, double, 1e-30, 1e30);
   vtkGetMacro(ModelRadius, double);
@@ -219,6 +262,9 @@ protected:
   double MieExtinction = 4.44e-6;
   double MieScaleHeight = 1200.0;
   double MieAsymmetry = 0.8;
+  double OzoneAbsorption[3] = { 0.650e-6, 1.881e-6, 0.085e-6 };
+  int ScatteringModel = SINGLE_SCATTERING;
+  double GroundAlbedo = 0.3;
   double ModelRadius = 1.0;
   bool ModelRadiusFromData = false;
   int ViewSamples = 12;

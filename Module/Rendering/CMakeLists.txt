@@ -10,6 +10,7 @@ set(classes
 set(shader_files
   planet_aerial_perspective
   planet_atmosphere
+  planet_atmosphere_tables
   planet_cloud_shadows
   planet_clouds
   planet_data
@@ -51,8 +52,8 @@ if (PLANETSHADING_PLUGIN_STATIC_MODULES)
 endif ()
 vtk_module_add_module(PlanetShading::Rendering ${planetshading_force_static}
   CLASSES         ${classes}
-  SOURCES         ${shader_sources} PlanetAtmosphereUniforms.cxx PlanetDataColors.cxx PlanetDensityMap.cxx
+  SOURCES         ${shader_sources} PlanetAtmosphereTextures.cxx PlanetAtmosphereUniforms.cxx PlanetDataColors.cxx PlanetDensityMap.cxx
                   PlanetLayerArray.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetTileCache.cxx
-  PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereUniforms.h PlanetDataColors.h PlanetDensityMap.h
+  PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereTextures.h PlanetAtmosphereUniforms.h PlanetDataColors.h PlanetDensityMap.h
                   PlanetLayerArray.h PlanetLayerPack.h PlanetLayerShading.h PlanetTileCache.h
                   PlanetVertexModel.h)

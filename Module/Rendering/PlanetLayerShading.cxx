@@ -495,6 +495,8 @@ int LayerShading::Update(vtkPlanetMapper* settings, vtkMapper* colouring, vtkPro
   c->SetSphericalTextureCoordinates(spherical);
   c->SetShiftedLongitude(settings->GetSphericalLongitudeAtX() != -180.0);
   c->SetAtmosphere(settings->GetAtmosphere() != nullptr);
+  c->SetAtmosphereTables(AtmosphereTextures::UsesTables(settings->GetAtmosphere()));
+  this->Air = settings->GetAtmosphere();
   c->SetDayNightInOneRead(this->DayNightArray);
   const int mode = settings->GetDataLayerMode();
   // A tiled layer ignored above (no texture coordinates, say) binds nothing.
@@ -627,6 +629,7 @@ std::string LayerShading::UsedLayerNames() const
 //------------------------------------------------------------------------------
 void LayerShading::RenderPacks(vtkRenderer* renderer)
 {
+  this->AirTables.Activate(this->Air, static_cast<vtkOpenGLRenderWindow*>(renderer->GetRenderWindow()));
   for (int layer = 0; layer < kLayers; ++layer)
   {
     if (this->Tiles[layer])
@@ -650,6 +653,7 @@ void LayerShading::RenderPacks(vtkRenderer* renderer)
 
 void LayerShading::PostRenderPacks(vtkRenderer* renderer)
 {
+  this->AirTables.Deactivate();
   for (TileCache* tiles : this->Tiles)
   {
     if (tiles)
@@ -971,6 +975,7 @@ void LayerShading::SetUniforms(vtkShaderProgram* program, vtkPlanetMapper* setti
   }
   SetModelFrameUniforms(program, ren, act);
   SetAtmosphereUniforms(program, settings->GetAtmosphere(), ren, act, settings->GetSunLight());
+  this->AirTables.SetUniforms(program);
   if (program->IsUniformUsed("planetNormalStrength"))
   {
     program->SetUniformf("planetNormalStrength",
@@ -987,6 +992,7 @@ void LayerShading::ReleaseGraphicsResources(vtkWindow* window)
   this->Packed->Night.ReleaseGraphicsResources(window);
   this->Packed->Shadow.ReleaseGraphicsResources(window);
   this->Packed->DayNight.ReleaseGraphicsResources(window);
+  this->AirTables.ReleaseGraphicsResources(window);
 }
 
 std::string LayerShading::GetKey() const

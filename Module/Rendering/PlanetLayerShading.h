@@ -11,6 +11,7 @@
 #ifndef PlanetLayerShading_h
 #define PlanetLayerShading_h
 
+#include "PlanetAtmosphereTextures.h"
 #include "vtkNew.h"
 #include "vtkPlanetMapper.h"
 #include "vtkPlanetShaderComposer.h"
@@ -172,6 +173,9 @@ private:
   bool LayerUsed[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
   // This render's tiled layers' caches (the settings mapper's), or null.
   TileCache* Tiles[vtkPlanetMapper::NUMBER_OF_LAYERS] = {};
+  // The PRECOMPUTED atmosphere's tables, bound around each render.
+  vtkPlanetAtmosphere* Air = nullptr;
+  AtmosphereTextures AirTables;
   const void* ReportedSunLight = nullptr; // a sun light not on in the renderer, warned once
   std::string LastWarning;
   std::map<const void*, std::string> BuiltKeys;

@@ -1,5 +1,6 @@
 #include "vtkPlanetAtmosphereMapper.h"
 
+#include "PlanetAtmosphereTextures.h"
 #include "PlanetAtmosphereUniforms.h"
 #include "PlanetVertexModel.h"
 
@@ -43,6 +44,7 @@ bool Substitute(vtkShader* shader, const char* tag, const std::string& code)
 
 //------------------------------------------------------------------------------
 vtkPlanetAtmosphereMapper::vtkPlanetAtmosphereMapper()
+  : AirTables(new planetshading::AtmosphereTextures)
 {
   vtkNew<vtkIcosphereSource> sphere;
   sphere->SetRadius(1.0);
@@ -170,7 +172,23 @@ void vtkPlanetAtmosphereMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   {
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   }
+  this->AirTables->Activate(this->Atmosphere, static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()));
   this->Superclass::RenderPiece(ren, act);
+  this->AirTables->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+bool vtkPlanetAtmosphereMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                                        vtkActor* act)
+{
+  return this->BuiltWithTables != planetshading::AtmosphereTextures::UsesTables(this->Atmosphere) ||
+    this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+}
+
+void vtkPlanetAtmosphereMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->AirTables->ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------
@@ -180,8 +198,9 @@ void vtkPlanetAtmosphereMapper::ReplaceShaderValues(std::map<vtkShader::Type, vt
   vtkShader* vs = shaders[vtkShader::Vertex];
   vtkShader* fs = shaders[vtkShader::Fragment];
   // Declarations before VTK's (ours come first at its light uniforms).
-  bool ok =
-    Substitute(fs, "//VTK::Light::Dec", vtkPlanetShaderComposer::GetSkyFragmentDeclarations()) &&
+  this->BuiltWithTables = planetshading::AtmosphereTextures::UsesTables(this->Atmosphere);
+  bool ok = Substitute(fs, "//VTK::Light::Dec",
+                       vtkPlanetShaderComposer::GetSkyFragmentDeclarations(this->BuiltWithTables)) &&
     Substitute(vs, "//VTK::Light::Dec", vtkPlanetShaderComposer::GetSkyVertexDeclarations());
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   ok = ok &&
@@ -199,6 +218,7 @@ void vtkPlanetAtmosphereMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellB
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   planetshading::SetAtmosphereUniforms(cellBO.Program, this->Atmosphere, ren, act, this->SunLight);
+  this->AirTables->SetUniforms(cellBO.Program);
   planetshading::SetVertexModelUniforms(cellBO.Program, this->VBOs);
   cellBO.Program->SetUniformi("planetSkyPremultiplied", this->Premultiplied ? 1 : 0);
 }

@@ -47,7 +47,13 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <memory> // for std::unique_ptr
+
 class vtkLight;
+namespace planetshading
+{
+class AtmosphereTextures;
+}
 class vtkPlanetAtmosphere;
 class vtkPoints;
 class vtkPolyData;
@@ -91,6 +97,8 @@ protected:
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
                            vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
   /// Scales the shell to the atmosphere's top when that has changed.
   void UpdateShell();
   /// Whether VTK's current pass premultiplies colours itself (depth peeling).
@@ -98,6 +106,9 @@ protected:
 
   vtkSmartPointer<vtkPlanetAtmosphere> Atmosphere;
   vtkSmartPointer<vtkLight> SunLight;
+  // The PRECOMPUTED atmosphere's tables, and the model the shaders were made for.
+  std::unique_ptr<planetshading::AtmosphereTextures> AirTables;
+  bool BuiltWithTables = false;
   vtkNew<vtkPolyData> Shell;
   vtkSmartPointer<vtkPoints> UnitShell; // on the unit sphere
   double UnitShellInnerRadius = 1.0;    // nearest approach of its faces to the centre

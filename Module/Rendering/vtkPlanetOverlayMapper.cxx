@@ -1,5 +1,6 @@
 #include "vtkPlanetOverlayMapper.h"
 
+#include "PlanetAtmosphereTextures.h"
 #include "PlanetAtmosphereUniforms.h"
 #include "PlanetVertexModel.h"
 
@@ -7,6 +8,7 @@
 #include "vtkLight.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPlanetAtmosphere.h"
 #include "vtkPlanetShaderComposer.h"
 #include "vtkRenderer.h"
@@ -28,6 +30,7 @@ bool Substitute(vtkShader* shader, const char* tag, const std::string& code)
 
 //------------------------------------------------------------------------------
 vtkPlanetOverlayMapper::vtkPlanetOverlayMapper()
+  : AirTables(new planetshading::AtmosphereTextures)
 {
   this->SetRelativeCoincidentTopologyLineOffsetParameters(-2, -4);
 }
@@ -66,11 +69,33 @@ vtkLight* vtkPlanetOverlayMapper::GetSunLight() const
 }
 
 //------------------------------------------------------------------------------
+void vtkPlanetOverlayMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
+{
+  this->AirTables->Activate(this->Atmosphere, static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()));
+  this->Superclass::RenderPiece(ren, act);
+  this->AirTables->Deactivate();
+}
+
+bool vtkPlanetOverlayMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
+                                                     vtkActor* act)
+{
+  return this->BuiltWithTables != planetshading::AtmosphereTextures::UsesTables(this->Atmosphere) ||
+    this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+}
+
+void vtkPlanetOverlayMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->AirTables->ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
 void vtkPlanetOverlayMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders,
                                                  vtkRenderer* ren, vtkActor* act)
 {
   const bool lit = this->Lit;
   const bool air = this->Atmosphere != nullptr;
+  this->BuiltWithTables = planetshading::AtmosphereTextures::UsesTables(this->Atmosphere);
   if (!lit && !air)
   {
     this->Superclass::ReplaceShaderValues(shaders, ren, act);
@@ -81,7 +106,7 @@ void vtkPlanetOverlayMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkSh
   // Declarations before VTK's (ours come first at its light uniforms); the
   // colour after VTK's unlit result.
   bool ok = Substitute(fs, "//VTK::Light::Dec",
-                       vtkPlanetShaderComposer::GetOverlayFragmentDeclarations(lit, air)) &&
+                       vtkPlanetShaderComposer::GetOverlayFragmentDeclarations(lit, air, this->BuiltWithTables)) &&
     Substitute(vs, "//VTK::Light::Dec",
                vtkPlanetShaderComposer::GetOverlayVertexDeclarations(lit, air));
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
@@ -103,6 +128,7 @@ void vtkPlanetOverlayMapper::SetMapperShaderParameters(vtkOpenGLHelper& cellBO, 
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
   vtkShaderProgram* program = cellBO.Program;
   planetshading::SetAtmosphereUniforms(program, this->Atmosphere, ren, act, this->SunLight);
+  this->AirTables->SetUniforms(program);
   planetshading::SetVertexModelUniforms(program, this->VBOs);
   if (!program->IsUniformUsed("planetOverlaySunMC"))
   {

@@ -46,7 +46,13 @@
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <memory> // for std::unique_ptr
+
 class vtkLight;
+namespace planetshading
+{
+class AtmosphereTextures;
+}
 class vtkPlanetAtmosphere;
 
 class PLANETSHADINGRENDERING_EXPORT vtkPlanetOverlayMapper : public vtkOpenGLPolyDataMapper
@@ -95,14 +101,20 @@ protected:
   vtkPlanetOverlayMapper();
   ~vtkPlanetOverlayMapper() override;
 
+  void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren,
                            vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
 
   bool Lit = false;
   double NightLevel = 0.0;
   vtkSmartPointer<vtkPlanetAtmosphere> Atmosphere;
   vtkSmartPointer<vtkLight> SunLight;
+  // The PRECOMPUTED atmosphere's tables, and the model the shaders were made for.
+  std::unique_ptr<planetshading::AtmosphereTextures> AirTables;
+  bool BuiltWithTables = false;
   bool ReportedNoSun = false;
 
 private:

@@ -5,6 +5,7 @@
 // GLSL snippets from shaders/*.glsl, embedded at build time.
 #include "planet_aerial_perspective.h"
 #include "planet_atmosphere.h"
+#include "planet_atmosphere_tables.h"
 #include "planet_cloud_shadows.h"
 #include "planet_clouds.h"
 #include "planet_data.h"
@@ -264,7 +265,7 @@ std::string vtkPlanetShaderComposer::GetFragmentDeclarations() const
   }
   if (this->UsesAtmosphere())
   {
-    code += Section(planet_atmosphere, "FSDec");
+    code += GetAtmosphereDeclarations(this->AtmosphereTables);
   }
   if (this->UsesGlint())
   {
@@ -368,6 +369,14 @@ std::string vtkPlanetShaderComposer::GetFragmentImplementation() const
     if (this->CloudLayer)
     {
       code += Section(planet_clouds, "FSPerLight", i);
+    }
+  }
+  if (this->UsesAtmosphere() && this->AtmosphereTables)
+  {
+    code += Section(planet_atmosphere_tables, "FSSkyLight");
+    if (this->CloudLayer)
+    {
+      code += Section(planet_atmosphere_tables, "FSSkyLightClouds");
     }
   }
   const bool waterInDay = this->UsesGlint() && !this->SpecularMaskLayer;
@@ -493,7 +502,7 @@ std::string vtkPlanetShaderComposer::GetKey() const
   }
   if (this->UsesAtmosphere())
   {
-    key << "|atmosphere";
+    key << (this->AtmosphereTables ? "|atmosphere(tables)" : "|atmosphere");
   }
   const char* tiledSep = "|tiled(";
   for (int layer = 0; layer < LayerCount; ++layer)
@@ -519,10 +528,16 @@ std::string vtkPlanetShaderComposer::GetSkyVertexImplementation()
   return Section(planet_model_position, "VSImpl");
 }
 
-std::string vtkPlanetShaderComposer::GetSkyFragmentDeclarations()
+std::string vtkPlanetShaderComposer::GetAtmosphereDeclarations(bool tables)
+{
+  return Section(planet_atmosphere, "FSDec") +
+    (tables ? Section(planet_atmosphere_tables, "FSDec") : Section(planet_atmosphere, "FSDecSingle"));
+}
+
+std::string vtkPlanetShaderComposer::GetSkyFragmentDeclarations(bool tables)
 {
   return "// PlanetShading sky shell\n" + Section(planet_lighting, "FSDec") +
-    Section(planet_model_position, "FSDec") + Section(planet_atmosphere, "FSDec") +
+    Section(planet_model_position, "FSDec") + GetAtmosphereDeclarations(tables) +
     Section(planet_sky, "FSDec");
 }
 
@@ -542,7 +557,7 @@ std::string vtkPlanetShaderComposer::GetOverlayVertexImplementation(bool lit, bo
   return lit || air ? GetSkyVertexImplementation() : std::string();
 }
 
-std::string vtkPlanetShaderComposer::GetOverlayFragmentDeclarations(bool lit, bool air)
+std::string vtkPlanetShaderComposer::GetOverlayFragmentDeclarations(bool lit, bool air, bool tables)
 {
   if (!lit && !air)
   {
@@ -553,7 +568,7 @@ std::string vtkPlanetShaderComposer::GetOverlayFragmentDeclarations(bool lit, bo
     Section(planet_overlay, "FSDec");
   if (air)
   {
-    code += Section(planet_atmosphere, "FSDec");
+    code += GetAtmosphereDeclarations(tables);
   }
   if (lit)
   {

@@ -188,6 +188,21 @@ public:
   vtkBooleanMacro(Atmosphere, bool);
   ///@}
 
+  ///@{
+  /**
+   * The atmosphere's precomputed model (vtkPlanetAtmosphere::PRECOMPUTED,
+   * shaders/planet_atmosphere_tables.glsl: all scattering orders, ozone, the
+   * sky's light on the ground and the clouds) instead of single scattering.
+   * Default off.
+   */
+  vtkSetMacro(AtmosphereTables, bool);
+  vtkGetMacro(AtmosphereTables, bool);
+  vtkBooleanMacro(AtmosphereTables, bool);
+  ///@}
+
+  /// The atmosphere's fragment declarations: its parameters and one model's functions.
+  static std::string GetAtmosphereDeclarations(bool tables);
+
   /// Where the data layer goes (see vtkPlanetMapper::SetDataLayerMode).
   enum DataLayers
   {
@@ -235,7 +250,7 @@ public:
    */
   static std::string GetSkyVertexDeclarations();
   static std::string GetSkyVertexImplementation();
-  static std::string GetSkyFragmentDeclarations();
+  static std::string GetSkyFragmentDeclarations(bool tables = false);
   static std::string GetSkyFragmentImplementation();
   ///@}
 
@@ -248,7 +263,7 @@ public:
    */
   static std::string GetOverlayVertexDeclarations(bool lit, bool air);
   static std::string GetOverlayVertexImplementation(bool lit, bool air);
-  static std::string GetOverlayFragmentDeclarations(bool lit, bool air);
+  static std::string GetOverlayFragmentDeclarations(bool lit, bool air, bool tables = false);
   static std::string GetOverlayFragmentImplementation(bool lit, bool air);
   ///@}
 
@@ -317,6 +332,7 @@ protected:
   bool GlintFromDayAlpha = false;
   bool SphericalTextureCoordinates = false;
   bool Atmosphere = false;
+  bool AtmosphereTables = false;
   bool DayNightInOneRead = false;
   int DataLayer = NO_DATA_LAYER;
   bool ShiftedLongitude = false;

@@ -4,13 +4,18 @@
 // day-side pixels of TestPlanetAtmosphereReference's three views, and the
 // frame time of the full Earth with the atmosphere (aerial perspective and
 // sky shell) against the same Earth without it, frames interleaved so that
-// the machine's noise hits every variant alike. Then the cost of overlay
+// the machine's noise hits every variant alike. Then the error against the
+// light of all scattering orders (the Monte Carlo reference, ozone in the
+// air) of today's single scattering and of the precomputed tables' march,
+// by kind of ray, with the tables' build time. Then the cost of overlay
 // lines lit and seen through the air (vtkPlanetOverlayMapper) over the same
 // Earth with its air, against VTK's unlit lines.
 //
 // Usage: AtmosphereBenchmark TEXTURE_DIR [--quick] [--no-errors]
 #include "PlanetAtmosphereScene.h"
 #include "PlanetBenchmark.h"
+#include "PlanetMultipleScattering.h"
+#include "PlanetScatteringTables.h"
 
 #include "vtkJPEGReader.h"
 #include "vtkPlanetGraticuleSource.h"
@@ -22,9 +27,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
+
+#include "vtkSMPTools.h"
 
 namespace
 {
+using planet_benchmark::Clock;
+using planet_benchmark::Ms;
 using planet_benchmark::ReadTexture;
 
 /// One variant of the timing: a planet actor, with the aerial perspective
@@ -122,6 +132,209 @@ void PrintErrorByRayKind(const std::vector<int>& segments)
     }
     std::printf("\n");
   }
+}
+
+/// One ray of the all-orders comparison.
+struct OrdersRay
+{
+  double O[3], D[3], Sun[3];
+  int Kind; // 0 day disc, 1 day limb, 2 twilight arc, 3 ground view at sunset
+};
+
+/// A ray from 4.4 radii along -y tangent at height h (planet radii), the
+/// sun at zenith angle `zenith` (degrees) from its tangent point, turned
+/// about the tangent point's vertical by `azimuth`.
+OrdersRay LimbRay(double h, double zenith, double azimuth, int kind)
+{
+  OrdersRay r{ { 0, -4.4, 0 }, {}, {}, kind };
+  const double s = (1.0 + h) / 4.4, c = std::sqrt(1.0 - s * s);
+  r.D[0] = 0;
+  r.D[1] = c;
+  r.D[2] = s;
+  const double up[3] = { 0, -s, c }; // the tangent point's vertical
+  const double z = vtkMath::RadiansFromDegrees(zenith), a = vtkMath::RadiansFromDegrees(azimuth);
+  for (int k = 0; k < 3; ++k)
+  {
+    const double side[3] = { 1, 0, 0 };
+    r.Sun[k] = std::cos(z) * up[k] + std::sin(z) * (std::cos(a) * r.D[k] + std::sin(a) * side[k]);
+  }
+  return r;
+}
+
+std::vector<OrdersRay> OrdersRays(bool quick)
+{
+  std::vector<OrdersRay> rays;
+  const int step = quick ? 2 : 1;
+  // The disc from 4.4 radii: ground points at several sun heights.
+  for (int i = 0; i < 8; i += step)
+  {
+    const double b = 0.1 + 0.11 * i, sunZenith = vtkMath::RadiansFromDegrees(10.0 + 10.0 * i);
+    OrdersRay r{ { b, -4.4, 0.0 }, { 0, 1, 0 }, { 0, 0, 0 }, 0 };
+    const double g[3] = { b, -std::sqrt(1.0 - b * b), 0.0 };
+    // The sun in the plane of the ground point's vertical and z.
+    for (int k = 0; k < 3; ++k)
+    {
+      r.Sun[k] = std::cos(sunZenith) * g[k];
+    }
+    r.Sun[2] = std::sin(sunZenith);
+    rays.push_back(r);
+  }
+  for (double h : { 0.0008, 0.002, 0.004, 0.007 })
+  {
+    for (int i = 0; i < 6; i += step)
+    {
+      rays.push_back(LimbRay(h, 20.0 + 12.0 * i, 60.0 * i, 1));
+    }
+    for (int i = 0; i < 6; i += step)
+    {
+      rays.push_back(LimbRay(h, 90.5 + 1.0 * i, 45.0 * i, 2));
+    }
+  }
+  // From 2 m above the ground, the sun 2 degrees above the horizon along +x.
+  const double sunElevation = vtkMath::RadiansFromDegrees(2.0);
+  for (double elevation : { 3.0, 10.0, 30.0, 60.0, 90.0 })
+  {
+    for (double azimuth : { 0.0, 90.0, 180.0 })
+    {
+      if (quick && azimuth == 90.0)
+      {
+        continue;
+      }
+      const double e = vtkMath::RadiansFromDegrees(elevation), a = vtkMath::RadiansFromDegrees(azimuth);
+      rays.push_back({ { 0, 0, 1.0 + 2.0 / 6371e3 },
+                       { std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), std::sin(e) },
+                       { std::cos(sunElevation), 0, std::sin(sunElevation) }, 3 });
+    }
+  }
+  return rays;
+}
+
+/**
+ * Against all orders: the Monte Carlo reference with ozone over a grey ground
+ * of albedo 0.3, today's shader algorithm (single scattering, no ozone, the
+ * ground lit by the sun alone) and the tables' march at several segment
+ * counts; relative RMS / max over the channels of each kind of ray above a
+ * floor of 0.002 (about display level 20 at exposure 2). The tables' build
+ * time is the median of 3 builds.
+ */
+void PrintErrorAgainstAllOrders(const std::vector<int>& segments, bool quick)
+{
+  vtkNew<vtkPlanetAtmosphere> air;
+  const planetshading::AtmosphereMedium today = planetshading::MediumOf(air);
+  planetshading::AtmosphereMedium real = today;
+  const double ozone[3] = { 0.650e-6, 1.881e-6, 0.085e-6 }; // per metre, Bruneton 2017
+  for (int k = 0; k < 3; ++k)
+  {
+    real.OzoneAbsorption[k] = ozone[k] * air->GetPlanetRadius();
+  }
+  constexpr double albedo = 0.3, floor = 0.002;
+  const std::vector<OrdersRay> rays = OrdersRays(quick);
+  std::vector<planetshading::MultipleScatteringSample> reference(rays.size());
+  const auto t0 = Clock::now();
+  vtkSMPTools::For(0, static_cast<vtkIdType>(rays.size()), [&](vtkIdType a, vtkIdType b) {
+    for (vtkIdType i = a; i < b; ++i)
+    {
+      planetshading::MultipleScatteringOptions options;
+      options.Paths = quick ? 48 : 192;
+      options.GroundPaths = quick ? 512 : 4096;
+      options.Seed = 1 + i;
+      reference[i] = planetshading::ReferenceMultiple(real, albedo, rays[i].O, rays[i].D,
+                                                      rays[i].Sun, options);
+    }
+  });
+  const double referenceSeconds = Ms(t0, Clock::now()) / 1000.0;
+  std::vector<double> builds;
+  planetshading::ScatteringTables tables;
+  for (int i = 0; i < 3; ++i)
+  {
+    const auto b0 = Clock::now();
+    planetshading::BuildScatteringTables(real, albedo, tables);
+    builds.push_back(Ms(b0, Clock::now()));
+  }
+  std::sort(builds.begin(), builds.end());
+
+  const char* kinds[4] = { "day disc", "day limb", "twilight arc", "ground view at sunset" };
+  auto row = [&](const char* name, const std::function<void(const OrdersRay&, double[3])>& model)
+  {
+    planet_test::RelativeError e[4];
+    for (std::size_t i = 0; i < rays.size(); ++i)
+    {
+      double v[3];
+      model(rays[i], v);
+      for (int k = 0; k < 3; ++k)
+      {
+        if (reference[i].Radiance[k] > floor)
+        {
+          e[rays[i].Kind].Add(v[k], reference[i].Radiance[k]);
+        }
+      }
+    }
+    std::printf("| %s |", name);
+    for (const auto& kind : e)
+    {
+      std::printf(" %.1f %% / %.0f %% |", 100 * kind.Rms(), 100 * kind.Max);
+    }
+    std::printf("\n");
+  };
+  planet_test::RelativeError noise[4];
+  for (std::size_t i = 0; i < rays.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (reference[i].Radiance[k] > floor)
+      {
+        noise[rays[i].Kind].Add(reference[i].Radiance[k] + reference[i].StandardError[k],
+                                reference[i].Radiance[k]);
+      }
+    }
+  }
+  std::printf("\nAgainst the light of all scattering orders (Monte Carlo reference with ozone, a "
+              "ground of albedo 0.3; %zu rays, %.1f s): relative RMS / max over channels above "
+              "%.3f\n\n| model |", rays.size(), referenceSeconds, floor);
+  for (const char* k : kinds)
+  {
+    std::printf(" %s |", k);
+  }
+  std::printf("\n|---|---|---|---|---|\n| the reference's standard error |");
+  for (const auto& kind : noise)
+  {
+    std::printf(" %.1f %% / %.0f %% |", 100 * kind.Rms(), 100 * kind.Max);
+  }
+  std::printf("\n");
+  const int todaySegments = air->GetViewSamples();
+  row("today: single scattering, no ozone, sun-lit ground (12 segments)",
+      [&](const OrdersRay& r, double v[3])
+      {
+        const planetshading::AtmosphereSample s =
+          planetshading::LikeShader(today, r.O, r.D, 1e30, r.Sun, todaySegments);
+        for (int k = 0; k < 3; ++k)
+        {
+          v[k] = s.Inscattered[k];
+        }
+        double near, far;
+        if (planetshading::SphereRoots(r.O, r.D, 1.0, near, far) && near > 0.0)
+        {
+          const double g[3] = { r.O[0] + near * r.D[0], r.O[1] + near * r.D[1], r.O[2] + near * r.D[2] };
+          double sunT[3];
+          planetshading::SunTransmittanceChapman(today, g, r.Sun, sunT);
+          const double mu0 = std::max(0.0, vtkMath::Dot(g, r.Sun));
+          for (int k = 0; k < 3; ++k)
+          {
+            v[k] += albedo * mu0 * sunT[k] * s.Transmittance[k];
+          }
+        }
+      });
+  for (int n : segments)
+  {
+    const std::string name = "tables, " + std::to_string(n) + " segments";
+    row(name.c_str(), [&](const OrdersRay& r, double v[3])
+        { planetshading::MarchWithTables(real, tables, r.O, r.D, r.Sun, n, v); });
+  }
+  std::printf("\nTables: transmittance %dx%d, multiple scattering %dx%d (%d directions x %d steps), "
+              "irradiance %dx%d; built in %.0f ms (median of 3, vtkSMPTools)\n",
+              tables.TransmittanceMu, tables.TransmittanceR, tables.MultipleMuS, tables.MultipleR,
+              tables.MultipleDirections, tables.MultipleSteps, tables.IrradianceMuS,
+              tables.IrradianceR, builds[1]);
 }
 
 /**
@@ -360,6 +573,7 @@ int main(int argc, char* argv[])
               "%.1f %%\n",
               100 * errors[0][4], 100 * errors[0][5]);
   PrintErrorByRayKind(segments);
+  PrintErrorAgainstAllOrders({ 8, 12, 16, 24 }, quick);
   for (Variant& v : variants)
   {
     v.Planet->VisibilityOff();

@@ -31,7 +31,8 @@ vtk_module_autoinit(TARGETS SoakPlanetMapper
 
 # The atmosphere's error against run time (uses the tests' scene helpers).
 add_executable(AtmosphereBenchmark AtmosphereBenchmark.cxx)
-target_include_directories(AtmosphereBenchmark PRIVATE ../../Module/Rendering/Testing/Cxx)
+target_include_directories(AtmosphereBenchmark PRIVATE ../../Module/Rendering/Testing/Cxx
+  ../../Module/Astronomy)
 target_link_libraries(AtmosphereBenchmark PRIVATE
   PlanetShading::Rendering VTK::FiltersSources VTK::IOImage VTK::RenderingOpenGL2
   VTK::TestingCore VTK::InteractionStyle)

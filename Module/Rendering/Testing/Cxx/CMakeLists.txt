@@ -13,6 +13,7 @@ vtk_add_test_cxx(PlanetShadingRenderingCxxTests property_tests
   TestPlanetAtmosphereProperties.cxx
   TestPlanetAtmosphereRadius.cxx
   TestPlanetAtmosphereReference.cxx
+  TestPlanetAtmosphereTables.cxx
   TestPlanetCloudShadows.cxx
   TestPlanetDataLayer.cxx
   TestPlanetGlint.cxx
@@ -60,7 +61,8 @@ find_package(X11 REQUIRED)
 target_link_libraries(PlanetShadingRenderingCxxTests PRIVATE X11::X11)
 # The tiled tests write their maps with GDAL (Testing/Cxx/PlanetTestMaps.h).
 target_link_libraries(PlanetShadingRenderingCxxTests PRIVATE GDAL::GDAL)
-target_include_directories(PlanetShadingRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_include_directories(PlanetShadingRenderingCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx"
+  "${PROJECT_SOURCE_DIR}/Module/Astronomy")
 
 set(planetshading_display_tests)
 foreach (test IN LISTS property_tests tiled_tests render_tests)
