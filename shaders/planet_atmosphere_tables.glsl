@@ -58,18 +58,14 @@ vec3 planetAtmSkyIrradiance(vec3 p)
   return planetAtmTableOfSun(planetAtmIrradianceTable, r, dot(p, planetAtmSunMC) / r);
 }
 
-// Transmittance between a and b on a ray along d (towards the ground: the
-// reversed segment's, which the table holds).
-vec3 planetAtmSegmentTransmittance(vec3 a, vec3 b, vec3 d, bool ground)
+// The transmittance from p along d to the top of the air, or, on a ray that
+// meets the ground, from the top down the reversed ray to p: a segment's
+// transmittance is the ratio of its ends' values (the table holds rays to
+// the top only).
+vec3 planetAtmToTop(vec3 p, vec3 d, bool ground)
 {
-  float ra = length(a);
-  float rb = length(b);
-  float muA = dot(a, d) / ra;
-  float muB = dot(b, d) / rb;
-  vec3 ratio = ground
-    ? planetAtmTableTransmittance(rb, -muB) / max(planetAtmTableTransmittance(ra, -muA), vec3(1e-30))
-    : planetAtmTableTransmittance(ra, muA) / max(planetAtmTableTransmittance(rb, muB), vec3(1e-30));
-  return min(ratio, vec3(1.0));
+  float r = length(p);
+  return planetAtmTableTransmittance(r, (ground ? -1.0 : 1.0) * dot(p, d) / r);
 }
 
 // In-scattered light of all orders and transmittance along o + t d (unit
@@ -116,6 +112,7 @@ vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
   float muSA = dot(pA, planetAtmSunMC) / rA;
   vec3 sunA = planetAtmTableSun(rA, muSA);
   vec3 psiA = planetAtmTableOfSun(planetAtmMultipleTable, rA, muSA);
+  vec3 topA = planetAtmToTop(pA, d, ground);
   for (int i = 1; i <= planetAtmSamples; ++i)
   {
     float w = w0 + float(i) * dw;
@@ -128,10 +125,12 @@ vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
     float muSB = dot(pB, planetAtmSunMC) / rB;
     vec3 sunB = planetAtmTableSun(rB, muSB);
     vec3 psiB = planetAtmTableOfSun(planetAtmMultipleTable, rB, muSB);
+    vec3 topB = planetAtmToTop(pB, d, ground);
     float dt = tB - tA;
     float colR = dt * planetAtmSegmentDensity(rhoRA, rhoRB, hA, hB, planetAtmRayleighHeight);
     float colM = dt * planetAtmSegmentDensity(rhoMA, rhoMB, hA, hB, planetAtmMieHeight);
-    vec3 segmentT = planetAtmSegmentTransmittance(pA, pB, d, ground);
+    vec3 segmentT = min(ground ? topB / max(topA, vec3(1e-30)) : topA / max(topB, vec3(1e-30)),
+                        vec3(1.0));
     vec3 tau = -log(max(segmentT, vec3(1e-30)));
     vec3 single = (planetAtmRayleigh * (phaseR * colR) + vec3(planetAtmMie * phaseM * colM)) *
       0.5 * (sunA + sunB);
@@ -140,7 +139,7 @@ vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
     inscattered += transmittance * seen * (single + multiple);
     transmittance *= segmentT;
     tA = tB;
-    pA = pB;
+    topA = topB;
     hA = hB;
     rhoRA = rhoRB;
     rhoMA = rhoMB;

@@ -43,6 +43,7 @@ struct Variant
 {
   int Segments; // 0: no atmosphere
   bool Aerial, Shell;
+  bool Precomputed = false;
   vtkSmartPointer<vtkActor> Planet, Sky;
   vtkSmartPointer<vtkPlanetAtmosphere> Air;
 };
@@ -482,6 +483,12 @@ int main(int argc, char* argv[])
   }
   variants.push_back({ defaultSegments, true, false }); // the parts of the default's cost
   variants.push_back({ defaultSegments, false, true });
+  const std::size_t firstPrecomputed = variants.size();
+  const std::vector<int> precomputedSegments = { 8, 12, 16 };
+  for (int n : precomputedSegments)
+  {
+    variants.push_back({ n, true, true, true });
+  }
   for (Variant& v : variants)
   {
     const int n = v.Segments;
@@ -502,6 +509,10 @@ int main(int argc, char* argv[])
     {
       v.Air = vtkSmartPointer<vtkPlanetAtmosphere>::New();
       v.Air->SetViewSamples(n);
+      if (v.Precomputed)
+      {
+        v.Air->SetScatteringModelToPrecomputed();
+      }
     }
     if (v.Aerial)
     {
@@ -569,6 +580,12 @@ int main(int argc, char* argv[])
     std::printf("| %d, %s | | | | | %.2f | %.2f | %.2f | %.2f |\n", defaultSegments, partNames[k],
                 m[0], m[0] / median[0][0], m[1], m[1] / median[0][1]);
   }
+  for (std::size_t k = 0; k < precomputedSegments.size(); ++k)
+  {
+    const auto& m = median[firstPrecomputed + k];
+    std::printf("| %d, precomputed (tables) | | | | | %.2f | %.2f | %.2f | %.2f |\n",
+                precomputedSegments[k], m[0], m[0] / median[0][0], m[1], m[1] / median[0][1]);
+  }
   std::printf("\n8-bit floor (the reference itself rounded to display levels): RMS %.2f %%, max "
               "%.1f %%\n",
               100 * errors[0][4], 100 * errors[0][5]);
@@ -583,7 +600,7 @@ int main(int argc, char* argv[])
     }
   }
   const auto byDefault = std::find_if(variants.begin(), variants.end(), [&](const Variant& v)
-                                      { return v.Segments == defaultSegments && v.Aerial && v.Shell; });
+                                      { return v.Segments == defaultSegments && v.Aerial && v.Shell && !v.Precomputed; });
   PrintOverlayCost(window, renderer, *byDefault, frames, sizes);
   return 0;
 }
