@@ -22,6 +22,11 @@ render earth-day-no-atmosphere 0 --camera 15,20 --atmosphere off
 render earth-limb 0 --camera 150,15,1.1 --look-at 175,15 --view-angle 25 --sun 170,50
 render earth-night 0 --camera 20,35 --sun -145,-10
 render earth-terminator 0 --camera -10,25 --sun 80,5
+# The precomputed atmosphere (all scattering orders, ozone, the sky's light on
+# the ground): the same limb, and the terminator's twilight.
+render earth-limb-precomputed 0 --camera 150,15,1.1 --look-at 175,15 --view-angle 25 --sun 170,50 \
+  --scattering precomputed
+render earth-terminator-precomputed 0 --camera -10,25 --sun 80,5 --scattering precomputed
 # Ocean glint off the South Atlantic, stopping at Brazil's coast.
 render earth-glint 0 --camera -40,-10 --sun -20,-5
 # The sun of an instant: the 2024 June solstice, 2024-06-20 20:51 UTC.

@@ -1,6 +1,6 @@
 /**
  * @class   vtkPlanetAtmosphere
- * @brief   a planet's atmosphere: single scattering in physical units
+ * @brief   a planet's atmosphere in physical units: single scattering, or precomputed tables of all orders
  *
  * vtkPlanetAtmosphere holds the parameters of an exponential atmosphere and
  * computes, on the CPU in double precision, the light it scatters. Two
@@ -17,8 +17,10 @@
  * (Chapman's function below the horizon), so the night-side limb is dark and
  * the air near the terminator reddens by itself. The surface is lit by the
  * sun through the air (its transmittance at the ground point) and seen
- * through it: colour T + S. No multiple scattering and no ozone: the twilight
- * is darker than nature's (Hillaire 2020 adds a small table for that).
+ * through it: colour T + S. No multiple scattering and no ozone in this
+ * model (SINGLE_SCATTERING, the default): the twilight is darker than
+ * nature's. The PRECOMPUTED model (SetScatteringModel) has both, and the
+ * sky's light on the ground.
  *
  * The shader integrates with ViewSamples segments whose length grows away
  * from the ray's lowest point, the density's log-mean per segment, the
@@ -33,23 +35,33 @@
  *
  * | view segments | GPU relative RMS | algorithm max | frame, 800x600 / 1920x1080, vs no air |
  * |---|---|---|---|
- * | 4 | 5.5 % | 55 % | 1.69 / 1.98 |
- * | 8 | 1.8 % | 14 % | 1.95 / 2.34 |
- * | 12 | 1.0 % | 6.4 % | 2.23 / 2.69 |
- * | 16 | 0.8 % | 3.6 % | 2.50 / 3.07 |
- * | 32 | 0.6 % | 1.0 % | 3.59 / 4.57 |
+ * | 4 | 5.5 % | 55 % | 1.68 / 1.90 |
+ * | 8 | 1.8 % | 14 % | 1.94 / 2.28 |
+ * | 12 | 1.0 % | 6.4 % | 2.23 / 2.65 |
+ * | 16 | 0.8 % | 3.6 % | 2.49 / 3.02 |
+ * | 32 | 0.6 % | 1.0 % | 3.63 / 4.50 |
  *
  * The default, 12: 8 segments meet the 3 % RMS target over these pixels,
  * most of them on the disc, but not on the day-side limb's rays alone (4.5 %
  * there, 2.1 % at 12: the benchmark's second table), and 12 keep the worst
- * sample under 7 % (14 % at 8) for 10-18 % more frame time; beyond 12 the
+ * sample under 7 % (14 % at 8) for 15-16 % more frame time; beyond 12 the
  * GPU's RMS error approaches its 8-bit floor (0.6 %) while the time keeps
  * growing. The night side of the limb (the twilight arc, where the planet's
  * shadow crosses the ray) is the weak case: 20 % RMS at 12 segments.
  * The atmosphere is not cheap on a software rasteriser: the aerial
- * perspective runs the integration on every planet pixel (1.97 / 2.42x the
+ * perspective runs the integration on every planet pixel (2.09 / 2.43x the
  * full Earth's frame at 12 segments), the sky shell only around the limb
- * (1.12 / 1.21x).
+ * (1.17 / 1.24x).
+ *
+ * Against the real sky (a Monte Carlo reference of all scattering orders
+ * with ozone, PlanetMultipleScattering.h) this model's own omissions weigh
+ * more: 22 % RMS on the day disc, 29 % on the day limb, 81 % on the
+ * twilight arc. ScatteringModel PRECOMPUTED reads tables of all orders
+ * instead (PlanetScatteringTables.h): 2.9 %, 5.8 % and 13.6 % at 12
+ * segments, for 4.1 / 5.1x the frame without air. SINGLE_SCATTERING stays
+ * the default until the precomputed model meets the 2 % day / 5 % twilight
+ * targets at a frame cost no higher (docs/atmosphere.md, "All scattering
+ * orders", has the table).
  *
  * Units: lengths in metres, coefficients per metre at the ground. The
  * planet's scene radius (ModelRadius: the mesh's radius in its actor's model

@@ -148,6 +148,7 @@ cases.append((["--coastlines", "x", "--offscreen", "--output", bad_out], "--coas
 cases.append((["--graticule", "0", "--offscreen", "--output", bad_out], "--graticule expects"))
 cases.append((["--labels", "--offscreen", "--output", bad_out], "--labels needs --graticule"))
 cases.append((["--lit-lines", "--offscreen", "--output", bad_out], "--lit-lines needs --graticule"))
+cases.append((["--scattering", "double", "--offscreen", "--output", bad_out], "--scattering expects"))
 cases.append((["--data-layer", "sideways", "--offscreen", "--output", bad_out], "--data-layer expects"))
 cdl = os.path.join(temp, "tiny.cdl")
 with open(cdl, "w") as f:

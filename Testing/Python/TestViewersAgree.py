@@ -51,6 +51,8 @@ CASES += [
     ("earth-lines", ["0", "--graticule", "30", "--coastlines", "c", "--borders", "--camera", "10,30"]),
     ("earth-lit-lines", ["0", "--graticule", "15", "--coastlines", "c", "--lit-lines", "--camera", "300,10",
                          "--sun", "30,5"]),
+    ("earth-precomputed", ["0", "--scattering", "precomputed", "--camera", "350,25", "--sun", "80,5"]),
+    ("mars-precomputed", ["2", "--scattering", "precomputed", "--sun", "60,10"]),
     ("moon-lit-lines", ["1", "--graticule", "20", "--lit-lines", "--sun", "40,0"]),
     ("earth-labels", ["0", "--graticule", "30", "--labels", "--rotation", "40", "--camera", "25,20"]),
     ("earth-data", ["0", "--data", FIELD, "--array", "sst", "--camera", "120,20"]),
