@@ -27,6 +27,40 @@ float planetAtmSegmentDensity(float rhoA, float rhoB, float ha, float hb, float 
   return abs(dh) > 1e-3 * h ? (rhoA - rhoB) * h / dh : 0.5 * (rhoA + rhoB);
 }
 
+// The part [t0, t1] of the ray o + t d (unit d) inside the top, before the
+// ground and tMax; false when it is empty. `ground`: the ray meets the ground.
+bool planetAtmInterval(vec3 o, vec3 d, float tMax, out float t0, out float t1, out bool ground)
+{
+  float b = dot(o, d);
+  float oo = dot(o, o);
+  float disc = b * b - (oo - planetAtmTop * planetAtmTop);
+  t0 = 0.0;
+  t1 = 0.0;
+  ground = false;
+  if (disc <= 0.0)
+  {
+    return false;
+  }
+  float root = sqrt(disc);
+  t0 = max(0.0, -b - root);
+  t1 = min(-b + root, tMax);
+  float groundDisc = b * b - (oo - 1.0);
+  ground = groundDisc > 0.0 && -b - sqrt(groundDisc) > 0.0;
+  if (ground)
+  {
+    t1 = min(t1, -b - sqrt(groundDisc));
+  }
+  return t1 > t0;
+}
+
+// Rayleigh's and Cornette-Shanks' phase functions for the scattering angle's cosine c.
+vec2 planetAtmPhases(float c)
+{
+  float g2 = planetAtmMieG * planetAtmMieG;
+  return vec2(0.05968310 * (1.0 + c * c), 0.11936621 * (1.0 - g2) * (1.0 + c * c) /
+    ((2.0 + g2) * pow(1.0 + g2 - 2.0 * planetAtmMieG * c, 1.5)));
+}
+
 // The view ray through model point p (planet radii): origin and direction.
 void planetAtmViewRay(vec3 p, out vec3 o, out vec3 d)
 {
@@ -101,33 +135,18 @@ vec3 planetAtmSunTransmittance(vec3 p)
 vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
 {
   transmittance = vec3(1.0);
-  float b = dot(o, d);
-  float oo = dot(o, o);
-  float disc = b * b - (oo - planetAtmTop * planetAtmTop);
-  if (disc <= 0.0)
+  float t0, t1;
+  bool ground;
+  if (!planetAtmInterval(o, d, tMax, t0, t1, ground))
   {
     return vec3(0.0);
   }
-  float root = sqrt(disc);
-  float t0 = max(0.0, -b - root);
-  float t1 = min(-b + root, tMax);
-  float ground = b * b - (oo - 1.0);
-  if (ground > 0.0 && -b - sqrt(ground) > 0.0)
-  {
-    t1 = min(t1, -b - sqrt(ground));
-  }
-  if (t1 <= t0)
-  {
-    return vec3(0.0);
-  }
-  float tc = clamp(-b, t0, t1);
+  float tc = clamp(-dot(o, d), t0, t1);
   float w0 = -sqrt(tc - t0);
   float dw = (sqrt(t1 - tc) - w0) / float(planetAtmSamples);
-  float c = dot(d, planetAtmSunMC);
-  float g2 = planetAtmMieG * planetAtmMieG;
-  float phaseR = 0.05968310 * (1.0 + c * c);
-  float phaseM = 0.11936621 * (1.0 - g2) * (1.0 + c * c) /
-    ((2.0 + g2) * pow(1.0 + g2 - 2.0 * planetAtmMieG * c, 1.5));
+  vec2 phases = planetAtmPhases(dot(d, planetAtmSunMC));
+  float phaseR = phases.x;
+  float phaseM = phases.y;
   vec3 inscattered = vec3(0.0);
   // Boundary values: position along the ray, height, densities, sun light.
   float tA = t0;

@@ -73,34 +73,18 @@ vec3 planetAtmToTop(vec3 p, vec3 d, bool ground)
 vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
 {
   transmittance = vec3(1.0);
-  float b = dot(o, d);
-  float oo = dot(o, o);
-  float disc = b * b - (oo - planetAtmTop * planetAtmTop);
-  if (disc <= 0.0)
+  float t0, t1;
+  bool ground;
+  if (!planetAtmInterval(o, d, tMax, t0, t1, ground))
   {
     return vec3(0.0);
   }
-  float root = sqrt(disc);
-  float t0 = max(0.0, -b - root);
-  float t1 = min(-b + root, tMax);
-  float groundDisc = b * b - (oo - 1.0);
-  bool ground = groundDisc > 0.0 && -b - sqrt(groundDisc) > 0.0;
-  if (ground)
-  {
-    t1 = min(t1, -b - sqrt(groundDisc));
-  }
-  if (t1 <= t0)
-  {
-    return vec3(0.0);
-  }
-  float tc = clamp(-b, t0, t1);
+  float tc = clamp(-dot(o, d), t0, t1);
   float w0 = -sqrt(tc - t0);
   float dw = (sqrt(t1 - tc) - w0) / float(planetAtmSamples);
-  float c = dot(d, planetAtmSunMC);
-  float g2 = planetAtmMieG * planetAtmMieG;
-  float phaseR = 0.05968310 * (1.0 + c * c);
-  float phaseM = 0.11936621 * (1.0 - g2) * (1.0 + c * c) /
-    ((2.0 + g2) * pow(1.0 + g2 - 2.0 * planetAtmMieG * c, 1.5));
+  vec2 phases = planetAtmPhases(dot(d, planetAtmSunMC));
+  float phaseR = phases.x;
+  float phaseM = phases.y;
   vec3 inscattered = vec3(0.0);
   // Boundary values: position, height, densities, sun light, multiple scattering.
   float tA = t0;

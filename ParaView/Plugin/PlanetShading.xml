@@ -375,6 +375,13 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Exposure of the atmosphere's tone curve.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="AtmosphereScattering" command="SetAtmosphereScatteringModel" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Single scattering"/>
+          <Entry value="1" text="Precomputed (all orders)"/>
+        </EnumerationDomain>
+        <Documentation>The atmosphere's model: single scattering, or tables of all scattering orders with ozone and the sky's light on the ground (more exact, slower on a software renderer; docs/atmosphere.md).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SkyShell" command="SetSkyShell" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
@@ -452,6 +459,7 @@
             <Property name="PlanetAtmosphere"/>
             <Property name="AtmosphereModelRadius"/>
             <Property name="AtmosphereExposure"/>
+            <Property name="AtmosphereScattering"/>
             <Property name="SkyShell"/>
             <Property name="Sun"/>
             <Property name="SunLongitude"/>
@@ -508,6 +516,7 @@
             <Property name="PlanetAtmosphere"/>
             <Property name="AtmosphereModelRadius"/>
             <Property name="AtmosphereExposure"/>
+            <Property name="AtmosphereScattering"/>
             <Property name="SkyShell"/>
             <Property name="Sun"/>
             <Property name="SunLongitude"/>
@@ -564,6 +573,7 @@
             <Property name="PlanetAtmosphere"/>
             <Property name="AtmosphereModelRadius"/>
             <Property name="AtmosphereExposure"/>
+            <Property name="AtmosphereScattering"/>
             <Property name="SkyShell"/>
             <Property name="Sun"/>
             <Property name="SunLongitude"/>

@@ -246,6 +246,12 @@ void vtkPlanetRepresentation::SetAtmosphereExposure(double exposure)
   this->Modified();
 }
 
+void vtkPlanetRepresentation::SetAtmosphereScatteringModel(int model)
+{
+  this->Air->SetScatteringModel(model);
+  this->Modified();
+}
+
 //------------------------------------------------------------------------------
 void vtkPlanetRepresentation::SetSun(int mode)
 {

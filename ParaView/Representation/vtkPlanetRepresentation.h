@@ -151,11 +151,14 @@ public:
    * The aerial perspective over the surface: none (default), the Earth's or
    * Mars's air (vtkPlanetAtmosphere's presets), with the mesh's radius in
    * model units (0, the default: the data's own, measured each render) and
-   * the exposure.
+   * the exposure, and the scattering model (vtkPlanetAtmosphere's
+   * SINGLE_SCATTERING, the default, or PRECOMPUTED: all orders, ozone, the
+   * sky's light on the ground).
    */
   void SetAtmosphere(int preset);
   void SetAtmosphereModelRadius(double radius);
   void SetAtmosphereExposure(double exposure);
+  void SetAtmosphereScatteringModel(int model);
   ///@}
 
   /// Where the sun is for SetSun.

@@ -191,6 +191,23 @@ def check_sky_shell(image_dir):
     expect(bool(lit) and on[2] > 20.0 and on[2] > on[0] and off.max() < 2.0,
            "SkyShell: blue glow above the day limb (blue > red), black without it")
     display.SkyShell = 1
+    # The precomputed model (AtmosphereScattering 1): the limb's glow of all
+    # orders, another image; back to single scattering, the first again.
+    single = os.path.join(image_dir, "sky-on.png")
+    tables = os.path.join(image_dir, "sky-precomputed.png")
+    again = os.path.join(image_dir, "sky-single-again.png")
+    display.AtmosphereScattering = 1
+    simple.SaveScreenshot(tables, view, ImageResolution=[300, 300])
+    display.AtmosphereScattering = 0
+    simple.SaveScreenshot(again, view, ImageResolution=[300, 300])
+    glow = central_rows(tables)[limb + 2:limb + 8].mean(axis=0)
+    changed = abs(read_rgb(tables) - read_rgb(single)).mean()
+    back = abs(read_rgb(again) - read_rgb(single)).max()
+    print("AtmosphereScattering precomputed: glow %.1f %.1f %.1f, mean change %.2f levels; back to "
+          "single: largest difference %d" % (tuple(glow) + (changed, back)))
+    expect(glow[2] > 20.0 and glow[2] > glow[0] and changed > 0.5 and back == 0,
+           "AtmosphereScattering: the precomputed model's blue glow, another image; single again "
+           "gives the first image")
     return camera, tangent, outward
 
 
