@@ -22,6 +22,30 @@ vtkPlanetAtmosphere::vtkPlanetAtmosphere()
 }
 
 //------------------------------------------------------------------------------
+void vtkPlanetAtmosphere::SetOzoneAbsorption(double red, double green, double blue)
+{
+  const double asked[3] = { red, green, blue };
+  double kept[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    // A negative absorption would make light out of nothing: 0 instead, said once per call.
+    kept[i] = std::isfinite(asked[i]) && asked[i] > 0.0 ? std::min(asked[i], 1.0) : 0.0;
+  }
+  if (kept[0] != red || kept[1] != green || kept[2] != blue)
+  {
+    vtkWarningMacro("SetOzoneAbsorption(" << red << ", " << green << ", " << blue
+                                          << "): each value must lie in [0, 1] per metre; using ("
+                                          << kept[0] << ", " << kept[1] << ", " << kept[2] << ").");
+  }
+  if (std::equal(kept, kept + 3, this->OzoneAbsorption))
+  {
+    return;
+  }
+  std::copy(kept, kept + 3, this->OzoneAbsorption);
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
 void vtkPlanetAtmosphere::SetEarthPreset()
 {
   // Bruneton's demo (atmosphere/demo/demo.cc); the top where the glow has faded.

@@ -149,7 +149,11 @@ public:
    * units at 680, 550 and 440 nm: (0.650, 1.881, 0.085)e-6 per m; 0 in the
    * Mars preset. Only the PRECOMPUTED model has ozone.
    */
-  vtkSetVector3Macro(OzoneAbsorption, double);
+  void SetOzoneAbsorption(double red, double green, double blue);
+  void SetOzoneAbsorption(const double rgb[3])
+  {
+    this->SetOzoneAbsorption(rgb[0], rgb[1], rgb[2]);
+  }
   vtkGetVector3Macro(OzoneAbsorption, double);
   ///@}
 

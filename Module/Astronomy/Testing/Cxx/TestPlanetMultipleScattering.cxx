@@ -9,12 +9,14 @@
 // - ozone takes most from the green: the zenith's transmittance from the
 //   ground loses more in green than in red and blue of the ozone's share;
 // - the tables' pixel of a day-side ground point is within 4 % of the
-//   reference (the accuracy AtmosphereBenchmark tabulates for many rays).
+//   reference (the accuracy AtmosphereBenchmark tabulates for many rays);
+// - a negative or NaN ozone absorption is refused with a warning naming it.
 #include "PlanetMultipleScattering.h"
 #include "PlanetScatteringTables.h"
 
 #include "vtkNew.h"
 #include "vtkPlanetAtmosphere.h"
+#include "vtkTestErrorObserver.h"
 
 #include <cmath>
 #include <iostream>
@@ -180,6 +182,18 @@ int TestPlanetMultipleScattering(int, char*[])
     Expect(Worst(t, s.Radiance) < 0.04,
            "the tables' nadir pixel (sun at 45 degrees) within 4 % of the reference: " +
              std::to_string(Worst(t, s.Radiance)));
+  }
+  // Bad ozone: a warning naming the values, and 0 kept.
+  {
+    vtkNew<vtkPlanetAtmosphere> air;
+    vtkNew<vtkTest::ErrorObserver> warnings;
+    air->AddObserver(vtkCommand::WarningEvent, warnings);
+    air->SetOzoneAbsorption(-1e-6, std::nan(""), 2e-6);
+    const double* kept = air->GetOzoneAbsorption();
+    Expect(warnings->GetWarning() &&
+             warnings->GetWarningMessage().find("SetOzoneAbsorption(-1e-06") != std::string::npos &&
+             kept[0] == 0.0 && kept[1] == 0.0 && kept[2] == 2e-6,
+           "bad ozone refused: " + warnings->GetWarningMessage());
   }
   return failures == 0 ? 0 : 1;
 }

@@ -2,7 +2,8 @@
 // - its pixels follow the tables' march on the CPU (MarchWithTables, the
 //   shader's mirror): the disc at phase 60 degrees and the day-side limb,
 //   within 3 display levels at 99 % of the samples;
-// - the twilight arc keeps its blue: bluer than single scattering's;
+// - the day-side limb's glow is blue, and the twilight arc keeps its blue:
+//   bluer than single scattering's;
 // - a white cloud deck seen through the day-side limb's air stays near white;
 // - the night side's limb, far beyond the twilight arc, stays dark;
 // - switching the model back to SINGLE_SCATTERING gives the first image
@@ -89,6 +90,34 @@ int TestPlanetAtmosphereTables(int, char*[])
           worst = std::max(worst, error);
         }
       }
+    }
+    if (v == 1)
+    {
+      // The sky beside the day-side limb (rays that miss the ground): blue above red.
+      double glow[3] = { 0, 0, 0 };
+      int sky = 0;
+      for (int y = 0; y < 300; y += 2)
+      {
+        for (int x = 0; x < 300; x += 2)
+        {
+          double o[3], d[3];
+          s.PixelRay(x, y, o, d);
+          const double b = vtkMath::Dot(o, d), c = vtkMath::Dot(o, o) - 1.0;
+          const unsigned char* p = planet_test::Pixel(image, x, y);
+          if ((b * b - c < 0.0 || b > 0.0) && p[2] > 8)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              glow[k] += p[k];
+            }
+            ++sky;
+          }
+        }
+      }
+      Expect(sky > 100 && glow[2] > glow[0],
+        "day-side limb: the sky's summed levels " + std::to_string(glow[0]) + ", " +
+          std::to_string(glow[1]) + ", " + std::to_string(glow[2]) + " over " +
+          std::to_string(sky) + " pixels (blue above red)");
     }
     Expect(tested > 200 && within >= 0.99 * tested,
       std::string(views[v].Name) + ": GPU within 3 levels of the tables' march on the CPU at " +
