@@ -1,14 +1,21 @@
 //@section FSDec
-// Atmosphere, precomputed model (vtkPlanetAtmosphere::PRECOMPUTED): the march
-// along the view ray reads tables made on the CPU (PlanetScatteringTables.h,
-// whose MarchWithTables() is this code's mirror): the transmittance to the
-// top (Bruneton 2017's parameterisation), Hillaire 2020's multiple scattering
-// of all orders, the sky's irradiance on the ground. The ozone layer is in
-// the tables; a segment's transmittance is the ratio of the table's values at
-// its ends.
+// Atmosphere, precomputed model (vtkPlanetAtmosphere::PRECOMPUTED): tables
+// made on the CPU (PlanetScatteringTables.h, whose PixelWithVolume() is this
+// code's mirror): the transmittance to the top (Bruneton 2017's
+// parameterisation), the sky's irradiance on the ground, and the
+// in-scattering volume of all orders (Bruneton's 4D table in a 3D texture,
+// Hillaire 2020's multiple scattering in it), so a view ray's light is one
+// read of the volume instead of a march; rays whose lowest point sees the sun
+// low or set (the twilight arc, a thin ring) march through the 2D tables
+// instead. Ozone is in the tables.
 uniform sampler2D planetAtmTransmittanceTable; // rows of r, columns of mu
 uniform sampler2D planetAtmMultipleTable;      // rows of r, columns of mu_s
 uniform sampler2D planetAtmIrradianceTable;    // rows of r, columns of mu_s
+uniform sampler3D planetAtmInScatteringVolume; // Rayleigh (with its phase) and all higher orders
+uniform sampler3D planetAtmMieVolume;          // Mie's single scattering, without its phase
+uniform vec4 planetAtmVolumeSize;              // texels in nu, mu_s, mu, r
+uniform float planetAtmMuSMin;                 // no light below this sun
+uniform vec2 planetAtmMarchBand;               // the sun's cosines at a ray's lowest point where it marches
 
 // x in [0, 1] onto n texels' centres.
 float planetAtmTexel(float x, float n)
@@ -58,6 +65,100 @@ vec3 planetAtmSkyIrradiance(vec3 p)
   return planetAtmTableOfSun(planetAtmIrradianceTable, r, dot(p, planetAtmSunMC) / r);
 }
 
+// Bruneton 2017's 4D coordinates (u_nu, u_mu_s, u_mu, u_r) of a point at
+// radius r looking at cosine mu from its vertical, the sun at mu_s, nu.
+vec4 planetAtmVolumeUvwz(float r, float mu, float muS, float nu, bool ground)
+{
+  float h = sqrt(planetAtmTop * planetAtmTop - 1.0);
+  float rho = sqrt(max(0.0, r * r - 1.0));
+  float uR = planetAtmTexel(rho / h, planetAtmVolumeSize.w);
+  float rmu = r * mu;
+  float disc = rmu * rmu - r * r + 1.0;
+  float uMu;
+  float halfMu = 0.5 * planetAtmVolumeSize.z;
+  if (ground)
+  {
+    float d = -rmu - sqrt(max(0.0, disc));
+    float dMin = r - 1.0;
+    float dMax = rho;
+    uMu = 0.5 - 0.5 * planetAtmTexel(dMax == dMin ? 0.0 : (d - dMin) / (dMax - dMin), halfMu);
+  }
+  else
+  {
+    float d = -rmu + sqrt(max(0.0, disc + h * h));
+    float dMin = planetAtmTop - r;
+    float dMax = rho + h;
+    uMu = 0.5 + 0.5 * planetAtmTexel((d - dMin) / (dMax - dMin), halfMu);
+  }
+  float dMin = planetAtmTop - 1.0;
+  float dMax = h;
+  float top2 = planetAtmTop * planetAtmTop;
+  float a = (-muS + sqrt(max(0.0, muS * muS - 1.0 + top2)) - dMin) / (dMax - dMin);
+  float big = (-planetAtmMuSMin + sqrt(max(0.0, planetAtmMuSMin * planetAtmMuSMin - 1.0 + top2)) -
+    dMin) / (dMax - dMin);
+  float uMuS = planetAtmTexel(max(1.0 - a / big, 0.0) / (1.0 + a), planetAtmVolumeSize.y);
+  return vec4(0.5 * (nu + 1.0), uMuS, uMu, uR);
+}
+
+// The 4D read: two trilinear reads a nu step apart, blended.
+vec3 planetAtmVolumeRead(sampler3D volume, vec4 uvwz)
+{
+  float x = uvwz.x * (planetAtmVolumeSize.x - 1.0);
+  float x0 = min(planetAtmVolumeSize.x - 2.0, floor(x));
+  float blend = x - x0;
+  vec3 a = texture(volume, vec3((x0 + uvwz.y) / planetAtmVolumeSize.x, uvwz.z, uvwz.w)).rgb;
+  vec3 b = texture(volume, vec3((x0 + 1.0 + uvwz.y) / planetAtmVolumeSize.x, uvwz.z, uvwz.w)).rgb;
+  return mix(a, b, blend);
+}
+
+// In-scattered light of all orders and transmittance along o + t d (unit d)
+// to the ground or the top of the air, from one read of the volume.
+vec3 planetAtmScatterFromVolume(vec3 o, vec3 d, out vec3 transmittance)
+{
+  transmittance = vec3(1.0);
+  float r = length(o);
+  float rmu = dot(o, d);
+  float disc = rmu * rmu - r * r + planetAtmTop * planetAtmTop;
+  if (disc < 0.0)
+  {
+    return vec3(0.0); // the ray misses the air
+  }
+  float toTop = -rmu - sqrt(disc);
+  vec3 x = o;
+  if (toTop > 0.0)
+  {
+    // From space: start where the ray enters the air.
+    x = o + toTop * d;
+    r = planetAtmTop;
+    rmu += toTop;
+  }
+  else if (r > planetAtmTop)
+  {
+    return vec3(0.0); // leaving the air
+  }
+  float mu = rmu / r;
+  float muS = dot(x, planetAtmSunMC) / r;
+  float nu = dot(d, planetAtmSunMC);
+  bool ground = mu < 0.0 && r * r * (mu * mu - 1.0) + 1.0 >= 0.0;
+  vec4 uvwz = planetAtmVolumeUvwz(r, mu, muS, nu, ground);
+  vec3 rayleigh = planetAtmVolumeRead(planetAtmInScatteringVolume, uvwz);
+  vec3 mie = planetAtmVolumeRead(planetAtmMieVolume, uvwz);
+  // Bruneton's guard: Mie's peak fades out as the sun sets at the ray's start.
+  mie *= smoothstep(0.0, 0.01, muS);
+  vec3 topX = planetAtmTableTransmittance(r, ground ? -mu : mu);
+  if (ground)
+  {
+    vec3 g = x + (-rmu - sqrt(max(0.0, rmu * rmu - r * r + 1.0))) * d;
+    float rg = length(g);
+    transmittance = min(planetAtmTableTransmittance(rg, -dot(g, d) / rg) / max(topX, vec3(1e-30)),
+                        vec3(1.0));
+  }
+  else
+  {
+    transmittance = topX;
+  }
+  return 3.14159265 * (rayleigh + mie * planetAtmPhases(nu).y);
+}
 // The transmittance from p along d to the top of the air, or, on a ray that
 // meets the ground, from the top down the reversed ray to p: a segment's
 // transmittance is the ratio of its ends' values (the table holds rays to
@@ -68,9 +169,10 @@ vec3 planetAtmToTop(vec3 p, vec3 d, bool ground)
   return planetAtmTableTransmittance(r, (ground ? -1.0 : 1.0) * dot(p, d) / r);
 }
 
-// In-scattered light of all orders and transmittance along o + t d (unit
-// d), t in [0, tMax], ended by the ground; segments as the single model's.
-vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
+// The march through the 2D tables (the single model's segments, the sun's
+// transmittance and Psi read at each boundary): for the twilight arc, where
+// the volume's interpolation across the planet's shadow lets light through.
+vec3 planetAtmScatterMarched(vec3 o, vec3 d, float tMax, out vec3 transmittance)
 {
   transmittance = vec3(1.0);
   float t0, t1;
@@ -131,6 +233,26 @@ vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
     psiA = psiB;
   }
   return 3.14159265 * inscattered;
+}
+// In-scattered light of all orders and transmittance along o + t d (unit d)
+// to the ground or the top of the air (every caller's ray ends there: tMax
+// only bounds the march): one read of the volume, or the march where the sun
+// at the ray's lowest point is about to set or has just set (deeper, the air
+// is dark and the volume's read is too).
+vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
+{
+  float t0, t1;
+  bool ground;
+  if (!planetAtmInterval(o, d, tMax, t0, t1, ground))
+  {
+    transmittance = vec3(1.0);
+    return vec3(0.0);
+  }
+  vec3 lowest = o + clamp(-dot(o, d), t0, t1) * d;
+  float muS = dot(lowest, planetAtmSunMC) / length(lowest);
+  return muS > planetAtmMarchBand.x && muS < planetAtmMarchBand.y
+    ? planetAtmScatterMarched(o, d, tMax, transmittance)
+    : planetAtmScatterFromVolume(o, d, transmittance);
 }
 //@section FSSkyLight
   // The sky's light on the ground (the precomputed model), besides the sun's.

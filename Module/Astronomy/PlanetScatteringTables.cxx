@@ -156,6 +156,153 @@ void MultipleTexel(const AtmosphereMedium& m, const ScatteringTables& t, double 
     psi[k] = secondOrder[k] / (1.0 - std::min(0.999, transfer[k]));
   }
 }
+
+double UnitOfTexture(double u, int n)
+{
+  return (u - 0.5 / n) / (1.0 - 1.0 / n);
+}
+
+double DistanceToTopOf(const ScatteringTables& t, double r, double mu)
+{
+  return -r * mu + std::sqrt(std::max(0.0, r * r * (mu * mu - 1.0) + t.Top * t.Top));
+}
+
+/// Bruneton 2017's 4D texture coordinates (u_nu, u_mu_s, u_mu, u_r) of (r, mu, mu_s, nu).
+void VolumeUvwz(const ScatteringTables& t, double r, double mu, double muS, double nu, bool ground,
+                double uvwz[4])
+{
+  const double h = std::sqrt(t.Top * t.Top - 1.0);
+  const double rho = std::sqrt(std::max(0.0, r * r - 1.0));
+  uvwz[3] = TexelCoordinate(rho / h, t.VolumeR);
+  const double rmu = r * mu, disc = rmu * rmu - r * r + 1.0;
+  if (ground)
+  {
+    const double d = -rmu - std::sqrt(std::max(0.0, disc)), dMin = r - 1.0, dMax = rho;
+    uvwz[2] = 0.5 - 0.5 * TexelCoordinate(dMax == dMin ? 0.0 : (d - dMin) / (dMax - dMin), t.VolumeMu / 2);
+  }
+  else
+  {
+    const double d = -rmu + std::sqrt(std::max(0.0, disc + h * h)), dMin = t.Top - r, dMax = rho + h;
+    uvwz[2] = 0.5 + 0.5 * TexelCoordinate((d - dMin) / (dMax - dMin), t.VolumeMu / 2);
+  }
+  const double dMin = t.Top - 1.0, dMax = h;
+  const double a = (DistanceToTopOf(t, 1.0, muS) - dMin) / (dMax - dMin);
+  const double big = (DistanceToTopOf(t, 1.0, t.MuSMin) - dMin) / (dMax - dMin);
+  uvwz[1] = TexelCoordinate(std::max(1.0 - a / big, 0.0) / (1.0 + a), t.VolumeMuS);
+  uvwz[0] = 0.5 * (nu + 1.0);
+}
+
+/// The inverse, for the texel (x, y, z) of the 3D layout.
+void VolumeParameters(const ScatteringTables& t, int x, int y, int z, double& r, double& mu,
+                      double& muS, double& nu, bool& ground)
+{
+  const double uNu = static_cast<double>(x / t.VolumeMuS) / (t.VolumeNu - 1);
+  const double uMuS = (x % t.VolumeMuS + 0.5) / t.VolumeMuS;
+  const double uMu = (y + 0.5) / t.VolumeMu, uR = (z + 0.5) / t.VolumeR;
+  const double h = std::sqrt(t.Top * t.Top - 1.0);
+  const double rho = h * UnitOfTexture(uR, t.VolumeR);
+  r = std::sqrt(rho * rho + 1.0);
+  if (uMu < 0.5)
+  {
+    const double dMin = r - 1.0, dMax = rho;
+    const double d = dMin + (dMax - dMin) * UnitOfTexture(1.0 - 2.0 * uMu, t.VolumeMu / 2);
+    mu = d == 0.0 ? -1.0 : std::min(1.0, std::max(-1.0, -(rho * rho + d * d) / (2.0 * r * d)));
+    ground = true;
+  }
+  else
+  {
+    const double dMin = t.Top - r, dMax = rho + h;
+    const double d = dMin + (dMax - dMin) * UnitOfTexture(2.0 * uMu - 1.0, t.VolumeMu / 2);
+    mu = d == 0.0 ? 1.0 : std::min(1.0, std::max(-1.0, (h * h - rho * rho - d * d) / (2.0 * r * d)));
+    ground = false;
+  }
+  const double xMuS = UnitOfTexture(uMuS, t.VolumeMuS);
+  const double dMin = t.Top - 1.0, dMax = h;
+  const double big = (DistanceToTopOf(t, 1.0, t.MuSMin) - dMin) / (dMax - dMin);
+  const double a = (big - xMuS * big) / (1.0 + xMuS * big);
+  const double d = dMin + std::min(a, big) * (dMax - dMin);
+  muS = d == 0.0 ? 1.0 : std::min(1.0, std::max(-1.0, (h * h - d * d) / (2.0 * d)));
+  nu = std::min(1.0, std::max(-1.0, 2.0 * uNu - 1.0));
+  const double spread = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - muS * muS)));
+  nu = std::min(mu * muS + spread, std::max(mu * muS - spread, nu));
+}
+
+/// Trilinear read of an RGB volume (width x height x depth) at texture coordinates.
+void Trilinear(const std::vector<float>& v, int width, int height, int depth, double u, double w,
+               double z, double out[3])
+{
+  const double fx = std::min(width - 1.0, std::max(0.0, u * width - 0.5));
+  const double fy = std::min(height - 1.0, std::max(0.0, w * height - 0.5));
+  const double fz = std::min(depth - 1.0, std::max(0.0, z * depth - 0.5));
+  const int x0 = std::min(width - 2, static_cast<int>(fx)), y0 = std::min(height - 2, static_cast<int>(fy)),
+            z0 = std::min(depth - 2, static_cast<int>(fz));
+  const double ax = fx - x0, ay = fy - y0, az = fz - z0;
+  for (int k = 0; k < 3; ++k)
+  {
+    double sum = 0.0;
+    for (int c = 0; c < 8; ++c)
+    {
+      const int dx = c & 1, dy = (c >> 1) & 1, dz = (c >> 2) & 1;
+      const double weight = (dx ? ax : 1 - ax) * (dy ? ay : 1 - ay) * (dz ? az : 1 - az);
+      sum += weight * v[3 * ((static_cast<std::size_t>(z0 + dz) * height + y0 + dy) * width + x0 + dx) + k];
+    }
+    out[k] = sum;
+  }
+}
+
+/// The 4D read: two trilinear reads a nu step apart, blended (Bruneton's GetScattering).
+void VolumeRead(const ScatteringTables& t, const std::vector<float>& volume, const double uvwz[4],
+                double out[3])
+{
+  const double x = uvwz[0] * (t.VolumeNu - 1), x0 = std::min(t.VolumeNu - 2.0, std::floor(x));
+  const double blend = x - x0, width = t.VolumeNu * t.VolumeMuS;
+  double a[3], b[3];
+  Trilinear(volume, static_cast<int>(width), t.VolumeMu, t.VolumeR, (x0 + uvwz[1]) / t.VolumeNu,
+            uvwz[2], uvwz[3], a);
+  Trilinear(volume, static_cast<int>(width), t.VolumeMu, t.VolumeR, (x0 + 1.0 + uvwz[1]) / t.VolumeNu,
+            uvwz[2], uvwz[3], b);
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = (1.0 - blend) * a[k] + blend * b[k];
+  }
+}
+
+/// One texel of the volume: the light scattered towards (0, 0, r) along its ray.
+void VolumeTexel(const AtmosphereMedium& m, const ScatteringTables& t, double r, double mu,
+                 double muS, double nu, bool ground, double rayleigh[3], double mie[3])
+{
+  const double sinMu = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+  const double x[3] = { 0, 0, r }, d[3] = { sinMu, 0, mu };
+  const double sx = sinMu > 1e-9 ? (nu - mu * muS) / sinMu : 0.0;
+  const double sun[3] = { sx, std::sqrt(std::max(0.0, 1.0 - sx * sx - muS * muS)), muS };
+  const double end = ground ? -r * mu - std::sqrt(std::max(0.0, r * r * (mu * mu - 1.0) + 1.0))
+                            : DistanceToTopOf(t, r, mu);
+  const double phaseR = RayleighPhase(nu);
+  double topX[3];
+  TableTransmittance(t, r, ground ? -mu : mu, topX);
+  std::fill(rayleigh, rayleigh + 3, 0.0);
+  std::fill(mie, mie + 3, 0.0);
+  const Warp warp(0.0, end, std::min(end, std::max(0.0, -r * mu)), t.VolumeSteps);
+  for (int i = 0; i < t.VolumeSteps; ++i)
+  {
+    const double a = warp.T(i), b = warp.T(i + 1), tm = 0.5 * (a + b), dt = b - a;
+    const double q[3] = { x[0] + tm * d[0], x[1] + tm * d[1], x[2] + tm * d[2] };
+    const double rq = std::sqrt(Dot(q, q)), muQ = Dot(q, d) / rq, muSQ = Dot(q, sun) / rq;
+    const AtmosphereDensities rho = DensitiesAt(m, rq - 1.0);
+    double topQ[3], sunT[3], psi[3];
+    TableTransmittance(t, rq, ground ? -muQ : muQ, topQ);
+    TableSunTransmittance(t, rq, muSQ, sunT);
+    TableMultiple(t, rq, muSQ, psi);
+    for (int k = 0; k < 3; ++k)
+    {
+      const double seen = std::min(1.0, ground ? topQ[k] / std::max(1e-30, topX[k])
+                                               : topX[k] / std::max(1e-30, topQ[k]));
+      const double sR = m.RayleighScattering[k] * rho.Rayleigh, sM = m.MieScattering * rho.Mie;
+      rayleigh[k] += seen * (sR * phaseR * sunT[k] + (sR + sM) * psi[k]) * dt;
+      mie[k] += seen * sM * sunT[k] * dt;
+    }
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -264,6 +411,32 @@ void BuildScatteringTables(const AtmosphereMedium& m, double albedo, ScatteringT
       }
     }
   });
+  if (!t.BuildVolume)
+  {
+    t.InScattering.clear();
+    t.MieScattering.clear();
+    return;
+  }
+  const int width = t.VolumeNu * t.VolumeMuS;
+  const std::size_t texels = static_cast<std::size_t>(width) * t.VolumeMu * t.VolumeR;
+  t.InScattering.assign(3 * texels, 0.0f);
+  t.MieScattering.assign(3 * texels, 0.0f);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(t.VolumeR) * t.VolumeMu, [&](vtkIdType a, vtkIdType b) {
+    for (vtkIdType row = a; row < b; ++row)
+    {
+      const int z = static_cast<int>(row / t.VolumeMu), y = static_cast<int>(row % t.VolumeMu);
+      for (int x = 0; x < width; ++x)
+      {
+        double r, mu, muS, nu, rayleigh[3], mie[3];
+        bool ground;
+        VolumeParameters(t, x, y, z, r, mu, muS, nu, ground);
+        VolumeTexel(m, t, r, mu, muS, nu, ground, rayleigh, mie);
+        const std::size_t texel = static_cast<std::size_t>(row) * width + x;
+        Store(t.InScattering, texel, rayleigh);
+        Store(t.MieScattering, texel, mie);
+      }
+    }
+  });
 }
 
 //------------------------------------------------------------------------------
@@ -289,6 +462,104 @@ void SegmentTransmittance(const ScatteringTables& t, const double a[3], const do
   for (int k = 0; k < 3; ++k)
   {
     out[k] = std::min(1.0, ta[k] / std::max(1e-30, tb[k]));
+  }
+}
+
+//------------------------------------------------------------------------------
+void VolumeInScattering(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
+                        const double d[3], const double sun[3], double radiance[3],
+                        double transmittance[3])
+{
+  std::fill(radiance, radiance + 3, 0.0);
+  std::fill(transmittance, transmittance + 3, 1.0);
+  double r = std::sqrt(Dot(o, o)), rmu = Dot(o, d);
+  const double disc = rmu * rmu - r * r + t.Top * t.Top;
+  if (disc < 0.0)
+  {
+    return; // the ray misses the air
+  }
+  const double toTop = -rmu - std::sqrt(disc);
+  double x[3] = { o[0], o[1], o[2] };
+  if (toTop > 0.0)
+  {
+    // From space: start where the ray enters the air.
+    for (int k = 0; k < 3; ++k)
+    {
+      x[k] += toTop * d[k];
+    }
+    r = t.Top;
+    rmu += toTop;
+  }
+  else if (r > t.Top)
+  {
+    return; // leaving the air
+  }
+  const double mu = rmu / r, muS = Dot(x, sun) / r, nu = Dot(d, sun);
+  const bool ground = mu < 0.0 && r * r * (mu * mu - 1.0) + 1.0 >= 0.0;
+  double uvwz[4], rayleigh[3], mie[3];
+  VolumeUvwz(t, r, mu, muS, nu, ground, uvwz);
+  VolumeRead(t, t.InScattering, uvwz, rayleigh);
+  VolumeRead(t, t.MieScattering, uvwz, mie);
+  // Bruneton's guard: Mie's peak fades out as the sun sets at the ray's start.
+  const double fade = std::min(1.0, std::max(0.0, muS / 0.01));
+  const double mieFade = fade * fade * (3.0 - 2.0 * fade);
+  const double phaseM = MiePhase(nu, m.MieAsymmetry);
+  double topX[3];
+  TableTransmittance(t, r, ground ? -mu : mu, topX);
+  double topG[3] = { 1, 1, 1 };
+  if (ground)
+  {
+    const double dg = -rmu - std::sqrt(std::max(0.0, rmu * rmu - r * r + 1.0));
+    const double g[3] = { x[0] + dg * d[0], x[1] + dg * d[1], x[2] + dg * d[2] };
+    const double rg = std::sqrt(Dot(g, g));
+    TableTransmittance(t, rg, -Dot(g, d) / rg, topG);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    radiance[k] = Pi * (rayleigh[k] + mie[k] * phaseM * mieFade);
+    transmittance[k] = ground ? std::min(1.0, topG[k] / std::max(1e-30, topX[k])) : topX[k];
+  }
+}
+
+void PixelWithVolume(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
+                     const double d[3], const double sun[3], double radiance[3])
+{
+  double tv[3];
+  VolumeInScattering(m, t, o, d, sun, radiance, tv);
+  double near, far;
+  if (SphereRoots(o, d, 1.0, near, far) && near > 0.0)
+  {
+    const double g[3] = { o[0] + near * d[0], o[1] + near * d[1], o[2] + near * d[2] };
+    const double rg = std::sqrt(Dot(g, g)), mu0 = Dot(g, sun) / rg;
+    double sunT[3], sky[3];
+    TableSunTransmittance(t, rg, mu0, sunT);
+    TableIrradiance(t, rg, mu0, sky);
+    for (int k = 0; k < 3; ++k)
+    {
+      radiance[k] += tv[k] * t.Albedo * (std::max(0.0, mu0) * sunT[k] + sky[k]);
+    }
+  }
+}
+
+void PixelWithTables(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
+                     const double d[3], const double sun[3], int segments, double radiance[3])
+{
+  double t0, t1;
+  if (!AtmosphereInterval(m, o, d, 1e30, t0, t1))
+  {
+    PixelWithVolume(m, t, o, d, sun, radiance);
+    return;
+  }
+  const double tc = std::min(t1, std::max(t0, -Dot(o, d)));
+  const double low[3] = { o[0] + tc * d[0], o[1] + tc * d[1], o[2] + tc * d[2] };
+  const double muS = Dot(low, sun) / std::sqrt(Dot(low, low));
+  if (muS > t.MarchBand[0] && muS < t.MarchBand[1])
+  {
+    MarchWithTables(m, t, o, d, sun, segments, radiance);
+  }
+  else
+  {
+    PixelWithVolume(m, t, o, d, sun, radiance);
   }
 }
 

@@ -36,6 +36,35 @@ struct ScatteringTables
   int MultipleSteps = 20;      ///< steps along each of them
   /// RGB texels, rows of r (from the ground up), columns of mu or mu_s.
   std::vector<float> Transmittance, Multiple, Irradiance;
+  /**
+   * The in-scattering volume (Bruneton 2008/2017): for a point (r, mu) and a
+   * sun (mu_s, nu), the light scattered towards the point along its ray to
+   * the air's boundary (the top, or the ground). Rayleigh's single scattering
+   * with its phase and all higher orders (sigma_s Psi) in InScattering, Mie's
+   * single scattering without its phase in MieScattering (its forward peak
+   * is too sharp for VolumeNu samples), both RGB, as a 3D texture of
+   * VolumeNu x VolumeMuS columns, VolumeMu rows and VolumeR slices; empty
+   * unless BuildVolume. A pixel whose ray ends on the ground or the top
+   * (every pixel of the planet and of its sky) then needs one read of each
+   * instead of a march. The sizes are a quarter of Bruneton's defaults in r
+   * and mu_s and half in mu: as exact against the reference of all orders
+   * (AtmosphereBenchmark) and built in a fifth of the time.
+   */
+  bool BuildVolume = true;
+  int VolumeR = 16, VolumeMu = 64, VolumeMuS = 16, VolumeNu = 8;
+  int VolumeSteps = 16;   ///< steps along each texel's ray
+  double MuSMin = -0.5;   ///< no light below this sun (120 degrees from the zenith, as Bruneton's)
+  /**
+   * The sun's cosines at a ray's lowest point (its closest approach to the
+   * centre in the air, or its ground point) between which a pixel marches
+   * through the 2D tables instead of reading the volume: around the
+   * terminator the volume's interpolation across mu_s blurs the planet's
+   * shadow on the air and lets light into the twilight arc
+   * (AtmosphereBenchmark's twilight row); there the march is exact to its
+   * segments, and the band is a thin ring of the image.
+   */
+  double MarchBand[2] = { -0.35, 0.1 };
+  std::vector<float> InScattering, MieScattering;
   double Top = 1.0; ///< the air's top radius they were made for
   double Albedo = 0.0;
 };
@@ -59,6 +88,26 @@ void TableIrradiance(const ScatteringTables& t, double r, double muS, double out
 /// The transmittance from p (radius r) to the sun at cosine muS from the
 /// vertical: the table's, 0 where the planet is in the way.
 void TableSunTransmittance(const ScatteringTables& t, double r, double muS, double out[3]);
+
+/**
+ * The light scattered towards o along d by the air between o and the point
+ * at distance tEnd (the ground or the top: tEnd < 0), from the volume's two
+ * reads (S(x) - T S(p)); display radiance, without the ground's own light.
+ */
+void VolumeInScattering(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
+                        const double d[3], const double sun[3], double radiance[3],
+                        double transmittance[3]);
+
+/// What pixel (o, d) shows with the volume (the ground as MarchWithTables').
+void PixelWithVolume(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
+                     const double d[3], const double sun[3], double radiance[3]);
+
+/**
+ * What pixel (o, d) shows in the shader (the PRECOMPUTED model's mirror): the
+ * volume, or in the MarchBand the march with `segments` segments.
+ */
+void PixelWithTables(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
+                     const double d[3], const double sun[3], int segments, double radiance[3]);
 
 /**
  * The transmittance between points a and b of a ray along d, from the table

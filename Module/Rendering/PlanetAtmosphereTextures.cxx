@@ -11,8 +11,9 @@ namespace planetshading
 {
 namespace
 {
-const char* const Samplers[3] = { "planetAtmTransmittanceTable", "planetAtmMultipleTable",
-                                  "planetAtmIrradianceTable" };
+const char* const Samplers[5] = { "planetAtmTransmittanceTable", "planetAtmIrradianceTable",
+                                  "planetAtmInScatteringVolume", "planetAtmMieVolume",
+                                  "planetAtmMultipleTable" };
 }
 
 AtmosphereTextures::AtmosphereTextures() = default;
@@ -32,14 +33,19 @@ void AtmosphereTextures::Activate(vtkPlanetAtmosphere* atmosphere, vtkOpenGLRend
   auto tables = SharedScatteringTables(MediumOf(atmosphere), atmosphere->GetGroundAlbedo());
   if (tables != this->Uploaded || !this->Textures[0] || this->Textures[0]->GetContext() != window)
   {
+    const int width = tables->VolumeNu * tables->VolumeMuS;
     const struct
     {
-      int Width, Height;
+      int Width, Height, Depth; // depth 0: a 2D texture
       const std::vector<float>& Data;
-    } images[3] = { { tables->TransmittanceMu, tables->TransmittanceR, tables->Transmittance },
-                    { tables->MultipleMuS, tables->MultipleR, tables->Multiple },
-                    { tables->IrradianceMuS, tables->IrradianceR, tables->Irradiance } };
-    for (int i = 0; i < 3; ++i)
+    } images[5] = {
+      { tables->TransmittanceMu, tables->TransmittanceR, 0, tables->Transmittance },
+      { tables->IrradianceMuS, tables->IrradianceR, 0, tables->Irradiance },
+      { width, tables->VolumeMu, tables->VolumeR, tables->InScattering },
+      { width, tables->VolumeMu, tables->VolumeR, tables->MieScattering },
+      { tables->MultipleMuS, tables->MultipleR, 0, tables->Multiple },
+    };
+    for (int i = 0; i < 5; ++i)
     {
       auto& t = this->Textures[i];
       if (!t)
@@ -49,10 +55,18 @@ void AtmosphereTextures::Activate(vtkPlanetAtmosphere* atmosphere, vtkOpenGLRend
       t->SetContext(window);
       t->SetWrapS(vtkTextureObject::ClampToEdge);
       t->SetWrapT(vtkTextureObject::ClampToEdge);
+      t->SetWrapR(vtkTextureObject::ClampToEdge);
       t->SetMinificationFilter(vtkTextureObject::Linear);
       t->SetMagnificationFilter(vtkTextureObject::Linear);
-      t->Create2DFromRaw(images[i].Width, images[i].Height, 3, VTK_FLOAT,
-                         const_cast<float*>(images[i].Data.data()));
+      float* data = const_cast<float*>(images[i].Data.data());
+      if (images[i].Depth > 0)
+      {
+        t->Create3DFromRaw(images[i].Width, images[i].Height, images[i].Depth, 3, VTK_FLOAT, data);
+      }
+      else
+      {
+        t->Create2DFromRaw(images[i].Width, images[i].Height, 3, VTK_FLOAT, data);
+      }
     }
     this->Uploaded = tables;
   }
@@ -69,10 +83,17 @@ void AtmosphereTextures::SetUniforms(vtkShaderProgram* program) const
   {
     return;
   }
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < 5; ++i)
   {
     program->SetUniformi(Samplers[i], this->Textures[i]->GetTextureUnit());
   }
+  const ScatteringTables& t = *this->Uploaded;
+  const float size[4] = { static_cast<float>(t.VolumeNu), static_cast<float>(t.VolumeMuS),
+                          static_cast<float>(t.VolumeMu), static_cast<float>(t.VolumeR) };
+  program->SetUniform4f("planetAtmVolumeSize", size);
+  program->SetUniformf("planetAtmMuSMin", static_cast<float>(t.MuSMin));
+  const float band[2] = { static_cast<float>(t.MarchBand[0]), static_cast<float>(t.MarchBand[1]) };
+  program->SetUniform2f("planetAtmMarchBand", band);
 }
 
 void AtmosphereTextures::Deactivate()

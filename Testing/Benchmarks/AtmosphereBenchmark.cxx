@@ -139,7 +139,7 @@ void PrintErrorByRayKind(const std::vector<int>& segments)
 struct OrdersRay
 {
   double O[3], D[3], Sun[3];
-  int Kind; // 0 day disc, 1 day limb, 2 twilight arc, 3 ground view at sunset
+  int Kind; // 0 day disc, 1 day limb, 2 twilight arc, 3 ground view at sunset, 4 ground at the terminator
 };
 
 /// A ray from 4.4 radii along -y tangent at height h (planet radii), the
@@ -167,10 +167,12 @@ std::vector<OrdersRay> OrdersRays(bool quick)
   std::vector<OrdersRay> rays;
   const int step = quick ? 2 : 1;
   // The disc from 4.4 radii: ground points at several sun heights.
-  for (int i = 0; i < 8; i += step)
+  for (int i = 0; i < 14; i += step)
   {
-    const double b = 0.1 + 0.11 * i, sunZenith = vtkMath::RadiansFromDegrees(10.0 + 10.0 * i);
-    OrdersRay r{ { b, -4.4, 0.0 }, { 0, 1, 0 }, { 0, 0, 0 }, 0 };
+    // Ten sun heights over the day side, then four around the terminator.
+    const double zenith = i < 8 ? 10.0 + 10.0 * i : 84.0 + 2.0 * (i - 8);
+    const double b = 0.1 + 0.06 * i, sunZenith = vtkMath::RadiansFromDegrees(zenith);
+    OrdersRay r{ { b, -4.4, 0.0 }, { 0, 1, 0 }, { 0, 0, 0 }, i < 8 ? 0 : 4 };
     const double g[3] = { b, -std::sqrt(1.0 - b * b), 0.0 };
     // The sun in the plane of the ground point's vertical and z.
     for (int k = 0; k < 3; ++k)
@@ -254,10 +256,11 @@ void PrintErrorAgainstAllOrders(const std::vector<int>& segments, bool quick)
   }
   std::sort(builds.begin(), builds.end());
 
-  const char* kinds[4] = { "day disc", "day limb", "twilight arc", "ground view at sunset" };
+  const char* kinds[5] = { "day disc", "day limb", "twilight arc", "ground view at sunset",
+                           "ground at the terminator" };
   auto row = [&](const char* name, const std::function<void(const OrdersRay&, double[3])>& model)
   {
-    planet_test::RelativeError e[4];
+    planet_test::RelativeError e[5];
     for (std::size_t i = 0; i < rays.size(); ++i)
     {
       double v[3];
@@ -277,7 +280,7 @@ void PrintErrorAgainstAllOrders(const std::vector<int>& segments, bool quick)
     }
     std::printf("\n");
   };
-  planet_test::RelativeError noise[4];
+  planet_test::RelativeError noise[5];
   for (std::size_t i = 0; i < rays.size(); ++i)
   {
     for (int k = 0; k < 3; ++k)
@@ -296,7 +299,7 @@ void PrintErrorAgainstAllOrders(const std::vector<int>& segments, bool quick)
   {
     std::printf(" %s |", k);
   }
-  std::printf("\n|---|---|---|---|---|\n| the reference's standard error |");
+  std::printf("\n|---|---|---|---|---|---|\n| the reference's standard error |");
   for (const auto& kind : noise)
   {
     std::printf(" %.1f %% / %.0f %% |", 100 * kind.Rms(), 100 * kind.Max);
@@ -325,17 +328,24 @@ void PrintErrorAgainstAllOrders(const std::vector<int>& segments, bool quick)
           }
         }
       });
+  row("precomputed, the shader's: the volume, the march near the terminator (12 segments)",
+      [&](const OrdersRay& r, double v[3])
+      { planetshading::PixelWithTables(real, tables, r.O, r.D, r.Sun, todaySegments, v); });
+  row("the volume alone (one read)", [&](const OrdersRay& r, double v[3])
+      { planetshading::PixelWithVolume(real, tables, r.O, r.D, r.Sun, v); });
   for (int n : segments)
   {
-    const std::string name = "tables, " + std::to_string(n) + " segments";
+    const std::string name = "a march through the 2D tables, " + std::to_string(n) + " segments";
     row(name.c_str(), [&](const OrdersRay& r, double v[3])
         { planetshading::MarchWithTables(real, tables, r.O, r.D, r.Sun, n, v); });
   }
   std::printf("\nTables: transmittance %dx%d, multiple scattering %dx%d (%d directions x %d steps), "
-              "irradiance %dx%d; built in %.0f ms (median of 3, vtkSMPTools)\n",
+              "irradiance %dx%d, in-scattering volume %dx%dx%dx%d (nu, mu_s, mu, r; %d steps); "
+              "built in %.0f ms (median of 3, vtkSMPTools)\n",
               tables.TransmittanceMu, tables.TransmittanceR, tables.MultipleMuS, tables.MultipleR,
               tables.MultipleDirections, tables.MultipleSteps, tables.IrradianceMuS,
-              tables.IrradianceR, builds[1]);
+              tables.IrradianceR, tables.VolumeNu, tables.VolumeMuS, tables.VolumeMu,
+              tables.VolumeR, tables.VolumeSteps, builds[1]);
 }
 
 /**
@@ -484,7 +494,7 @@ int main(int argc, char* argv[])
   variants.push_back({ defaultSegments, true, false }); // the parts of the default's cost
   variants.push_back({ defaultSegments, false, true });
   const std::size_t firstPrecomputed = variants.size();
-  const std::vector<int> precomputedSegments = { 8, 12, 16 };
+  const std::vector<int> precomputedSegments = { defaultSegments }; // the volume has no segments
   for (int n : precomputedSegments)
   {
     variants.push_back({ n, true, true, true });
@@ -583,8 +593,9 @@ int main(int argc, char* argv[])
   for (std::size_t k = 0; k < precomputedSegments.size(); ++k)
   {
     const auto& m = median[firstPrecomputed + k];
-    std::printf("| %d, precomputed (tables) | | | | | %.2f | %.2f | %.2f | %.2f |\n",
-                precomputedSegments[k], m[0], m[0] / median[0][0], m[1], m[1] / median[0][1]);
+    std::printf("| precomputed (the volume; the march near the terminator) | | | | | %.2f | %.2f | "
+                "%.2f | %.2f |\n",
+                m[0], m[0] / median[0][0], m[1], m[1] / median[0][1]);
   }
   std::printf("\n8-bit floor (the reference itself rounded to display levels): RMS %.2f %%, max "
               "%.1f %%\n",

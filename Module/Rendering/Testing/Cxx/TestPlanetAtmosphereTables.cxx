@@ -1,7 +1,7 @@
 // The precomputed atmosphere (vtkPlanetAtmosphere::PRECOMPUTED) on the GPU:
-// - its pixels follow the tables' march on the CPU (MarchWithTables, the
-//   shader's mirror): the disc at phase 60 degrees and the day-side limb,
-//   within 3 display levels at 99 % of the samples;
+// - its pixels follow the tables on the CPU (PixelWithTables, the shader's
+//   mirror): the disc at phase 60 degrees and the day-side limb, within 3
+//   display levels at 99 % of the samples;
 // - the day-side limb's glow is blue, and the twilight arc keeps its blue:
 //   bluer than single scattering's;
 // - a white cloud deck seen through the day-side limb's air stays near white;
@@ -62,7 +62,6 @@ int TestPlanetAtmosphereTables(int, char*[])
   s.Atmosphere->SetGroundAlbedo(0.3); // the grey ground's, for the CPU's ground term
   const planetshading::AtmosphereMedium medium = planetshading::MediumOf(s.Atmosphere);
   auto tables = planetshading::SharedScatteringTables(medium, 0.3);
-  const int segments = s.Atmosphere->GetViewSamples();
   for (int v = 0; v < 2; ++v)
   {
     s.Camera(views[v].Camera, views[v].Focal, views[v].ViewAngle);
@@ -76,7 +75,8 @@ int TestPlanetAtmosphereTables(int, char*[])
       {
         double o[3], d[3], radiance[3];
         s.PixelRay(x, y, o, d);
-        planetshading::MarchWithTables(medium, *tables, o, d, s.SunDirection, segments, radiance);
+        planetshading::PixelWithTables(medium, *tables, o, d, s.SunDirection,
+                                       s.Atmosphere->GetViewSamples(), radiance);
         for (int k = 0; k < 3; ++k)
         {
           const double want = planet_test::DisplayLevel(s.Atmosphere->GetExposure() * radiance[k]);
@@ -120,7 +120,7 @@ int TestPlanetAtmosphereTables(int, char*[])
           std::to_string(sky) + " pixels (blue above red)");
     }
     Expect(tested > 200 && within >= 0.99 * tested,
-      std::string(views[v].Name) + ": GPU within 3 levels of the tables' march on the CPU at " +
+      std::string(views[v].Name) + ": GPU within 3 levels of the tables' pixel on the CPU at " +
         std::to_string(within) + " of " + std::to_string(tested) + " samples (worst " +
         std::to_string(worst) + ")");
   }
