@@ -5,17 +5,13 @@
 // parameterisation), the sky's irradiance on the ground, and the
 // in-scattering volume of all orders (Bruneton's 4D table in a 3D texture,
 // Hillaire 2020's multiple scattering in it), so a view ray's light is one
-// read of the volume instead of a march; rays whose lowest point sees the sun
-// low or set (the twilight arc, a thin ring) march through the 2D tables
-// instead. Ozone is in the tables.
+// read of the volume instead of a march. Ozone is in the tables.
 uniform sampler2D planetAtmTransmittanceTable; // rows of r, columns of mu
-uniform sampler2D planetAtmMultipleTable;      // rows of r, columns of mu_s
 uniform sampler2D planetAtmIrradianceTable;    // rows of r, columns of mu_s
 uniform sampler3D planetAtmInScatteringVolume; // Rayleigh (with its phase) and all higher orders
 uniform sampler3D planetAtmMieVolume;          // Mie's single scattering, without its phase
 uniform vec4 planetAtmVolumeSize;              // texels in nu, mu_s, mu, r
 uniform float planetAtmMuSMin;                 // no light below this sun
-uniform vec2 planetAtmMarchBand;               // the sun's cosines at a ray's lowest point where it marches
 
 // x in [0, 1] onto n texels' centres.
 float planetAtmTexel(float x, float n)
@@ -112,8 +108,9 @@ vec3 planetAtmVolumeRead(sampler3D volume, vec4 uvwz)
 }
 
 // In-scattered light of all orders and transmittance along o + t d (unit d)
-// to the ground or the top of the air, from one read of the volume.
-vec3 planetAtmScatterFromVolume(vec3 o, vec3 d, out vec3 transmittance)
+// to the ground or the top of the air (tMax is not used: every caller's ray
+// ends there), from one read of the volume.
+vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
 {
   transmittance = vec3(1.0);
   float r = length(o);
@@ -158,101 +155,6 @@ vec3 planetAtmScatterFromVolume(vec3 o, vec3 d, out vec3 transmittance)
     transmittance = topX;
   }
   return 3.14159265 * (rayleigh + mie * planetAtmPhases(nu).y);
-}
-// The transmittance from p along d to the top of the air, or, on a ray that
-// meets the ground, from the top down the reversed ray to p: a segment's
-// transmittance is the ratio of its ends' values (the table holds rays to
-// the top only).
-vec3 planetAtmToTop(vec3 p, vec3 d, bool ground)
-{
-  float r = length(p);
-  return planetAtmTableTransmittance(r, (ground ? -1.0 : 1.0) * dot(p, d) / r);
-}
-
-// The march through the 2D tables (the single model's segments, the sun's
-// transmittance and Psi read at each boundary): for the twilight arc, where
-// the volume's interpolation across the planet's shadow lets light through.
-vec3 planetAtmScatterMarched(vec3 o, vec3 d, float tMax, out vec3 transmittance)
-{
-  transmittance = vec3(1.0);
-  float t0, t1;
-  bool ground;
-  if (!planetAtmInterval(o, d, tMax, t0, t1, ground))
-  {
-    return vec3(0.0);
-  }
-  float tc = clamp(-dot(o, d), t0, t1);
-  float w0 = -sqrt(tc - t0);
-  float dw = (sqrt(t1 - tc) - w0) / float(planetAtmSamples);
-  vec2 phases = planetAtmPhases(dot(d, planetAtmSunMC));
-  float phaseR = phases.x;
-  float phaseM = phases.y;
-  vec3 inscattered = vec3(0.0);
-  // Boundary values: position, height, densities, sun light, multiple scattering.
-  float tA = t0;
-  vec3 pA = o + tA * d;
-  float rA = length(pA);
-  float hA = rA - 1.0;
-  float rhoRA = exp(-hA / planetAtmRayleighHeight);
-  float rhoMA = exp(-hA / planetAtmMieHeight);
-  float muSA = dot(pA, planetAtmSunMC) / rA;
-  vec3 sunA = planetAtmTableSun(rA, muSA);
-  vec3 psiA = planetAtmTableOfSun(planetAtmMultipleTable, rA, muSA);
-  vec3 topA = planetAtmToTop(pA, d, ground);
-  for (int i = 1; i <= planetAtmSamples; ++i)
-  {
-    float w = w0 + float(i) * dw;
-    float tB = i == planetAtmSamples ? t1 : tc + w * abs(w);
-    vec3 pB = o + tB * d;
-    float rB = length(pB);
-    float hB = rB - 1.0;
-    float rhoRB = exp(-hB / planetAtmRayleighHeight);
-    float rhoMB = exp(-hB / planetAtmMieHeight);
-    float muSB = dot(pB, planetAtmSunMC) / rB;
-    vec3 sunB = planetAtmTableSun(rB, muSB);
-    vec3 psiB = planetAtmTableOfSun(planetAtmMultipleTable, rB, muSB);
-    vec3 topB = planetAtmToTop(pB, d, ground);
-    float dt = tB - tA;
-    float colR = dt * planetAtmSegmentDensity(rhoRA, rhoRB, hA, hB, planetAtmRayleighHeight);
-    float colM = dt * planetAtmSegmentDensity(rhoMA, rhoMB, hA, hB, planetAtmMieHeight);
-    vec3 segmentT = min(ground ? topB / max(topA, vec3(1e-30)) : topA / max(topB, vec3(1e-30)),
-                        vec3(1.0));
-    vec3 tau = -log(max(segmentT, vec3(1e-30)));
-    vec3 single = (planetAtmRayleigh * (phaseR * colR) + vec3(planetAtmMie * phaseM * colM)) *
-      0.5 * (sunA + sunB);
-    vec3 multiple = (planetAtmRayleigh * colR + vec3(planetAtmMie * colM)) * 0.5 * (psiA + psiB);
-    vec3 seen = mix(vec3(1.0), (1.0 - segmentT) / max(tau, vec3(1e-6)), step(vec3(1e-6), tau));
-    inscattered += transmittance * seen * (single + multiple);
-    transmittance *= segmentT;
-    tA = tB;
-    topA = topB;
-    hA = hB;
-    rhoRA = rhoRB;
-    rhoMA = rhoMB;
-    sunA = sunB;
-    psiA = psiB;
-  }
-  return 3.14159265 * inscattered;
-}
-// In-scattered light of all orders and transmittance along o + t d (unit d)
-// to the ground or the top of the air (every caller's ray ends there: tMax
-// only bounds the march): one read of the volume, or the march where the sun
-// at the ray's lowest point is about to set or has just set (deeper, the air
-// is dark and the volume's read is too).
-vec3 planetAtmScatter(vec3 o, vec3 d, float tMax, out vec3 transmittance)
-{
-  float t0, t1;
-  bool ground;
-  if (!planetAtmInterval(o, d, tMax, t0, t1, ground))
-  {
-    transmittance = vec3(1.0);
-    return vec3(0.0);
-  }
-  vec3 lowest = o + clamp(-dot(o, d), t0, t1) * d;
-  float muS = dot(lowest, planetAtmSunMC) / length(lowest);
-  return muS > planetAtmMarchBand.x && muS < planetAtmMarchBand.y
-    ? planetAtmScatterMarched(o, d, tMax, transmittance)
-    : planetAtmScatterFromVolume(o, d, transmittance);
 }
 //@section FSSkyLight
   // The sky's light on the ground (the precomputed model), besides the sun's.

@@ -541,28 +541,6 @@ void PixelWithVolume(const AtmosphereMedium& m, const ScatteringTables& t, const
   }
 }
 
-void PixelWithTables(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
-                     const double d[3], const double sun[3], int segments, double radiance[3])
-{
-  double t0, t1;
-  if (!AtmosphereInterval(m, o, d, 1e30, t0, t1))
-  {
-    PixelWithVolume(m, t, o, d, sun, radiance);
-    return;
-  }
-  const double tc = std::min(t1, std::max(t0, -Dot(o, d)));
-  const double low[3] = { o[0] + tc * d[0], o[1] + tc * d[1], o[2] + tc * d[2] };
-  const double muS = Dot(low, sun) / std::sqrt(Dot(low, low));
-  if (muS > t.MarchBand[0] && muS < t.MarchBand[1])
-  {
-    MarchWithTables(m, t, o, d, sun, segments, radiance);
-  }
-  else
-  {
-    PixelWithVolume(m, t, o, d, sun, radiance);
-  }
-}
-
 //------------------------------------------------------------------------------
 std::shared_ptr<const ScatteringTables> SharedScatteringTables(const AtmosphereMedium& m,
                                                                double albedo)

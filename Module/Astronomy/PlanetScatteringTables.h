@@ -10,10 +10,14 @@
 //   the higher ones as the geometric series 1 / (1 - f_ms)), the Lambert
 //   ground's reflection included;
 // - Irradiance E(r, mu_s) of a horizontal surface from the sky (not the sun),
-//   from the sky's radiance marched with the two tables above.
-// And the march that reads them (MarchWithTables), the mirror of a shader
-// that would: single scattering with the table's sun transmittance, plus
-// sigma_s Psi, plus the ground lit by the sun and the sky.
+//   from the sky's radiance marched with the two tables above;
+// - the in-scattering volume (Bruneton's 4D table of all orders, below).
+// PixelWithVolume() is the shader's mirror (shaders/planet_atmosphere_tables.glsl):
+// a pixel's light from one read of the volume. MarchWithTables() marches a
+// view ray through the 2D tables instead (single scattering with the table's
+// sun transmittance, plus sigma_s Psi, plus the ground lit by the sun and the
+// sky): it makes the irradiance table, and AtmosphereBenchmark measures it as
+// the alternative to the volume.
 //
 // Units as PlanetAtmosphereModel.h (planet radii; display radiance pi L for
 // a sun of irradiance 1).
@@ -54,16 +58,6 @@ struct ScatteringTables
   int VolumeR = 16, VolumeMu = 64, VolumeMuS = 16, VolumeNu = 8;
   int VolumeSteps = 16;   ///< steps along each texel's ray
   double MuSMin = -0.5;   ///< no light below this sun (120 degrees from the zenith, as Bruneton's)
-  /**
-   * The sun's cosines at a ray's lowest point (its closest approach to the
-   * centre in the air, or its ground point) between which a pixel marches
-   * through the 2D tables instead of reading the volume: around the
-   * terminator the volume's interpolation across mu_s blurs the planet's
-   * shadow on the air and lets light into the twilight arc
-   * (AtmosphereBenchmark's twilight row); there the march is exact to its
-   * segments, and the band is a thin ring of the image.
-   */
-  double MarchBand[2] = { -0.35, 0.1 };
   std::vector<float> InScattering, MieScattering;
   double Top = 1.0; ///< the air's top radius they were made for
   double Albedo = 0.0;
@@ -98,16 +92,10 @@ void VolumeInScattering(const AtmosphereMedium& m, const ScatteringTables& t, co
                         const double d[3], const double sun[3], double radiance[3],
                         double transmittance[3]);
 
-/// What pixel (o, d) shows with the volume (the ground as MarchWithTables').
+/// What pixel (o, d) shows with the volume (the ground as MarchWithTables'): the shader's mirror.
 void PixelWithVolume(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
                      const double d[3], const double sun[3], double radiance[3]);
 
-/**
- * What pixel (o, d) shows in the shader (the PRECOMPUTED model's mirror): the
- * volume, or in the MarchBand the march with `segments` segments.
- */
-void PixelWithTables(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
-                     const double d[3], const double sun[3], int segments, double radiance[3]);
 
 /**
  * The transmittance between points a and b of a ray along d, from the table

@@ -11,9 +11,8 @@ namespace planetshading
 {
 namespace
 {
-const char* const Samplers[5] = { "planetAtmTransmittanceTable", "planetAtmIrradianceTable",
-                                  "planetAtmInScatteringVolume", "planetAtmMieVolume",
-                                  "planetAtmMultipleTable" };
+const char* const Samplers[4] = { "planetAtmTransmittanceTable", "planetAtmIrradianceTable",
+                                  "planetAtmInScatteringVolume", "planetAtmMieVolume" };
 }
 
 AtmosphereTextures::AtmosphereTextures() = default;
@@ -38,14 +37,13 @@ void AtmosphereTextures::Activate(vtkPlanetAtmosphere* atmosphere, vtkOpenGLRend
     {
       int Width, Height, Depth; // depth 0: a 2D texture
       const std::vector<float>& Data;
-    } images[5] = {
+    } images[4] = {
       { tables->TransmittanceMu, tables->TransmittanceR, 0, tables->Transmittance },
       { tables->IrradianceMuS, tables->IrradianceR, 0, tables->Irradiance },
       { width, tables->VolumeMu, tables->VolumeR, tables->InScattering },
       { width, tables->VolumeMu, tables->VolumeR, tables->MieScattering },
-      { tables->MultipleMuS, tables->MultipleR, 0, tables->Multiple },
     };
-    for (int i = 0; i < 5; ++i)
+    for (int i = 0; i < 4; ++i)
     {
       auto& t = this->Textures[i];
       if (!t)
@@ -83,7 +81,7 @@ void AtmosphereTextures::SetUniforms(vtkShaderProgram* program) const
   {
     return;
   }
-  for (int i = 0; i < 5; ++i)
+  for (int i = 0; i < 4; ++i)
   {
     program->SetUniformi(Samplers[i], this->Textures[i]->GetTextureUnit());
   }
@@ -92,8 +90,6 @@ void AtmosphereTextures::SetUniforms(vtkShaderProgram* program) const
                           static_cast<float>(t.VolumeMu), static_cast<float>(t.VolumeR) };
   program->SetUniform4f("planetAtmVolumeSize", size);
   program->SetUniformf("planetAtmMuSMin", static_cast<float>(t.MuSMin));
-  const float band[2] = { static_cast<float>(t.MarchBand[0]), static_cast<float>(t.MarchBand[1]) };
-  program->SetUniform2f("planetAtmMarchBand", band);
 }
 
 void AtmosphereTextures::Deactivate()

@@ -1,7 +1,7 @@
 // The PRECOMPUTED atmosphere's tables on the GPU (a private unit of the
 // module): float textures made from PlanetScatteringTables (the
-// transmittance, the sky's irradiance and the multiple scattering in 2D, the
-// in-scattering volume's two parts in 3D), shared on the CPU
+// transmittance and the sky's irradiance in 2D, the in-scattering volume's
+// two parts in 3D), shared on the CPU
 // by all mappers of the same parameters and uploaded again only when they
 // change. A SINGLE_SCATTERING atmosphere, or none, uploads and binds nothing.
 #ifndef PlanetAtmosphereTextures_h
@@ -40,7 +40,7 @@ public:
 
 private:
   std::shared_ptr<const ScatteringTables> Uploaded;
-  vtkSmartPointer<vtkTextureObject> Textures[5];
+  vtkSmartPointer<vtkTextureObject> Textures[4];
   bool Active = false;
 };
 } // namespace planetshading

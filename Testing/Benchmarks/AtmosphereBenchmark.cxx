@@ -328,10 +328,8 @@ void PrintErrorAgainstAllOrders(const std::vector<int>& segments, bool quick)
           }
         }
       });
-  row("precomputed, the shader's: the volume, the march near the terminator (12 segments)",
+  row("precomputed, the shader's: one read of the in-scattering volume",
       [&](const OrdersRay& r, double v[3])
-      { planetshading::PixelWithTables(real, tables, r.O, r.D, r.Sun, todaySegments, v); });
-  row("the volume alone (one read)", [&](const OrdersRay& r, double v[3])
       { planetshading::PixelWithVolume(real, tables, r.O, r.D, r.Sun, v); });
   for (int n : segments)
   {
@@ -593,7 +591,7 @@ int main(int argc, char* argv[])
   for (std::size_t k = 0; k < precomputedSegments.size(); ++k)
   {
     const auto& m = median[firstPrecomputed + k];
-    std::printf("| precomputed (the volume; the march near the terminator) | | | | | %.2f | %.2f | "
+    std::printf("| precomputed (one read of the in-scattering volume) | | | | | %.2f | %.2f | "
                 "%.2f | %.2f |\n",
                 m[0], m[0] / median[0][0], m[1], m[1] / median[0][1]);
   }

@@ -1,5 +1,5 @@
 // The precomputed atmosphere (vtkPlanetAtmosphere::PRECOMPUTED) on the GPU:
-// - its pixels follow the tables on the CPU (PixelWithTables, the shader's
+// - its pixels follow the tables on the CPU (PixelWithVolume, the shader's
 //   mirror): the disc at phase 60 degrees and the day-side limb, within 3
 //   display levels at 99 % of the samples;
 // - the day-side limb's glow is blue, and the twilight arc keeps its blue:
@@ -75,8 +75,7 @@ int TestPlanetAtmosphereTables(int, char*[])
       {
         double o[3], d[3], radiance[3];
         s.PixelRay(x, y, o, d);
-        planetshading::PixelWithTables(medium, *tables, o, d, s.SunDirection,
-                                       s.Atmosphere->GetViewSamples(), radiance);
+        planetshading::PixelWithVolume(medium, *tables, o, d, s.SunDirection, radiance);
         for (int k = 0; k < 3; ++k)
         {
           const double want = planet_test::DisplayLevel(s.Atmosphere->GetExposure() * radiance[k]);
