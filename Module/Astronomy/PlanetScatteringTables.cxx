@@ -303,6 +303,11 @@ void VolumeTexel(const AtmosphereMedium& m, const ScatteringTables& t, double r,
     }
   }
 }
+
+/// Where the ray meets the ground, the Lambert ground of the tables' albedo
+/// lit by the sun and the sky, seen through the view ray's transmittance tv.
+void AddGround(const ScatteringTables& t, const double o[3], const double d[3],
+               const double sun[3], const double tv[3], double radiance[3]);
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -466,6 +471,29 @@ void SegmentTransmittance(const ScatteringTables& t, const double a[3], const do
 }
 
 //------------------------------------------------------------------------------
+namespace
+{
+void AddGround(const ScatteringTables& t, const double o[3], const double d[3],
+               const double sun[3], const double tv[3], double radiance[3])
+{
+  double near, far;
+  if (!SphereRoots(o, d, 1.0, near, far) || near <= 0.0)
+  {
+    return;
+  }
+  const double g[3] = { o[0] + near * d[0], o[1] + near * d[1], o[2] + near * d[2] };
+  const double rg = std::sqrt(Dot(g, g)), mu0 = Dot(g, sun) / rg;
+  double sunT[3], sky[3];
+  TableSunTransmittance(t, rg, mu0, sunT);
+  TableIrradiance(t, rg, mu0, sky);
+  for (int k = 0; k < 3; ++k)
+  {
+    radiance[k] += tv[k] * t.Albedo * (std::max(0.0, mu0) * sunT[k] + sky[k]);
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 void VolumeInScattering(const AtmosphereMedium& m, const ScatteringTables& t, const double o[3],
                         const double d[3], const double sun[3], double radiance[3],
                         double transmittance[3])
@@ -526,19 +554,7 @@ void PixelWithVolume(const AtmosphereMedium& m, const ScatteringTables& t, const
 {
   double tv[3];
   VolumeInScattering(m, t, o, d, sun, radiance, tv);
-  double near, far;
-  if (SphereRoots(o, d, 1.0, near, far) && near > 0.0)
-  {
-    const double g[3] = { o[0] + near * d[0], o[1] + near * d[1], o[2] + near * d[2] };
-    const double rg = std::sqrt(Dot(g, g)), mu0 = Dot(g, sun) / rg;
-    double sunT[3], sky[3];
-    TableSunTransmittance(t, rg, mu0, sunT);
-    TableIrradiance(t, rg, mu0, sky);
-    for (int k = 0; k < 3; ++k)
-    {
-      radiance[k] += tv[k] * t.Albedo * (std::max(0.0, mu0) * sunT[k] + sky[k]);
-    }
-  }
+  AddGround(t, o, d, sun, tv, radiance);
 }
 
 //------------------------------------------------------------------------------
@@ -630,18 +646,9 @@ void MarchWithTables(const AtmosphereMedium& m, const ScatteringTables& t, const
       prev = next;
     }
   }
-  double near, far;
-  if (SphereRoots(o, d, 1.0, near, far) && near > 0.0 && !t.Irradiance.empty())
+  if (!t.Irradiance.empty())
   {
-    const double g[3] = { o[0] + near * d[0], o[1] + near * d[1], o[2] + near * d[2] };
-    const double rg = std::sqrt(Dot(g, g)), mu0 = Dot(g, sun) / rg;
-    double sunT[3], sky[3];
-    TableSunTransmittance(t, rg, mu0, sunT);
-    TableIrradiance(t, rg, mu0, sky);
-    for (int k = 0; k < 3; ++k)
-    {
-      radiance[k] += tv[k] * t.Albedo * (std::max(0.0, mu0) * sunT[k] + sky[k]);
-    }
+    AddGround(t, o, d, sun, tv, radiance);
   }
   if (transmittance)
   {

@@ -51,8 +51,9 @@ struct ScatteringTables
    * unless BuildVolume. A pixel whose ray ends on the ground or the top
    * (every pixel of the planet and of its sky) then needs one read of each
    * instead of a march. The sizes are a quarter of Bruneton's defaults in r
-   * and mu_s and half in mu: as exact against the reference of all orders
-   * (AtmosphereBenchmark) and built in a fifth of the time.
+   * and mu_s and half in mu, so that all the tables build in under a second;
+   * AtmosphereBenchmark prints their error against the reference of all
+   * orders and the build time.
    */
   bool BuildVolume = true;
   int VolumeR = 16, VolumeMu = 64, VolumeMuS = 16, VolumeNu = 8;

@@ -35,33 +35,34 @@
  *
  * | view segments | GPU relative RMS | algorithm max | frame, 800x600 / 1920x1080, vs no air |
  * |---|---|---|---|
- * | 4 | 5.5 % | 55 % | 1.68 / 1.90 |
- * | 8 | 1.8 % | 14 % | 1.94 / 2.28 |
- * | 12 | 1.0 % | 6.4 % | 2.23 / 2.65 |
- * | 16 | 0.8 % | 3.6 % | 2.49 / 3.02 |
- * | 32 | 0.6 % | 1.0 % | 3.63 / 4.50 |
+ * | 4 | 5.5 % | 55 % | 1.71 / 1.99 |
+ * | 8 | 1.8 % | 14 % | 1.98 / 2.36 |
+ * | 12 | 1.0 % | 6.4 % | 2.26 / 2.74 |
+ * | 16 | 0.8 % | 3.6 % | 2.52 / 3.10 |
+ * | 32 | 0.6 % | 1.0 % | 3.63 / 4.56 |
  *
  * The default, 12: 8 segments meet the 3 % RMS target over these pixels,
  * most of them on the disc, but not on the day-side limb's rays alone (4.5 %
  * there, 2.1 % at 12: the benchmark's second table), and 12 keep the worst
- * sample under 7 % (14 % at 8) for 15-16 % more frame time; beyond 12 the
+ * sample under 7 % (14 % at 8) for 14-16 % more frame time; beyond 12 the
  * GPU's RMS error approaches its 8-bit floor (0.6 %) while the time keeps
  * growing. The night side of the limb (the twilight arc, where the planet's
  * shadow crosses the ray) is the weak case: 20 % RMS at 12 segments.
  * The atmosphere is not cheap on a software rasteriser: the aerial
- * perspective runs the integration on every planet pixel (2.09 / 2.43x the
+ * perspective runs the integration on every planet pixel (2.09 / 2.47x the
  * full Earth's frame at 12 segments), the sky shell only around the limb
- * (1.17 / 1.24x).
+ * (1.19 / 1.29x).
  *
  * Against the real sky (a Monte Carlo reference of all scattering orders
  * with ozone, PlanetMultipleScattering.h) this model's own omissions weigh
  * more: 22 % RMS on the day disc, 29 % on the day limb, 81 % on the
  * twilight arc. ScatteringModel PRECOMPUTED reads tables of all orders
- * instead (PlanetScatteringTables.h): 2.9 %, 5.8 % and 13.6 % at 12
- * segments, for 4.1 / 5.1x the frame without air. SINGLE_SCATTERING stays
- * the default until the precomputed model meets the 2 % day / 5 % twilight
- * targets at a frame cost no higher (docs/atmosphere.md, "All scattering
- * orders", has the table).
+ * instead (PlanetScatteringTables.h; one read of an in-scattering volume per
+ * pixel): 2.1 %, 5.9 % and 25 %, for 1.85 / 2.19x the frame without air,
+ * less than this model's 2.26 / 2.74x. SINGLE_SCATTERING stays the default
+ * for now: the switch changes every existing image with air (the baselines,
+ * ParaView's, the README's) and is a change of its own; docs/atmosphere.md,
+ * "All scattering orders", has the table.
  *
  * Units: lengths in metres, coefficients per metre at the ground. The
  * planet's scene radius (ModelRadius: the mesh's radius in its actor's model
