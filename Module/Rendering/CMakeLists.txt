@@ -54,6 +54,6 @@ vtk_module_add_module(PlanetShading::Rendering ${planetshading_force_static}
   CLASSES         ${classes}
   SOURCES         ${shader_sources} PlanetAtmosphereTextures.cxx PlanetAtmosphereUniforms.cxx PlanetDataColors.cxx PlanetDensityMap.cxx
                   PlanetLayerArray.cxx PlanetLayerPack.cxx PlanetLayerShading.cxx PlanetTileCache.cxx
-  PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereTextures.h PlanetAtmosphereUniforms.h PlanetDataColors.h PlanetDensityMap.h
+  PRIVATE_HEADERS ${shader_headers} PlanetAtmosphereTextures.h PlanetAtmosphereUniforms.h PlanetShaderTags.h PlanetDataColors.h PlanetDensityMap.h
                   PlanetLayerArray.h PlanetLayerPack.h PlanetLayerShading.h PlanetTileCache.h
                   PlanetVertexModel.h)

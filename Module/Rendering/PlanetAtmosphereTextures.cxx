@@ -23,13 +23,29 @@ bool AtmosphereTextures::UsesTables(vtkPlanetAtmosphere* atmosphere)
   return atmosphere && atmosphere->GetScatteringModel() == vtkPlanetAtmosphere::PRECOMPUTED;
 }
 
+bool AtmosphereTextures::BuildFor(vtkPlanetAtmosphere* atmosphere)
+{
+  this->BuiltWithTables = UsesTables(atmosphere);
+  return this->BuiltWithTables;
+}
+
+bool AtmosphereTextures::ModelChanged(vtkPlanetAtmosphere* atmosphere) const
+{
+  return this->BuiltWithTables != UsesTables(atmosphere);
+}
+
 void AtmosphereTextures::Activate(vtkPlanetAtmosphere* atmosphere, vtkOpenGLRenderWindow* window)
 {
   if (!UsesTables(atmosphere))
   {
     return;
   }
-  auto tables = SharedScatteringTables(MediumOf(atmosphere), atmosphere->GetGroundAlbedo());
+  // The shared tables are looked up again only when the atmosphere changed.
+  auto tables = this->Uploaded;
+  if (!tables || atmosphere->GetMTime() != this->UploadedFor)
+  {
+    tables = SharedScatteringTables(MediumOf(atmosphere), atmosphere->GetGroundAlbedo());
+  }
   if (tables != this->Uploaded || !this->Textures[0] || this->Textures[0]->GetContext() != window)
   {
     const int width = tables->VolumeNu * tables->VolumeMuS;
@@ -68,6 +84,7 @@ void AtmosphereTextures::Activate(vtkPlanetAtmosphere* atmosphere, vtkOpenGLRend
     }
     this->Uploaded = tables;
   }
+  this->UploadedFor = atmosphere->GetMTime();
   for (auto& t : this->Textures)
   {
     t->Activate();

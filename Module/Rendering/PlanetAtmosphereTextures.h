@@ -8,6 +8,7 @@
 #define PlanetAtmosphereTextures_h
 
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <memory>
 
@@ -30,6 +31,11 @@ public:
   /// Whether `atmosphere` draws with the tables (PRECOMPUTED).
   static bool UsesTables(vtkPlanetAtmosphere* atmosphere);
 
+  /// For a mapper's shaders: records the model they are made for (true: the tables).
+  bool BuildFor(vtkPlanetAtmosphere* atmosphere);
+  /// Whether the atmosphere's model has changed since BuildFor.
+  bool ModelChanged(vtkPlanetAtmosphere* atmosphere) const;
+
   /// Before drawing: uploads the tables if they changed, and binds them.
   void Activate(vtkPlanetAtmosphere* atmosphere, vtkOpenGLRenderWindow* window);
   /// The samplers' texture units, if the program reads the tables.
@@ -40,6 +46,8 @@ public:
 
 private:
   std::shared_ptr<const ScatteringTables> Uploaded;
+  vtkMTimeType UploadedFor = 0; // the atmosphere's MTime when Uploaded was looked up
+  bool BuiltWithTables = false;
   vtkSmartPointer<vtkTextureObject> Textures[4];
   bool Active = false;
 };

@@ -2,6 +2,7 @@
 
 #include "PlanetAtmosphereTextures.h"
 #include "PlanetAtmosphereUniforms.h"
+#include "PlanetShaderTags.h"
 #include "PlanetVertexModel.h"
 
 #include "vtkActor.h"
@@ -32,14 +33,6 @@ namespace
 {
 // 5,120 triangles; the shell's faces come within 0.1 % of its vertices' radius.
 constexpr int ShellSubdivisions = 4;
-
-bool Substitute(vtkShader* shader, const char* tag, const std::string& code)
-{
-  std::string source = shader->GetSource();
-  const bool found = vtkShaderProgram::Substitute(source, tag, code + "\n" + tag, false);
-  shader->SetSource(source);
-  return found;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -172,7 +165,8 @@ void vtkPlanetAtmosphereMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   {
     state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   }
-  this->AirTables->Activate(this->Atmosphere, static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()));
+  this->AirTables->Activate(this->Atmosphere,
+                            static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()));
   this->Superclass::RenderPiece(ren, act);
   this->AirTables->Deactivate();
 }
@@ -181,7 +175,7 @@ void vtkPlanetAtmosphereMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 bool vtkPlanetAtmosphereMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
                                                         vtkActor* act)
 {
-  return this->BuiltWithTables != planetshading::AtmosphereTextures::UsesTables(this->Atmosphere) ||
+  return this->AirTables->ModelChanged(this->Atmosphere) ||
     this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
 }
 
@@ -198,14 +192,17 @@ void vtkPlanetAtmosphereMapper::ReplaceShaderValues(std::map<vtkShader::Type, vt
   vtkShader* vs = shaders[vtkShader::Vertex];
   vtkShader* fs = shaders[vtkShader::Fragment];
   // Declarations before VTK's (ours come first at its light uniforms).
-  this->BuiltWithTables = planetshading::AtmosphereTextures::UsesTables(this->Atmosphere);
-  bool ok = Substitute(fs, "//VTK::Light::Dec",
-                       vtkPlanetShaderComposer::GetSkyFragmentDeclarations(this->BuiltWithTables)) &&
-    Substitute(vs, "//VTK::Light::Dec", vtkPlanetShaderComposer::GetSkyVertexDeclarations());
+  const bool tables = this->AirTables->BuildFor(this->Atmosphere);
+  using planetshading::InsertBeforeTag;
+  bool ok = InsertBeforeTag(fs, "//VTK::Light::Dec",
+                            vtkPlanetShaderComposer::GetSkyFragmentDeclarations(tables)) &&
+    InsertBeforeTag(vs, "//VTK::Light::Dec", vtkPlanetShaderComposer::GetSkyVertexDeclarations());
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   ok = ok &&
-    Substitute(fs, "//VTK::Light::Impl", vtkPlanetShaderComposer::GetSkyFragmentImplementation()) &&
-    Substitute(vs, "//VTK::Light::Impl", vtkPlanetShaderComposer::GetSkyVertexImplementation());
+    InsertBeforeTag(fs, "//VTK::Light::Impl",
+                    vtkPlanetShaderComposer::GetSkyFragmentImplementation()) &&
+    InsertBeforeTag(vs, "//VTK::Light::Impl",
+                    vtkPlanetShaderComposer::GetSkyVertexImplementation());
   if (!ok)
   {
     vtkErrorMacro("VTK's shader templates lack the //VTK::Light tags: the sky cannot be drawn.");

@@ -108,7 +108,6 @@ protected:
   vtkSmartPointer<vtkLight> SunLight;
   // The PRECOMPUTED atmosphere's tables, and the model the shaders were made for.
   std::unique_ptr<planetshading::AtmosphereTextures> AirTables;
-  bool BuiltWithTables = false;
   vtkNew<vtkPolyData> Shell;
   vtkSmartPointer<vtkPoints> UnitShell; // on the unit sphere
   double UnitShellInnerRadius = 1.0;    // nearest approach of its faces to the centre

@@ -2,6 +2,7 @@
 
 #include "PlanetAtmosphereTextures.h"
 #include "PlanetAtmosphereUniforms.h"
+#include "PlanetShaderTags.h"
 #include "PlanetVertexModel.h"
 
 #include "vtkActor.h"
@@ -17,16 +18,6 @@
 
 vtkStandardNewMacro(vtkPlanetOverlayMapper);
 
-namespace
-{
-bool Substitute(vtkShader* shader, const char* tag, const std::string& code)
-{
-  std::string source = shader->GetSource();
-  const bool found = vtkShaderProgram::Substitute(source, tag, code + "\n" + tag, false);
-  shader->SetSource(source);
-  return found;
-}
-} // namespace
 
 //------------------------------------------------------------------------------
 vtkPlanetOverlayMapper::vtkPlanetOverlayMapper()
@@ -71,7 +62,8 @@ vtkLight* vtkPlanetOverlayMapper::GetSunLight() const
 //------------------------------------------------------------------------------
 void vtkPlanetOverlayMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
-  this->AirTables->Activate(this->Atmosphere, static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()));
+  this->AirTables->Activate(this->Atmosphere,
+                            static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()));
   this->Superclass::RenderPiece(ren, act);
   this->AirTables->Deactivate();
 }
@@ -79,7 +71,7 @@ void vtkPlanetOverlayMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 bool vtkPlanetOverlayMapper::GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren,
                                                      vtkActor* act)
 {
-  return this->BuiltWithTables != planetshading::AtmosphereTextures::UsesTables(this->Atmosphere) ||
+  return this->AirTables->ModelChanged(this->Atmosphere) ||
     this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
 }
 
@@ -95,7 +87,7 @@ void vtkPlanetOverlayMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkSh
 {
   const bool lit = this->Lit;
   const bool air = this->Atmosphere != nullptr;
-  this->BuiltWithTables = planetshading::AtmosphereTextures::UsesTables(this->Atmosphere);
+  const bool tables = this->AirTables->BuildFor(this->Atmosphere);
   if (!lit && !air)
   {
     this->Superclass::ReplaceShaderValues(shaders, ren, act);
@@ -105,16 +97,18 @@ void vtkPlanetOverlayMapper::ReplaceShaderValues(std::map<vtkShader::Type, vtkSh
   vtkShader* fs = shaders[vtkShader::Fragment];
   // Declarations before VTK's (ours come first at its light uniforms); the
   // colour after VTK's unlit result.
-  bool ok = Substitute(fs, "//VTK::Light::Dec",
-                       vtkPlanetShaderComposer::GetOverlayFragmentDeclarations(lit, air, this->BuiltWithTables)) &&
-    Substitute(vs, "//VTK::Light::Dec",
-               vtkPlanetShaderComposer::GetOverlayVertexDeclarations(lit, air));
+  using planetshading::InsertBeforeTag;
+  const std::string declarations =
+    vtkPlanetShaderComposer::GetOverlayFragmentDeclarations(lit, air, tables);
+  bool ok = InsertBeforeTag(fs, "//VTK::Light::Dec", declarations) &&
+    InsertBeforeTag(vs, "//VTK::Light::Dec",
+                    vtkPlanetShaderComposer::GetOverlayVertexDeclarations(lit, air));
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
   ok = ok &&
-    Substitute(fs, "//VTK::Light::Impl",
-               vtkPlanetShaderComposer::GetOverlayFragmentImplementation(lit, air)) &&
-    Substitute(vs, "//VTK::Light::Impl",
-               vtkPlanetShaderComposer::GetOverlayVertexImplementation(lit, air));
+    InsertBeforeTag(fs, "//VTK::Light::Impl",
+                    vtkPlanetShaderComposer::GetOverlayFragmentImplementation(lit, air)) &&
+    InsertBeforeTag(vs, "//VTK::Light::Impl",
+                    vtkPlanetShaderComposer::GetOverlayVertexImplementation(lit, air));
   if (!ok)
   {
     vtkErrorMacro("VTK's shader templates lack the //VTK::Light tags: the lines are drawn unlit.");

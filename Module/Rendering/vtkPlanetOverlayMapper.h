@@ -114,7 +114,6 @@ protected:
   vtkSmartPointer<vtkLight> SunLight;
   // The PRECOMPUTED atmosphere's tables, and the model the shaders were made for.
   std::unique_ptr<planetshading::AtmosphereTextures> AirTables;
-  bool BuiltWithTables = false;
   bool ReportedNoSun = false;
 
 private:
